@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+
+# The version is written once, in include/hamilton/version.hpp.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/hamilton/version.hpp" _hamilton_version_lines
+     REGEX "^#define HAMILTON_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX MATCH "HAMILTON_VERSION_${_part} ([0-9]+)" _ "${_hamilton_version_lines}")
+  set(_hamilton_${_part} "${CMAKE_MATCH_1}")
+endforeach()
+
+project(hamilton
+  VERSION ${_hamilton_MAJOR}.${_hamilton_MINOR}.${_hamilton_PATCH}
+  DESCRIPTION "constexpr quaternions and rotations on Eigen"
+  LANGUAGES CXX)
+
+option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" OFF)
+option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
+
+# Eigen 3.4.0's version file rejects version ranges and Eigen 5's rejects a plain "3.4",
+# so find it without a version and check the version here.
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.4)
+  message(FATAL_ERROR "hamilton needs Eigen 3.4 or later; found ${Eigen3_VERSION}")
+endif()
+
+# One INTERFACE target; the header file set puts include/ on the include path in the
+# build tree and the installed include directory in the exported target.
+add_library(hamilton INTERFACE)
+add_library(hamilton::hamilton ALIAS hamilton)
+target_link_libraries(hamilton INTERFACE Eigen3::Eigen)
+target_compile_features(hamilton INTERFACE cxx_std_20)
+file(GLOB_RECURSE _hamilton_headers CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/include/hamilton/*.hpp")
+target_sources(hamilton INTERFACE
+  FILE_SET HEADERS BASE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include" FILES ${_hamilton_headers})
+
+if(HAMILTON_INSTALL)
+  include(cmake/install.cmake)
+endif()
+
+if(HAMILTON_BUILD_TESTS OR HAMILTON_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+if(HAMILTON_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(HAMILTON_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(HAMILTON_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,58 @@
+// hamilton/detail/norm.hpp - overflow- and underflow-safe Euclidean norms of short arrays.
+#ifndef HAMILTON_DETAIL_NORM_HPP
+#define HAMILTON_DETAIL_NORM_HPP
+
+#include <cstddef>
+#include <limits>
+
+#include "hamilton/math.hpp"
+
+namespace hamilton::detail {
+
+// True when a sum of squares n2 was computed without overflow and without losing
+// relative precision to underflow: squares below min/eps can only be wrong by less than
+// denorm_min = eps * min, which is then below eps^2 relative to n2. NaN gives false.
+template <class T>
+constexpr bool squared_norm_is_safe(T n2) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    constexpr T lowest_safe =
+        std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+    return n2 >= lowest_safe && n2 <= std::numeric_limits<T>::max();
+  } else {
+    return true;  // non-standard scalars (autodiff): the plain formula, keeps derivatives
+  }
+}
+
+// Largest |c[i]|; NaN if any component is NaN.
+template <class T, std::size_t N>
+constexpr T max_abs(const T (&c)[N]) noexcept {
+  T m = math::abs(c[0]);
+  bool nan = !(c[0] == c[0]);
+  for (std::size_t i = 1; i < N; ++i) {
+    const T a = math::abs(c[i]);
+    nan = nan || !(c[i] == c[i]);
+    if (a > m) m = a;
+  }
+  return nan ? std::numeric_limits<T>::quiet_NaN() : m;
+}
+
+// sqrt(sum c[i]^2) by scaling with the largest component: exact to rounding for every
+// finite input (1e300 and denormal components included); NaN in, NaN out; an infinite
+// component gives +inf.
+template <class T, std::size_t N>
+constexpr T scaled_norm(const T (&c)[N]) noexcept {
+  const T m = max_abs(c);
+  if (!(m == m)) return m;
+  if (m == T(0)) return T(0);
+  if (m == std::numeric_limits<T>::infinity()) return m;
+  T s2 = T(0);
+  for (std::size_t i = 0; i < N; ++i) {
+    const T s = c[i] / m;
+    s2 += s * s;
+  }
+  return m * math::sqrt(s2);
+}
+
+}  // namespace hamilton::detail
+
+#endif  // HAMILTON_DETAIL_NORM_HPP

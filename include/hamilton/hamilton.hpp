@@ -1,0 +1,20 @@
+// hamilton/hamilton.hpp - the umbrella header: everything except io.hpp.
+//
+// Finer headers, each self-contained:
+//   math.hpp             constexpr sqrt, sin, cos, atan2, abs, copysign
+//   vector3.hpp          Vector3<T>
+//   matrix3.hpp          Matrix3<T>
+//   quaternion.hpp       Quaternion<T> (the algebra)
+//   unit_quaternion.hpp  UnitQuaternion<T> (rotations)
+//   io.hpp               operator<< (not included here, to keep <ostream> out)
+#ifndef HAMILTON_HAMILTON_HPP
+#define HAMILTON_HAMILTON_HPP
+
+#include "hamilton/math.hpp"
+#include "hamilton/matrix3.hpp"
+#include "hamilton/quaternion.hpp"
+#include "hamilton/unit_quaternion.hpp"
+#include "hamilton/vector3.hpp"
+#include "hamilton/version.hpp"
+
+#endif  // HAMILTON_HAMILTON_HPP

@@ -1,0 +1,556 @@
+// hamilton/math.hpp - constexpr scalar functions: sqrt, sin, cos, atan2, abs, copysign.
+//
+// Each function calls the standard library at run time and, during constant evaluation,
+// an own implementation (std::is_constant_evaluated()). The own implementations work in
+// double-long-double ("dd") arithmetic, about twice the precision of long double, so that
+// rounding the dd result to float, double or long double is within 1 ulp of the exact
+// value; tests/math_test.cpp measures the distance to std:: over wide ranges.
+//
+// For scalar types that are not float, double or long double (automatic-differentiation
+// scalars such as Eigen's AutoDiffScalar or Ceres' Jet) every function forwards to the
+// unqualified name found by argument-dependent lookup, so those types keep their own
+// derivative rules; they are not usable in constant expressions.
+#ifndef HAMILTON_MATH_HPP
+#define HAMILTON_MATH_HPP
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "hamilton/detail/two_over_pi.hpp"
+
+namespace hamilton::math {
+
+/// The three standard floating-point types, for which the constexpr paths exist.
+template <class T>
+concept StandardFloat =
+    std::is_same_v<T, float> || std::is_same_v<T, double> || std::is_same_v<T, long double>;
+
+namespace detail {
+
+using L = long double;
+
+template <class T>
+constexpr T quiet_nan() noexcept {
+  return std::numeric_limits<T>::quiet_NaN();
+}
+template <class T>
+constexpr T infinity() noexcept {
+  return std::numeric_limits<T>::infinity();
+}
+template <class T>
+constexpr bool is_nan(T x) noexcept {
+  return x != x;
+}
+template <class T>
+constexpr bool is_inf(T x) noexcept {
+  return x == infinity<T>() || x == -infinity<T>();
+}
+
+// copysign in constant evaluation. GCC and Clang both evaluate __builtin_copysign* at
+// compile time; it is the only portable way to read the sign of a zero in a constant
+// expression (std::bit_cast of an x87 long double is rejected by Clang).
+template <class T>
+constexpr T copysign_ce(T magnitude, T sign) noexcept {
+  if constexpr (std::is_same_v<T, float>) {
+    return __builtin_copysignf(magnitude, sign);
+  } else if constexpr (std::is_same_v<T, double>) {
+    return __builtin_copysign(magnitude, sign);
+  } else {
+    return __builtin_copysignl(magnitude, sign);
+  }
+}
+
+template <class T>
+constexpr bool sign_bit(T x) noexcept {
+  return copysign_ce(T(1), x) < T(0);
+}
+
+// 2^k for 0 <= k < 64, exactly.
+template <class T>
+constexpr T pow2_small(int k) noexcept {
+  return static_cast<T>(std::uint64_t{1} << k);
+}
+
+// Veltkamp's splitting constant 2^ceil(p/2) + 1 for a p-bit significand.
+template <class T>
+constexpr T split_constant() noexcept {
+  constexpr int p = std::numeric_limits<T>::digits;
+  return pow2_small<T>((p + 1) / 2) + T(1);
+}
+
+// ---------------------------------------------------------------------------------------
+// Error-free transformations and double-T arithmetic (Dekker 1971; Knuth TAOCP 4.2.2).
+// A dd value is hi + lo with |lo| <= ulp(hi)/2.
+
+template <class T>
+struct dd {
+  T hi;
+  T lo;
+};
+
+template <class T>
+constexpr dd<T> two_sum(T a, T b) noexcept {
+  const T s = a + b;
+  const T bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+
+template <class T>
+constexpr dd<T> quick_two_sum(T a, T b) noexcept {  // requires |a| >= |b| or a == 0
+  const T s = a + b;
+  return {s, b - (s - a)};
+}
+
+template <class T>
+constexpr dd<T> split(T a) noexcept {
+  const T c = split_constant<T>() * a;
+  const T hi = c - (c - a);
+  return {hi, a - hi};
+}
+
+// Exact product a*b = p + e (no fma: std::fma is not constexpr on Clang). Requires that
+// a*b neither overflows nor underflows, which every caller here guarantees.
+template <class T>
+constexpr dd<T> two_prod(T a, T b) noexcept {
+  const T p = a * b;
+  const dd<T> as = split(a);
+  const dd<T> bs = split(b);
+  const T e = ((as.hi * bs.hi - p) + as.hi * bs.lo + as.lo * bs.hi) + as.lo * bs.lo;
+  return {p, e};
+}
+
+template <class T>
+constexpr dd<T> operator-(dd<T> a) noexcept {
+  return {-a.hi, -a.lo};
+}
+
+template <class T>
+constexpr dd<T> operator+(dd<T> a, dd<T> b) noexcept {
+  dd<T> s = two_sum(a.hi, b.hi);
+  const dd<T> t = two_sum(a.lo, b.lo);
+  s.lo += t.hi;
+  s = quick_two_sum(s.hi, s.lo);
+  s.lo += t.lo;
+  return quick_two_sum(s.hi, s.lo);
+}
+
+template <class T>
+constexpr dd<T> operator-(dd<T> a, dd<T> b) noexcept {
+  return a + (-b);
+}
+
+template <class T>
+constexpr dd<T> operator*(dd<T> a, dd<T> b) noexcept {
+  dd<T> p = two_prod(a.hi, b.hi);
+  p.lo += a.hi * b.lo + a.lo * b.hi;
+  return quick_two_sum(p.hi, p.lo);
+}
+
+template <class T>
+constexpr dd<T> operator/(dd<T> a, dd<T> b) noexcept {
+  // Three quotient digits, each corrected against the exact remainder.
+  const T q1 = a.hi / b.hi;
+  dd<T> r = a - b * dd<T>{q1, T(0)};
+  const T q2 = r.hi / b.hi;
+  r = r - b * dd<T>{q2, T(0)};
+  const T q3 = r.hi / b.hi;
+  const dd<T> q = quick_two_sum(q1, q2);
+  return q + dd<T>{q3, T(0)};
+}
+
+// ---------------------------------------------------------------------------------------
+// sqrt: Newton's iteration in long double on the significand, then the correctly rounded
+// neighbour chosen by exact residuals in T.
+
+// x * 2^k for a power-of-two scaling that stays in the normal range.
+template <class T>
+constexpr T scale2(T x, int k) noexcept {
+  while (k > 32) {
+    x *= pow2_small<T>(32);
+    k -= 32;
+  }
+  while (k < -32) {
+    x /= pow2_small<T>(32);
+    k += 32;
+  }
+  return k >= 0 ? x * pow2_small<T>(k) : x / pow2_small<T>(-k);
+}
+
+template <class T>
+constexpr T sqrt_ce(T x) noexcept {
+  if (is_nan(x)) return x;
+  if (x < T(0)) return quiet_nan<T>();
+  if (x == T(0) || x == infinity<T>()) return x;  // keeps the sign of -0
+  // x = m * 4^k with m in [1, 4); every step is an exact power-of-two scaling.
+  T m = x;
+  int k = 0;
+  const T big = pow2_small<T>(32) * pow2_small<T>(32);  // 2^64
+  while (m >= big) {
+    m /= big;
+    k += 32;
+  }
+  while (m < T(1) / big) {
+    m *= big;
+    k -= 32;
+  }
+  while (m >= T(4)) {
+    m /= T(4);
+    ++k;
+  }
+  while (m < T(1)) {
+    m *= T(4);
+    --k;
+  }
+  // Newton from above converges monotonically; stop when it no longer decreases.
+  const L ml = m;
+  L y = (ml + L(1)) / L(2);
+  for (int i = 0; i < 64; ++i) {
+    const L next = (y + ml / y) / L(2);
+    if (!(next < y)) break;
+    y = next;
+  }
+  // Among r and its two neighbours pick the one whose square is nearest m. The residual
+  // m - c^2 is exact: c^2 = p + e exactly and m - p is exact by Sterbenz's lemma.
+  const T r = static_cast<T>(y);
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T up = r + (r >= T(2) ? T(2) * eps : eps);
+  const T down = r - (r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2)));
+  auto residual = [m](T c) {
+    const dd<T> sq = two_prod(c, c);
+    const T res = (m - sq.hi) - sq.lo;
+    return res < T(0) ? -res : res;
+  };
+  T best = r;
+  T best_res = residual(r);
+  if (const T res = residual(up); res < best_res) {
+    best = up;
+    best_res = res;
+  }
+  if (const T res = residual(down); res < best_res) best = down;
+  return scale2(best, k);
+}
+
+template <class T>
+constexpr dd<T> sqrt_dd(dd<T> a) noexcept {  // requires a > 0
+  const T y = sqrt_ce(a.hi);
+  const dd<T> residual = a - two_prod(y, y);
+  return quick_two_sum(y, residual.hi / (T(2) * y));
+}
+
+// ---------------------------------------------------------------------------------------
+// Constants in dd<long double>. pi/2 from tools/gen_math_constants.py (hi rounded to
+// nearest 64-bit significand, lo the rounded remainder).
+constexpr dd<L> half_pi_dd{0xc90fdaa22168c235p-63L, -0xece675d1fc8f8cbbp-129L};
+constexpr dd<L> pi_dd{half_pi_dd.hi * 2, half_pi_dd.lo * 2};
+constexpr dd<L> quarter_pi_dd{half_pi_dd.hi / 2, half_pi_dd.lo / 2};
+
+// ---------------------------------------------------------------------------------------
+// Argument reduction for sin and cos: x = (4n + q) pi/2 + r, |r| <= pi/4, exact for every
+// finite x (Payne and Hanek 1983). x = M 2^E with an integer significand M; the product of
+// M with a window of the bits of 2/pi gives x 2/pi modulo 4 to more than 250 fractional
+// bits, enough for the closest approach of any long double to a multiple of pi/2.
+
+struct reduced {
+  int quadrant;
+  dd<L> r;
+};
+
+constexpr int two_over_pi_bit(int i) noexcept {  // b(i), i >= 1
+  const int word = (i - 1) / 32;
+  constexpr int n_words = sizeof(hamilton::detail::two_over_pi_words) / sizeof(std::uint32_t);
+  if (word >= n_words) return 0;
+  return static_cast<int>((hamilton::detail::two_over_pi_words[word] >> (31 - (i - 1) % 32)) & 1u);
+}
+
+constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
+  constexpr int digits = std::numeric_limits<L>::digits;
+  static_assert(digits <= 128, "significands above 128 bits are not supported");
+  // ax = m 2^E with m an integer in [2^(digits-1), 2^digits).
+  const L top = scale2(L(1), digits);
+  const L bottom = scale2(L(1), digits - 1);
+  L m = ax;
+  int e = 0;
+  while (m >= top * pow2_small<L>(32)) {
+    m /= pow2_small<L>(32);
+    e += 32;
+  }
+  while (m >= top) {
+    m /= L(2);
+    ++e;
+  }
+  while (m < bottom) {
+    m *= L(2);
+    --e;
+  }
+  // The significand as four 32-bit limbs, least significant first.
+  std::uint32_t mant[4] = {};
+  {
+    const L two64 = pow2_small<L>(32) * pow2_small<L>(32);
+    std::uint64_t high = 0;
+    L rest = m;
+    if (rest >= two64) {
+      high = static_cast<std::uint64_t>(rest / two64);  // truncates; exact result
+      rest -= static_cast<L>(high) * two64;
+    }
+    const auto low = static_cast<std::uint64_t>(rest);
+    mant[0] = static_cast<std::uint32_t>(low);
+    mant[1] = static_cast<std::uint32_t>(low >> 32);
+    mant[2] = static_cast<std::uint32_t>(high);
+    mant[3] = static_cast<std::uint32_t>(high >> 32);
+  }
+  // Bits b(i) with i <= e - 2 contribute multiples of 4 quadrants: skip them.
+  constexpr int n_window = (digits + 256 + 31) / 32;
+  constexpr int window_bits = 32 * n_window;
+  const int i0 = e - 1 > 1 ? e - 1 : 1;
+  const int s = e - i0 + 1;  // value = M * B * 2^(s - window_bits)
+  std::uint32_t window[n_window] = {};
+  for (int j = 0; j < window_bits; ++j) {
+    const int pos = window_bits - 1 - j;
+    window[pos / 32] |= static_cast<std::uint32_t>(two_over_pi_bit(i0 + j)) << (pos % 32);
+  }
+  constexpr int n_prod = n_window + 4;
+  std::uint32_t prod[n_prod] = {};
+  for (int a = 0; a < 4; ++a) {
+    std::uint64_t carry = 0;
+    for (int b = 0; b < n_window; ++b) {
+      const std::uint64_t t = std::uint64_t{mant[a]} * window[b] + prod[a + b] + carry;
+      prod[a + b] = static_cast<std::uint32_t>(t);
+      carry = t >> 32;
+    }
+    for (int c = a + n_window; carry != 0 && c < n_prod; ++c) {
+      const std::uint64_t t = std::uint64_t{prod[c]} + carry;
+      prod[c] = static_cast<std::uint32_t>(t);
+      carry = t >> 32;
+    }
+  }
+  const int frac_bits = window_bits - s;
+  auto bit = [&prod](int n) -> std::uint32_t {
+    if (n < 0 || n >= 32 * n_prod) return 0;
+    return (prod[n / 32] >> (n % 32)) & 1u;
+  };
+  int quadrant = static_cast<int>(bit(frac_bits) + 2 * bit(frac_bits + 1));
+  // The top 256 fractional bits, as eight 32-bit chunks, most significant first.
+  std::uint32_t chunk[8] = {};
+  for (int j = 0; j < 8; ++j) {
+    for (int b = 0; b < 32; ++b) {
+      chunk[j] |= bit(frac_bits - 32 * j - 32 + b) << b;
+    }
+  }
+  bool negative = false;
+  if ((chunk[0] >> 31) != 0) {  // fraction >= 1/2: take f - 1, exactly in fixed point
+    negative = true;
+    ++quadrant;
+    std::uint64_t carry = 1;
+    for (int j = 7; j >= 0; --j) {
+      const std::uint64_t t = std::uint64_t{static_cast<std::uint32_t>(~chunk[j])} + carry;
+      chunk[j] = static_cast<std::uint32_t>(t);
+      carry = t >> 32;
+    }
+  }
+  dd<L> f{L(0), L(0)};
+  for (int j = 7; j >= 0; --j) {
+    const L part = scale2(static_cast<L>(chunk[j]), -32 * (j + 1));
+    f = f + dd<L>{part, L(0)};
+  }
+  dd<L> r = f * half_pi_dd;
+  if (negative) r = -r;
+  return {quadrant & 3, r};
+}
+
+// Taylor series in dd; |r| <= pi/4 needs at most about 17 terms each.
+constexpr dd<L> sin_series(dd<L> r) noexcept {
+  const dd<L> r2 = r * r;
+  dd<L> term = r;
+  dd<L> sum = r;
+  for (int k = 1; k < 40; ++k) {
+    const L denom = static_cast<L>((2 * k) * (2 * k + 1));
+    term = (term * r2) / dd<L>{denom, L(0)};
+    sum = (k % 2 != 0) ? sum - term : sum + term;
+    const L t = term.hi < 0 ? -term.hi : term.hi;
+    const L s = sum.hi < 0 ? -sum.hi : sum.hi;
+    if (t <= s * scale2(L(1), -130)) break;
+  }
+  return sum;
+}
+
+constexpr dd<L> cos_series(dd<L> r) noexcept {
+  const dd<L> r2 = r * r;
+  dd<L> term{L(1), L(0)};
+  dd<L> sum{L(1), L(0)};
+  for (int k = 1; k < 40; ++k) {
+    const L denom = static_cast<L>((2 * k - 1) * (2 * k));
+    term = (term * r2) / dd<L>{denom, L(0)};
+    sum = (k % 2 != 0) ? sum - term : sum + term;
+    const L t = term.hi < 0 ? -term.hi : term.hi;
+    if (t <= scale2(L(1), -130)) break;
+  }
+  return sum;
+}
+
+struct sin_cos_dd {
+  dd<L> s;
+  dd<L> c;
+};
+
+constexpr sin_cos_dd sin_cos_ce(L x) noexcept {  // x finite
+  const bool neg = x < 0;
+  const L ax = neg ? -x : x;
+  reduced red{0, {ax, L(0)}};
+  if (ax > quarter_pi_dd.hi) red = reduce_half_pi(ax);
+  const dd<L> s = sin_series(red.r);
+  const dd<L> c = cos_series(red.r);
+  sin_cos_dd out{s, c};
+  switch (red.quadrant) {
+    case 1: out = {c, -s}; break;
+    case 2: out = {-s, -c}; break;
+    case 3: out = {-c, s}; break;
+    default: break;
+  }
+  if (neg) out.s = -out.s;
+  return out;
+}
+
+template <class T>
+constexpr T sin_ce(T x) noexcept {
+  if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
+  if (x == T(0)) return x;  // keeps the sign of zero
+  return static_cast<T>(sin_cos_ce(static_cast<L>(x)).s.hi);
+}
+
+template <class T>
+constexpr T cos_ce(T x) noexcept {
+  if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
+  return static_cast<T>(sin_cos_ce(static_cast<L>(x)).c.hi);
+}
+
+// atan(t) for t in [0, 1] in dd: three argument halvings
+// atan(t) = 2 atan(t / (1 + sqrt(1 + t^2))) bring t below 0.1, then the Taylor series.
+constexpr dd<L> atan_unit(dd<L> t) noexcept {
+  int halvings = 0;
+  const dd<L> one{L(1), L(0)};
+  while (t.hi > L(0.1)) {
+    t = t / (one + sqrt_dd(one + t * t));
+    ++halvings;
+  }
+  const dd<L> t2 = t * t;
+  dd<L> power = t;
+  dd<L> sum = t;
+  for (int k = 1; k < 60; ++k) {
+    power = power * t2;
+    const dd<L> term = power / dd<L>{static_cast<L>(2 * k + 1), L(0)};
+    sum = (k % 2 != 0) ? sum - term : sum + term;
+    if (term.hi <= sum.hi * scale2(L(1), -130)) break;
+  }
+  const L scale = pow2_small<L>(halvings);
+  return {sum.hi * scale, sum.lo * scale};
+}
+
+template <class T>
+constexpr T atan2_ce(T y, T x) noexcept {
+  if (is_nan(x) || is_nan(y)) return x + y;
+  const T pi = static_cast<T>(pi_dd.hi);
+  const T half_pi = static_cast<T>(half_pi_dd.hi);
+  if (y == T(0)) {
+    const bool toward_negative_x = x < T(0) || (x == T(0) && sign_bit(x));
+    return toward_negative_x ? copysign_ce(pi, y) : y;
+  }
+  if (is_inf(x)) {
+    if (is_inf(y)) {
+      const T q = static_cast<T>(quarter_pi_dd.hi);
+      const T three_q = static_cast<T>((pi_dd - quarter_pi_dd).hi);
+      return copysign_ce(x > T(0) ? q : three_q, y);
+    }
+    return copysign_ce(x > T(0) ? T(0) : pi, y);
+  }
+  if (x == T(0) || is_inf(y)) return copysign_ce(half_pi, y);
+  const L ax = x < T(0) ? -static_cast<L>(x) : static_cast<L>(x);
+  const L ay = y < T(0) ? -static_cast<L>(y) : static_cast<L>(y);
+  const bool swap = ay > ax;
+  const dd<L> num{swap ? ax : ay, L(0)};
+  const dd<L> den{swap ? ay : ax, L(0)};
+  dd<L> a = atan_unit(num / den);
+  if (swap) a = half_pi_dd - a;
+  if (x < T(0)) a = pi_dd - a;
+  const T result = static_cast<T>(a.hi);
+  return y < T(0) ? -result : result;
+}
+
+}  // namespace detail
+
+/// |x|. Constexpr for the standard floating types; abs(-0) is +0.
+template <class T>
+constexpr T abs(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::copysign_ce(x, T(1));
+    return std::fabs(x);
+  } else {
+    using std::abs;
+    return abs(x);
+  }
+}
+
+/// The magnitude of `magnitude` with the sign of `sign` (zeros and NaNs included).
+template <StandardFloat T>
+constexpr T copysign(T magnitude, T sign) noexcept {
+  if (std::is_constant_evaluated()) return detail::copysign_ce(magnitude, sign);
+  return std::copysign(magnitude, sign);
+}
+
+/// Square root; correctly rounded in constant evaluation (tests/math_test.cpp).
+template <class T>
+constexpr T sqrt(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::sqrt_ce(x);
+    return std::sqrt(x);
+  } else {
+    using std::sqrt;
+    return sqrt(x);
+  }
+}
+
+/// Sine of x radians; in constant evaluation exact argument reduction for every finite x.
+template <class T>
+constexpr T sin(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::sin_ce(x);
+    return std::sin(x);
+  } else {
+    using std::sin;
+    return sin(x);
+  }
+}
+
+/// Cosine of x radians; in constant evaluation exact argument reduction for every finite x.
+template <class T>
+constexpr T cos(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::cos_ce(x);
+    return std::cos(x);
+  } else {
+    using std::cos;
+    return cos(x);
+  }
+}
+
+/// Angle of the point (x, y) in (-pi, pi], with the C standard's rules for zeros and
+/// infinities.
+template <class T>
+constexpr T atan2(T y, T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::atan2_ce(y, x);
+    return std::atan2(y, x);
+  } else {
+    using std::atan2;
+    return atan2(y, x);
+  }
+}
+
+/// pi rounded to T.
+template <class T>
+inline constexpr T pi = static_cast<T>(detail::pi_dd.hi);
+
+}  // namespace hamilton::math
+
+#endif  // HAMILTON_MATH_HPP

@@ -1,0 +1,152 @@
+// hamilton/matrix3.hpp - Matrix3<T>, a literal 3x3 matrix value type.
+//
+// The constructor takes the nine entries in reading order (row by row, as a matrix is
+// written on paper and as Eigen's comma initialiser takes them); storage is column-major,
+// as Eigen's default, so Eigen::Map<Eigen::Matrix<T,3,3>>(m.data()) views it without a
+// copy.
+#ifndef HAMILTON_MATRIX3_HPP
+#define HAMILTON_MATRIX3_HPP
+
+#include <cstddef>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "hamilton/vector3.hpp"
+
+namespace hamilton {
+
+/// Eigen expressions that are 3x3 matrices of scalar T.
+template <class Derived, class T>
+concept EigenMatrix3 = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
+                       Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 3 &&
+                       std::is_same_v<typename Derived::Scalar, T>;
+
+/// A 3x3 matrix of T. Invariant: none (a rotation matrix is a Matrix3 that happens to be
+/// orthonormal with determinant +1). A default-constructed matrix is zero.
+/// Layout: exactly nine T, column-major, aligned as T.
+template <class T>
+class Matrix3 {
+ public:
+  using Scalar = T;
+
+  /// The zero matrix.
+  constexpr Matrix3() noexcept = default;
+
+  /// Entries in reading order: m00 m01 m02 / m10 m11 m12 / m20 m21 m22.
+  constexpr Matrix3(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept
+      : m_{m00, m10, m20, m01, m11, m21, m02, m12, m22} {}
+
+  /// From any Eigen 3x3 expression of scalar T (implicit).
+  template <class Derived>
+    requires EigenMatrix3<Derived, T>
+  Matrix3(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  {
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      for (Eigen::Index r = 0; r < 3; ++r) m_[3 * c + r] = e.coeff(r, c);
+    }
+  }
+
+  /// To an Eigen matrix (implicit).
+  operator Eigen::Matrix<T, 3, 3>() const {  // NOLINT(google-explicit-constructor)
+    return to_eigen();
+  }
+  [[nodiscard]] Eigen::Matrix<T, 3, 3> to_eigen() const {
+    return Eigen::Map<const Eigen::Matrix<T, 3, 3>>(m_);
+  }
+
+  static constexpr Matrix3 zero() noexcept { return {}; }
+  static constexpr Matrix3 identity() noexcept {
+    return {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)};
+  }
+  static constexpr Matrix3 from_rows(const Vector3<T>& r0, const Vector3<T>& r1,
+                                     const Vector3<T>& r2) noexcept {
+    return {r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]};
+  }
+  static constexpr Matrix3 from_columns(const Vector3<T>& c0, const Vector3<T>& c1,
+                                        const Vector3<T>& c2) noexcept {
+    return {c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]};
+  }
+
+  /// Entry (row, col); precondition row, col < 3.
+  constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
+    return m_[3 * col + row];
+  }
+  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+    return m_[3 * col + row];
+  }
+  [[nodiscard]] constexpr Vector3<T> row(std::size_t i) const noexcept {
+    return {m_[i], m_[3 + i], m_[6 + i]};
+  }
+  [[nodiscard]] constexpr Vector3<T> col(std::size_t j) const noexcept {
+    return {m_[3 * j], m_[3 * j + 1], m_[3 * j + 2]};
+  }
+  /// Column-major storage.
+  constexpr T* data() noexcept { return m_; }
+  [[nodiscard]] constexpr const T* data() const noexcept { return m_; }
+
+  [[nodiscard]] constexpr Matrix3 transpose() const noexcept {
+    Matrix3 t;
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) t(c, r) = (*this)(r, c);
+    }
+    return t;
+  }
+  [[nodiscard]] constexpr T trace() const noexcept { return m_[0] + m_[4] + m_[8]; }
+  [[nodiscard]] constexpr T determinant() const noexcept {
+    return col(0).dot(col(1).cross(col(2)));
+  }
+
+  constexpr Matrix3& operator+=(const Matrix3& b) noexcept {
+    for (std::size_t i = 0; i < 9; ++i) m_[i] += b.m_[i];
+    return *this;
+  }
+  constexpr Matrix3& operator-=(const Matrix3& b) noexcept {
+    for (std::size_t i = 0; i < 9; ++i) m_[i] -= b.m_[i];
+    return *this;
+  }
+  constexpr Matrix3& operator*=(T s) noexcept {
+    for (T& c : m_) c *= s;
+    return *this;
+  }
+
+  friend constexpr Matrix3 operator+(Matrix3 a, const Matrix3& b) noexcept { return a += b; }
+  friend constexpr Matrix3 operator-(Matrix3 a, const Matrix3& b) noexcept { return a -= b; }
+  friend constexpr Matrix3 operator-(Matrix3 a) noexcept { return a *= T(-1); }
+  friend constexpr Matrix3 operator*(Matrix3 a, T s) noexcept { return a *= s; }
+  friend constexpr Matrix3 operator*(T s, Matrix3 a) noexcept { return a *= s; }
+
+  /// Matrix product: 27 multiplications and 18 additions.
+  friend constexpr Matrix3 operator*(const Matrix3& a, const Matrix3& b) noexcept {
+    Matrix3 p;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t r = 0; r < 3; ++r) {
+        p(r, c) = a(r, 0) * b(0, c) + a(r, 1) * b(1, c) + a(r, 2) * b(2, c);
+      }
+    }
+    return p;
+  }
+  friend constexpr Vector3<T> operator*(const Matrix3& a, const Vector3<T>& v) noexcept {
+    return {a(0, 0) * v[0] + a(0, 1) * v[1] + a(0, 2) * v[2],
+            a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
+            a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]};
+  }
+  /// Exact entry-wise equality.
+  friend constexpr bool operator==(const Matrix3& a, const Matrix3& b) noexcept {
+    for (std::size_t i = 0; i < 9; ++i) {
+      if (!(a.m_[i] == b.m_[i])) return false;
+    }
+    return true;
+  }
+
+ private:
+  T m_[9]{};
+};
+
+using Matrix3f = Matrix3<float>;
+using Matrix3d = Matrix3<double>;
+using Matrix3ld = Matrix3<long double>;
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_MATRIX3_HPP

@@ -1,0 +1,150 @@
+// hamilton/vector3.hpp - Vector3<T>, a literal 3-vector value type.
+//
+// Why not Eigen::Matrix<T,3,1>: Eigen 3.4's matrices are not literal types, so no
+// constexpr function can take or return one. Vector3 is the constexpr face; it converts
+// implicitly to and from Eigen::Matrix<T,3,1> (and is built from any Eigen expression of
+// that shape) for the run-time face.
+#ifndef HAMILTON_VECTOR3_HPP
+#define HAMILTON_VECTOR3_HPP
+
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "hamilton/detail/norm.hpp"
+#include "hamilton/math.hpp"
+
+namespace hamilton {
+
+/// Eigen expressions that are 3x1 column vectors of scalar T (matrices, Maps, blocks,
+/// products, ...).
+template <class Derived, class T>
+concept EigenVector3 = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
+                       Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1 &&
+                       std::is_same_v<typename Derived::Scalar, T>;
+
+/// A 3-vector of T. Invariant: none. A default-constructed vector is zero.
+/// Layout: exactly three T, contiguous, aligned as T (trivially copyable, standard
+/// layout), so data() can be handed to Eigen::Map<Eigen::Matrix<T,3,1>>.
+template <class T>
+class Vector3 {
+ public:
+  using Scalar = T;
+
+  /// The zero vector.
+  constexpr Vector3() noexcept = default;
+  constexpr Vector3(T x, T y, T z) noexcept : v_{x, y, z} {}
+
+  /// From any Eigen 3x1 expression of scalar T (implicit, so Eigen vectors can be passed
+  /// wherever a Vector3 is taken).
+  template <class Derived>
+    requires EigenVector3<Derived, T>
+  Vector3(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+      : v_{e.coeff(0), e.coeff(1), e.coeff(2)} {}
+
+  /// To an Eigen column vector (implicit).
+  operator Eigen::Matrix<T, 3, 1>() const {  // NOLINT(google-explicit-constructor)
+    return to_eigen();
+  }
+  [[nodiscard]] Eigen::Matrix<T, 3, 1> to_eigen() const {
+    return Eigen::Matrix<T, 3, 1>(v_[0], v_[1], v_[2]);
+  }
+
+  static constexpr Vector3 zero() noexcept { return {}; }
+  static constexpr Vector3 unit_x() noexcept { return {T(1), T(0), T(0)}; }
+  static constexpr Vector3 unit_y() noexcept { return {T(0), T(1), T(0)}; }
+  static constexpr Vector3 unit_z() noexcept { return {T(0), T(0), T(1)}; }
+
+  /// Component i; precondition i < 3.
+  constexpr T& operator[](std::size_t i) noexcept { return v_[i]; }
+  constexpr const T& operator[](std::size_t i) const noexcept { return v_[i]; }
+  constexpr T& x() noexcept { return v_[0]; }
+  constexpr T& y() noexcept { return v_[1]; }
+  constexpr T& z() noexcept { return v_[2]; }
+  [[nodiscard]] constexpr const T& x() const noexcept { return v_[0]; }
+  [[nodiscard]] constexpr const T& y() const noexcept { return v_[1]; }
+  [[nodiscard]] constexpr const T& z() const noexcept { return v_[2]; }
+  constexpr T* data() noexcept { return v_; }
+  [[nodiscard]] constexpr const T* data() const noexcept { return v_; }
+
+  [[nodiscard]] constexpr T dot(const Vector3& b) const noexcept {
+    return v_[0] * b.v_[0] + v_[1] * b.v_[1] + v_[2] * b.v_[2];
+  }
+  [[nodiscard]] constexpr Vector3 cross(const Vector3& b) const noexcept {
+    return {v_[1] * b.v_[2] - v_[2] * b.v_[1], v_[2] * b.v_[0] - v_[0] * b.v_[2],
+            v_[0] * b.v_[1] - v_[1] * b.v_[0]};
+  }
+  [[nodiscard]] constexpr T squared_norm() const noexcept { return dot(*this); }
+
+  /// Euclidean length, without overflow or underflow for any finite components (scaled
+  /// by the largest one when the plain sum of squares is out of range). NaN propagates.
+  [[nodiscard]] constexpr T norm() const noexcept {
+    const T n2 = squared_norm();
+    if (detail::squared_norm_is_safe(n2)) return math::sqrt(n2);
+    return detail::scaled_norm(v_);
+  }
+
+  /// This vector divided by its length. The zero vector gives the zero vector; NaN
+  /// components give NaN; a vector with an infinite component gives NaN components.
+  [[nodiscard]] constexpr Vector3 normalized() const noexcept {
+    const T n = norm();
+    if (n == T(0)) return {};
+    if (n == std::numeric_limits<T>::infinity()) {
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      return {nan, nan, nan};
+    }
+    return *this / n;
+  }
+
+  constexpr Vector3& operator+=(const Vector3& b) noexcept {
+    for (std::size_t i = 0; i < 3; ++i) v_[i] += b.v_[i];
+    return *this;
+  }
+  constexpr Vector3& operator-=(const Vector3& b) noexcept {
+    for (std::size_t i = 0; i < 3; ++i) v_[i] -= b.v_[i];
+    return *this;
+  }
+  constexpr Vector3& operator*=(T s) noexcept {
+    for (T& c : v_) c *= s;
+    return *this;
+  }
+  constexpr Vector3& operator/=(T s) noexcept {
+    for (T& c : v_) c /= s;
+    return *this;
+  }
+
+  friend constexpr Vector3 operator+(Vector3 a, const Vector3& b) noexcept { return a += b; }
+  friend constexpr Vector3 operator-(Vector3 a, const Vector3& b) noexcept { return a -= b; }
+  friend constexpr Vector3 operator-(const Vector3& a) noexcept {
+    return {-a.v_[0], -a.v_[1], -a.v_[2]};
+  }
+  friend constexpr Vector3 operator*(Vector3 a, T s) noexcept { return a *= s; }
+  friend constexpr Vector3 operator*(T s, Vector3 a) noexcept { return a *= s; }
+  friend constexpr Vector3 operator/(Vector3 a, T s) noexcept { return a /= s; }
+  /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
+  friend constexpr bool operator==(const Vector3& a, const Vector3& b) noexcept {
+    return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1] && a.v_[2] == b.v_[2];
+  }
+
+ private:
+  T v_[3]{};
+};
+
+template <class T>
+constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+  return a.dot(b);
+}
+template <class T>
+constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+  return a.cross(b);
+}
+
+using Vector3f = Vector3<float>;
+using Vector3d = Vector3<double>;
+using Vector3ld = Vector3<long double>;
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_VECTOR3_HPP

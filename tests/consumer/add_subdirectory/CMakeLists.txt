@@ -1,0 +1,11 @@
+cmake_minimum_required(VERSION 3.25)
+project(hamilton_add_subdirectory_consumer LANGUAGES CXX)
+# As a subproject, hamilton builds no tests or examples and installs nothing by default.
+add_subdirectory("${HAMILTON_SOURCE_DIR}" hamilton)
+foreach(opt HAMILTON_BUILD_TESTS HAMILTON_BUILD_EXAMPLES HAMILTON_INSTALL)
+  if(${opt})
+    message(FATAL_ERROR "${opt} should default to OFF in a subproject")
+  endif()
+endforeach()
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE hamilton::hamilton)

@@ -1,0 +1,205 @@
+// Accuracy of hamilton's constexpr math against the standard library, the oracle.
+//
+// The constexpr implementations (hamilton::math::detail::*_ce) are called here at run
+// time; the same functions are also evaluated at compile time below and the two results
+// are required to be identical, so what is measured is what static_asserts see.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include <hamilton/math.hpp>
+
+#include "support.hpp"
+
+namespace hm = hamilton::math;
+namespace hd = hamilton::math::detail;
+
+namespace {
+
+// Random finite values whose binary exponent is uniform in [lo_exp, hi_exp): every
+// magnitude is visited, not just those near 1.
+template <class T>
+T log_uniform(std::mt19937_64& g, int lo_exp, int hi_exp) {
+  std::uniform_int_distribution<int> e(lo_exp, hi_exp - 1);
+  std::uniform_real_distribution<long double> m(0.5L, 1.0L);
+  std::bernoulli_distribution neg(0.5);
+  const long double v = std::ldexp(m(g), e(g));
+  return static_cast<T>(neg(g) ? -v : v);
+}
+
+struct MaxError {
+  long double ulps = 0;
+  long double at = 0;
+  void add(long double err, long double x) {
+    if (err > ulps) {
+      ulps = err;
+      at = x;
+    }
+  }
+};
+
+template <class T>
+const char* type_name() {
+  if constexpr (std::is_same_v<T, float>) return "float";
+  if constexpr (std::is_same_v<T, double>) return "double";
+  return "long double";
+}
+
+constexpr int cases = 100000;
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("constexpr sqrt is correctly rounded over the whole finite range", "[math]",
+                   float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(1);
+  MaxError err;
+  const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int hi = std::numeric_limits<T>::max_exponent;
+  for (int i = 0; i < cases; ++i) {
+    const T x = std::fabs(log_uniform<T>(g, lo, hi));
+    err.add(test::ulp_distance(hd::sqrt_ce(x), std::sqrt(x)), x);
+  }
+  std::printf("sqrt  %-11s max error vs std: %.3Lf ulp (at %Lg)\n", type_name<T>(), err.ulps,
+              err.at);
+  CHECK(err.ulps <= 1.0L);
+  CHECK(err.ulps == 0.0L);  // correctly rounded, as std::sqrt is by IEEE 754
+
+  CHECK(hd::sqrt_ce(T(0)) == T(0));
+  CHECK(std::signbit(hd::sqrt_ce(T(-0.0))));
+  CHECK(std::isnan(hd::sqrt_ce(T(-1))));
+  CHECK(std::isnan(hd::sqrt_ce(std::numeric_limits<T>::quiet_NaN())));
+  CHECK(hd::sqrt_ce(std::numeric_limits<T>::infinity()) == std::numeric_limits<T>::infinity());
+  CHECK(hd::sqrt_ce(std::numeric_limits<T>::denorm_min()) ==
+        std::sqrt(std::numeric_limits<T>::denorm_min()));
+  CHECK(hd::sqrt_ce(std::numeric_limits<T>::max()) == std::sqrt(std::numeric_limits<T>::max()));
+  CHECK(hd::sqrt_ce(T(4)) == T(2));
+}
+
+TEMPLATE_TEST_CASE("constexpr sin and cos are within 1 ulp of std for every finite argument",
+                   "[math]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(2);
+  MaxError es_small, ec_small, es_wide, ec_wide;
+  const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int hi = std::numeric_limits<T>::max_exponent;
+  for (int i = 0; i < cases; ++i) {
+    // |x| < 2^20 (about 1e6), where angles live, and the whole finite range.
+    const T a = log_uniform<T>(g, -30, 20);
+    es_small.add(test::ulp_distance(hd::sin_ce(a), std::sin(a)), a);
+    ec_small.add(test::ulp_distance(hd::cos_ce(a), std::cos(a)), a);
+    const T b = log_uniform<T>(g, lo, hi);
+    es_wide.add(test::ulp_distance(hd::sin_ce(b), std::sin(b)), b);
+    ec_wide.add(test::ulp_distance(hd::cos_ce(b), std::cos(b)), b);
+  }
+  std::printf("sin   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all\n",
+              type_name<T>(), es_small.ulps, es_wide.ulps);
+  std::printf("cos   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all\n",
+              type_name<T>(), ec_small.ulps, ec_wide.ulps);
+  CHECK(es_small.ulps <= 1.0L);
+  CHECK(ec_small.ulps <= 1.0L);
+  CHECK(es_wide.ulps <= 1.0L);
+  CHECK(ec_wide.ulps <= 1.0L);
+
+  // Arguments next to multiples of pi/2, where reduction cancels the most.
+  const T pi = hm::pi<T>;
+  for (int k = 1; k < 2000; ++k) {
+    const T x = static_cast<T>(k) * pi / T(2);
+    CHECK(test::ulp_distance(hd::sin_ce(x), std::sin(x)) <= 1.0L);
+    CHECK(test::ulp_distance(hd::cos_ce(x), std::cos(x)) <= 1.0L);
+  }
+  // Special values, as std: sin keeps the sign of zero; NaN for NaN and infinities.
+  CHECK(hd::sin_ce(T(0)) == T(0));
+  CHECK(std::signbit(hd::sin_ce(T(-0.0))));
+  CHECK(hd::cos_ce(T(0)) == T(1));
+  CHECK(hd::cos_ce(T(-0.0)) == T(1));
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  CHECK(hd::sin_ce(tiny) == tiny);
+  CHECK(hd::cos_ce(tiny) == T(1));
+  CHECK(std::isnan(hd::sin_ce(std::numeric_limits<T>::infinity())));
+  CHECK(std::isnan(hd::cos_ce(-std::numeric_limits<T>::infinity())));
+  CHECK(std::isnan(hd::sin_ce(std::numeric_limits<T>::quiet_NaN())));
+  CHECK(std::isnan(hd::cos_ce(std::numeric_limits<T>::quiet_NaN())));
+}
+
+TEMPLATE_TEST_CASE("constexpr atan2 is within 1 ulp of std and follows its rules for zeros",
+                   "[math]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(3);
+  MaxError near, wide;
+  const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int hi = std::numeric_limits<T>::max_exponent;
+  for (int i = 0; i < cases; ++i) {
+    const T y = log_uniform<T>(g, -20, 20), x = log_uniform<T>(g, -20, 20);
+    near.add(test::ulp_distance(hd::atan2_ce(y, x), std::atan2(y, x)), y / x);
+    const T yw = log_uniform<T>(g, lo, hi), xw = log_uniform<T>(g, lo, hi);
+    wide.add(test::ulp_distance(hd::atan2_ce(yw, xw), std::atan2(yw, xw)), yw / xw);
+  }
+  std::printf("atan2 %-11s max error vs std: %.3Lf ulp for |x|,|y| in [2^-20, 2^20], %.3Lf ulp over all\n",
+              type_name<T>(), near.ulps, wide.ulps);
+  CHECK(near.ulps <= 1.0L);
+  CHECK(wide.ulps <= 1.0L);
+
+  // Every combination of signed zeros, infinities and ordinary values: same value and
+  // same sign as std::atan2.
+  const T inf = std::numeric_limits<T>::infinity();
+  const T specials[] = {T(0), T(-0.0), T(1), T(-1), T(3), T(-3), inf, -inf,
+                        std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::max()};
+  for (const T y : specials) {
+    for (const T x : specials) {
+      const T got = hd::atan2_ce(y, x);
+      const T want = std::atan2(y, x);
+      INFO("atan2(" << y << ", " << x << ") = " << got << ", std: " << want);
+      CHECK(test::ulp_distance(got, want) <= 1.0L);
+      CHECK(std::signbit(got) == std::signbit(want));
+    }
+  }
+  CHECK(std::isnan(hd::atan2_ce(std::numeric_limits<T>::quiet_NaN(), T(1))));
+  CHECK(std::isnan(hd::atan2_ce(T(1), std::numeric_limits<T>::quiet_NaN())));
+}
+
+namespace {
+// Inputs evaluated both at compile time and at run time.
+constexpr std::array<double, 12> probe = {
+    0.0, 1e-300, 1e-8, 0.5, 0.7853981633974483, 1.0, 2.5, -3.141592653589793,
+    10.0, 12345.678, -1e22, 1e300};
+
+constexpr auto probe_results = [] {
+  std::array<double, 4 * probe.size()> out{};
+  for (std::size_t i = 0; i < probe.size(); ++i) {
+    out[4 * i] = hm::sin(probe[i]);
+    out[4 * i + 1] = hm::cos(probe[i]);
+    out[4 * i + 2] = hm::sqrt(probe[i] < 0 ? -probe[i] : probe[i]);
+    out[4 * i + 3] = hm::atan2(probe[i], 0.75);
+  }
+  return out;
+}();
+}  // namespace
+
+TEST_CASE("constexpr math gives at compile time what it gives at run time", "[math]") {
+  for (std::size_t i = 0; i < probe.size(); ++i) {
+    const double x = probe[i];
+    INFO("x = " << x);
+    // Identical to the same implementation called at run time ...
+    CHECK(probe_results[4 * i] == hd::sin_ce(x));
+    CHECK(probe_results[4 * i + 1] == hd::cos_ce(x));
+    CHECK(probe_results[4 * i + 2] == hd::sqrt_ce(std::fabs(x)));
+    CHECK(probe_results[4 * i + 3] == hd::atan2_ce(x, 0.75));
+    // ... and within 1 ulp of the run-time path, which is std::.
+    CHECK(test::ulp_distance(probe_results[4 * i], hm::sin(x)) <= 1.0L);
+    CHECK(test::ulp_distance(probe_results[4 * i + 1], hm::cos(x)) <= 1.0L);
+    CHECK(probe_results[4 * i + 2] == hm::sqrt(std::fabs(x)));
+    CHECK(test::ulp_distance(probe_results[4 * i + 3], hm::atan2(x, 0.75)) <= 1.0L);
+  }
+}
+
+TEST_CASE("abs and copysign handle signed zeros", "[math]") {
+  static_assert(hm::abs(-2.5) == 2.5);
+  static_assert(hm::copysign(2.0f, -0.0f) == -2.0f);
+  CHECK(!std::signbit(hm::abs(-0.0)));
+  CHECK(std::signbit(hm::copysign(0.0L, -1.0L)));
+  volatile double minus_zero = -0.0;
+  CHECK(!std::signbit(hm::abs(static_cast<double>(minus_zero))));
+}

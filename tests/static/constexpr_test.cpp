@@ -1,0 +1,115 @@
+// Compile-only test: every line of the foundation's public API is usable in a constant
+// expression for float, double and long double. Building this file is the test; it is
+// compiled by every compiler the CI uses (GCC and Clang: Clang rejects std::sin in
+// constant expressions, so this proves the math layer's own implementations are used).
+#include <limits>
+
+#include <hamilton/hamilton.hpp>
+
+namespace {
+
+using namespace hamilton;
+
+template <class T>
+constexpr bool near(T a, T b, T tol_in_eps = T(4)) {
+  const T d = a - b;
+  const T m = (a < 0 ? -a : a) > T(1) ? (a < 0 ? -a : a) : T(1);
+  return (d < 0 ? -d : d) <= tol_in_eps * std::numeric_limits<T>::epsilon() * m;
+}
+
+template <class T>
+constexpr bool algebra() {
+  constexpr Quaternion<T> a{1, 2, 3, 4};
+  constexpr Quaternion<T> b = Quaternion<T>::from_wxyz(5, -6, 7, -8);
+  static_assert(a.w() == 1 && a.x() == 2 && a.y() == 3 && a.z() == 4);
+  static_assert(Quaternion<T>::from_xyzw(2, 3, 4, 1) == a);
+  static_assert(a * b == Quaternion<T>{28, -48, 14, 44});  // expanded by hand
+  static_assert(a + b == Quaternion<T>{6, -4, 10, -4});
+  static_assert(a - b == Quaternion<T>{-4, 8, -4, 12});
+  static_assert(-a == Quaternion<T>{-1, -2, -3, -4});
+  static_assert(T(2) * a == a * T(2) && a * T(2) == Quaternion<T>{2, 4, 6, 8});
+  static_assert(a / T(2) == Quaternion<T>{T(0.5), 1, T(1.5), 2});
+  static_assert(a != b && !(a != a));
+  static_assert(a.conjugate() == Quaternion<T>{1, -2, -3, -4});
+  static_assert(a.squared_norm() == 30);
+  static_assert(Quaternion<T>{1, 2, 2, 4}.norm() == 5);
+  static_assert(near(a.norm(), math::sqrt(T(30))));
+  static_assert(dot(a, b) == -18);
+  static_assert(Quaternion<T>{2, 0, 0, 0}.inverse() == Quaternion<T>{T(0.5), 0, 0, 0});
+  constexpr Quaternion<T> one = a * a.inverse();
+  static_assert(near(one.w(), T(1)) && near(one.x(), T(0)) && near(one.z(), T(0)));
+  constexpr UnitQuaternion<T> r = Quaternion<T>{0, 0, 3, 4}.normalized();
+  static_assert(near(r.y(), T(3) / T(5)) && near(r.z(), T(4) / T(5)));
+  static_assert(a.data()[0] == 2 && a.data()[3] == 1);
+  // Hamilton's table.
+  constexpr Quaternion<T> i{0, 1, 0, 0}, j{0, 0, 1, 0}, k{0, 0, 0, 1};
+  static_assert(i * j == k && j * k == i && k * i == j && i * j * k == Quaternion<T>{-1, 0, 0, 0});
+  return true;
+}
+
+template <class T>
+constexpr bool rotations() {
+  constexpr T pi = math::pi<T>;
+  static_assert(UnitQuaternion<T>{} == UnitQuaternion<T>::identity());
+  static_assert(UnitQuaternion<T>{}.w() == 1 && UnitQuaternion<T>{}.x() == 0);
+  constexpr auto r = UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 2}, pi / 2);
+  static_assert(near(r.w(), math::sqrt(T(0.5))) && near(r.z(), math::sqrt(T(0.5))));
+  static_assert(r.x() == 0 && r.y() == 0);
+  constexpr auto s = UnitQuaternion<T>::from_axis_angle(Vector3<T>{1, 0, 0}, pi / 2);
+  constexpr UnitQuaternion<T> rs = s * r;  // r first: x -> y, then about x: y -> z
+  constexpr Vector3<T> p = rs * Vector3<T>{1, 0, 0};
+  static_assert(near(p[0], T(0)) && near(p[1], T(0)) && near(p[2], T(1)));
+  static_assert(near(r.rotate(Vector3<T>{1, 0, 0}).y(), T(1)));
+  static_assert(r.inverse() == r.conjugate());
+  static_assert(near((r * r.inverse()).w(), T(1)));
+  static_assert(near(r.angle(), pi / 2));
+  static_assert(near(UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 1, 0}, T(3)).angle(), T(3)));
+  static_assert(near(r.axis().z(), T(1)) && r.axis().x() == 0);
+  static_assert(UnitQuaternion<T>{}.axis() == Vector3<T>{1, 0, 0});
+  constexpr Matrix3<T> m = r.to_matrix();
+  static_assert(near(m(0, 1), T(-1)) && near(m(1, 0), T(1)) && near(m(2, 2), T(1)));
+  static_assert(near(m(0, 0), T(0)));
+  constexpr auto back = UnitQuaternion<T>::from_matrix(m);
+  static_assert(near(back.w(), r.w()) && near(back.z(), r.z()));
+  constexpr auto half_turn =
+      UnitQuaternion<T>::from_matrix(Matrix3<T>{1, 0, 0, 0, -1, 0, 0, 0, -1});
+  static_assert(half_turn.x() == 1 && half_turn.w() == 0);
+  static_assert(UnitQuaternion<T>::from_wxyz(2, 0, 0, 0) == UnitQuaternion<T>{});
+  return true;
+}
+
+template <class T>
+constexpr bool value_types() {
+  constexpr Vector3<T> v{1, 2, 3};
+  static_assert(v[0] == 1 && v[2] == 3 && v.x() == 1);
+  static_assert(v.cross(Vector3<T>{0, 0, 1}) == Vector3<T>{2, -1, 0});
+  static_assert(v.dot(v) == 14 && Vector3<T>{2, 3, 6}.norm() == 7);
+  constexpr Matrix3<T> zero;
+  static_assert(zero(1, 2) == 0);
+  constexpr Matrix3<T> m{1, 2, 3, 4, 5, 6, 7, 8, 10};
+  static_assert(m(0, 1) == 2 && m(1, 0) == 4);
+  static_assert(m * Matrix3<T>::identity() == m);
+  static_assert((m * m)(0, 0) == 1 + 8 + 21);
+  static_assert(m * v == Vector3<T>{14, 32, 53});
+  static_assert(m.transpose()(0, 1) == 4);
+  static_assert(m.determinant() == -3);
+  return true;
+}
+
+template <class T>
+constexpr bool math_layer() {
+  static_assert(math::sqrt(T(2)) * math::sqrt(T(2)) - T(2) <= 2 * std::numeric_limits<T>::epsilon());
+  static_assert(math::sin(T(0)) == 0 && math::cos(T(0)) == 1);
+  static_assert(near(math::sin(math::pi<T> / 6), T(0.5)));
+  static_assert(near(math::cos(math::pi<T> / 3), T(0.5)));
+  static_assert(near(math::atan2(T(1), T(1)), math::pi<T> / 4));
+  static_assert(math::atan2(T(0), T(-1)) == math::pi<T>);
+  return true;
+}
+
+static_assert(algebra<float>() && algebra<double>() && algebra<long double>());
+static_assert(rotations<float>() && rotations<double>() && rotations<long double>());
+static_assert(value_types<float>() && value_types<double>() && value_types<long double>());
+static_assert(math_layer<float>() && math_layer<double>() && math_layer<long double>());
+
+}  // namespace

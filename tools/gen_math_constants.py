@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Generate the high-precision constants used by include/hamilton/math.hpp.
+
+Computes pi with Machin's formula in exact integer arithmetic and prints
+ * the bits of 2/pi as 32-bit words (most significant first), and
+ * pi/2 as a pair of 64-bit-mantissa hexadecimal literals (hi + lo).
+Run: python3 tools/gen_math_constants.py > /tmp/constants.txt
+"""
+import sys
+
+BITS = 16640 + 64          # bits of 2/pi that math.hpp needs, plus guard bits
+PREC = BITS + 128          # working precision of the integer arithmetic
+
+
+def arctan_inv(n, prec):
+    """arctan(1/n) * 2**prec, truncated, by the alternating Taylor series."""
+    total, k = 0, 0
+    power = (1 << prec) // n
+    n2 = n * n
+    while power:
+        term = power // (2 * k + 1)
+        total += -term if k & 1 else term
+        power //= n2
+        k += 1
+    return total
+
+
+def pi_fixed(prec):
+    # Machin: pi/4 = 4 arctan(1/5) - arctan(1/239)
+    guard = 64
+    p = 4 * (4 * arctan_inv(5, prec + guard) - arctan_inv(239, prec + guard))
+    return p >> guard
+
+
+def main():
+    pi = pi_fixed(PREC)                       # pi * 2**PREC
+    two_over_pi = (1 << (2 * PREC + 1)) // pi  # (2/pi) * 2**PREC
+    words = []
+    for k in range(BITS // 32):
+        shift = PREC - 32 * (k + 1)
+        words.append((two_over_pi >> shift) & 0xFFFFFFFF)
+    out = sys.stdout
+    out.write("// %d words of 2/pi\n" % len(words))
+    for i in range(0, len(words), 6):
+        out.write("    " + ", ".join("0x%08X" % w for w in words[i:i + 6]) + ",\n")
+    # pi/2 = hi + lo with 64-bit mantissas, round to nearest
+    half_pi = pi >> 1                         # (pi/2) * 2**PREC, in [1, 2)
+    def round_mant(v, top_exp):
+        # v * 2**-PREC, take 64 bits starting from bit position top_exp
+        shift = PREC + top_exp - 63
+        m = (v + (1 << (shift - 1))) >> shift
+        return m, shift - PREC
+    m_hi, e_hi = round_mant(half_pi, 0)
+    rest = half_pi - (m_hi << (e_hi + PREC))
+    sign = "-" if rest < 0 else ""
+    rest = abs(rest)
+    top = rest.bit_length() - 1 - PREC
+    m_lo, e_lo = round_mant(rest, top)
+    out.write("half_pi hi = 0x%xp%dL\n" % (m_hi, e_hi))
+    out.write("half_pi lo = %s0x%xp%dL\n" % (sign, m_lo, e_lo))
+
+
+if __name__ == "__main__":
+    main()
