@@ -1,5 +1,5 @@
 # Short programs a user would copy from; each is also run by CTest.
-foreach(example compose_rotations)
+foreach(example compose_rotations readme)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE hamilton::hamilton)
   add_test(NAME example.${example} COMMAND example_${example})

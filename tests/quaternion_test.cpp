@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 #include <hamilton/io.hpp>
@@ -21,10 +22,12 @@ template class hamilton::Quaternion<long double>;
 namespace {
 
 // Quaternions with small integer components: every product, sum and norm below is then
-// computed exactly, so identities can be checked with ==.
+// computed exactly, so identities can be checked with ==. For float, |c| <= 20 keeps
+// |ab|^2 = |a|^2 |b|^2 <= 1600^2 below 2^24.
 template <class T>
 Quaternion<T> random_integer_quaternion(std::mt19937_64& g) {
-  std::uniform_int_distribution<int> d(-50, 50);
+  constexpr int limit = std::is_same_v<T, float> ? 20 : 50;
+  std::uniform_int_distribution<int> d(-limit, limit);
   return {static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g)),
           static_cast<T>(d(g))};
 }

@@ -468,8 +468,20 @@ constexpr T atan2_ce(T y, T x) noexcept {
   const L ax = x < T(0) ? -static_cast<L>(x) : static_cast<L>(x);
   const L ay = y < T(0) ? -static_cast<L>(y) : static_cast<L>(y);
   const bool swap = ay > ax;
-  const dd<L> num{swap ? ax : ay, L(0)};
-  const dd<L> den{swap ? ay : ax, L(0)};
+  L num_l = swap ? ax : ay;
+  L den_l = swap ? ay : ax;
+  // Scale both by the same power of two so that den is near 1: the dd division then
+  // cannot overflow inside Dekker's split (only reachable with long double extremes).
+  while (den_l > pow2_small<L>(32)) {
+    den_l /= pow2_small<L>(32);
+    num_l /= pow2_small<L>(32);
+  }
+  while (den_l < L(1) / pow2_small<L>(32)) {
+    den_l *= pow2_small<L>(32);
+    num_l *= pow2_small<L>(32);
+  }
+  const dd<L> num{num_l, L(0)};
+  const dd<L> den{den_l, L(0)};
   dd<L> a = atan_unit(num / den);
   if (swap) a = half_pi_dd - a;
   if (x < T(0)) a = pi_dd - a;

@@ -57,6 +57,10 @@ class UnitQuaternion {
   static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis, T angle) noexcept {
     const T n = axis.norm();
     if (n == T(0)) return {};
+    if (!(n == n) || !(angle == angle)) {
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
+    }
     const T half = angle / T(2);
     const Vector3<T> u = axis / n;
     return UnitQuaternion(Quaternion<T>{math::cos(half), u * math::sin(half)});
