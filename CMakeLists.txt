@@ -20,9 +20,13 @@ option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEV
 
 # Eigen 3.4.0's version file rejects version ranges and Eigen 5's rejects a plain "3.4",
 # so find it without a version and check the version here.
-find_package(Eigen3 REQUIRED NO_MODULE)
-if(Eigen3_VERSION VERSION_LESS 3.4)
-  message(FATAL_ERROR "hamilton needs Eigen 3.4 or later; found ${Eigen3_VERSION}")
+# A parent project that already provides Eigen3::Eigen (Eigen added as a subdirectory,
+# say) is used as it is.
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 REQUIRED NO_MODULE)
+  if(Eigen3_VERSION VERSION_LESS 3.4)
+    message(FATAL_ERROR "hamilton needs Eigen 3.4 or later; found ${Eigen3_VERSION}")
+  endif()
 endif()
 
 # One INTERFACE target; the header file set puts include/ on the include path in the

@@ -29,10 +29,21 @@ install(FILES
   DESTINATION "${HAMILTON_INSTALL_CMAKEDIR}")
 
 # pkg-config: prefix computed from the .pc file's own place, so the installed tree can
-# be moved. The relative path from the .pc directory back to the prefix:
-file(RELATIVE_PATH _hamilton_pc_to_prefix
-     "/prefix/${HAMILTON_INSTALL_PKGCONFIGDIR}" "/prefix")
-string(REGEX REPLACE "/$" "" _hamilton_pc_to_prefix "${_hamilton_pc_to_prefix}")
+# be moved. With absolute install directories (distribution packaging) the file names
+# them as they are and is not relocatable.
+if(IS_ABSOLUTE "${HAMILTON_INSTALL_PKGCONFIGDIR}")
+  set(_hamilton_pc_prefix "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH _hamilton_pc_to_prefix
+       "/prefix/${HAMILTON_INSTALL_PKGCONFIGDIR}" "/prefix")
+  string(REGEX REPLACE "/$" "" _hamilton_pc_to_prefix "${_hamilton_pc_to_prefix}")
+  set(_hamilton_pc_prefix "\${pcfiledir}/${_hamilton_pc_to_prefix}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(_hamilton_pc_includedir "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(_hamilton_pc_includedir "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
 configure_file("${CMAKE_CURRENT_LIST_DIR}/hamilton.pc.in"
                "${CMAKE_CURRENT_BINARY_DIR}/hamilton.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hamilton.pc"

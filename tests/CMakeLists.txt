@@ -1,16 +1,33 @@
 find_package(Catch2 2.13 REQUIRED)
 
-# Compile-only: a library of static_asserts over the constexpr surface. Building it is
-# the test, with every compiler CI uses.
+# Compile-only: a library of static_asserts over the constexpr surface and the layout.
+# Building it is the test, with every compiler CI uses; the second copy is compiled with
+# -mavx2 -mfma (compile only, nothing runs) to show that the layout does not change with
+# the flags, as Eigen's Quaterniond alignment does.
 add_library(hamilton_constexpr_test OBJECT static/constexpr_test.cpp)
 target_link_libraries(hamilton_constexpr_test PRIVATE hamilton::hamilton)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_library(hamilton_constexpr_test_avx OBJECT static/constexpr_test.cpp)
+  target_link_libraries(hamilton_constexpr_test_avx PRIVATE hamilton::hamilton)
+  target_compile_options(hamilton_constexpr_test_avx PRIVATE -mavx2 -mfma)
+endif()
 
-# One executable per area.
+# One executable per area. The math tests call the constexpr implementations at run time
+# and compare them bit for bit with compile-time results, which needs the compiler not to
+# fuse multiplications and additions (-ffp-contract=off; hamilton itself needs no flag).
 foreach(area math quaternion rotation eigen)
   add_executable(${area}_test ${area}_test.cpp)
   target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${area}_test PRIVATE -ffp-contract=off)
+  endif()
   add_test(NAME ${area} COMMAND ${area}_test)
-  set_tests_properties(${area} PROPERTIES ENVIRONMENT "HAMILTON_TEST_SEED=20261213")
 endforeach()
+
+# The README's example is examples/readme.cpp's marked region, verbatim.
+add_test(NAME readme_example_matches
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+          "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/readme.cpp"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
 
 add_subdirectory(consumer)

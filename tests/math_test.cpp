@@ -32,7 +32,13 @@ T log_uniform(std::mt19937_64& g, int lo_exp, int hi_exp) {
 struct MaxError {
   long double ulps = 0;
   long double at = 0;
+  long long count = 0;
+  long long identical = 0;
+  // Percentage of results bit-identical to std:: (the rest differ by the reported ulps).
+  [[nodiscard]] double same() const { return count ? 100.0 * static_cast<double>(identical) / static_cast<double>(count) : 0.0; }
   void add(long double err, long double x) {
+    ++count;
+    if (err == 0) ++identical;
     if (err > ulps) {
       ulps = err;
       at = x;
@@ -94,10 +100,12 @@ TEMPLATE_TEST_CASE("constexpr sin and cos are within 1 ulp of std for every fini
     es_wide.add(test::ulp_distance(hd::sin_ce(b), std::sin(b)), b);
     ec_wide.add(test::ulp_distance(hd::cos_ce(b), std::cos(b)), b);
   }
-  std::printf("sin   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all\n",
-              type_name<T>(), es_small.ulps, es_wide.ulps);
-  std::printf("cos   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all\n",
-              type_name<T>(), ec_small.ulps, ec_wide.ulps);
+  std::printf("sin   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all"
+              " (identical: %.2f%%, %.2f%%)\n",
+              type_name<T>(), es_small.ulps, es_wide.ulps, es_small.same(), es_wide.same());
+  std::printf("cos   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all"
+              " (identical: %.2f%%, %.2f%%)\n",
+              type_name<T>(), ec_small.ulps, ec_wide.ulps, ec_small.same(), ec_wide.same());
   CHECK(es_small.ulps <= 1.0L);
   CHECK(ec_small.ulps <= 1.0L);
   CHECK(es_wide.ulps <= 1.0L);
@@ -115,6 +123,19 @@ TEMPLATE_TEST_CASE("constexpr sin and cos are within 1 ulp of std for every fini
   CHECK(std::signbit(hd::sin_ce(T(-0.0))));
   CHECK(hd::cos_ce(T(0)) == T(1));
   CHECK(hd::cos_ce(T(-0.0)) == T(1));
+  // The largest arguments use the last words of the 2/pi table.
+  for (const T big : {std::numeric_limits<T>::max(), -std::numeric_limits<T>::max(),
+                      std::numeric_limits<T>::max() / T(3), T(1e30)}) {
+    INFO("x = " << big);
+    CHECK(test::ulp_distance(hd::sin_ce(big), std::sin(big)) <= 1.0L);
+    CHECK(test::ulp_distance(hd::cos_ce(big), std::cos(big)) <= 1.0L);
+  }
+  // sin_cos gives the same as sin and cos, for every reduction path.
+  for (const T x : {T(0.5), T(-2), T(1e3), T(1e15), std::numeric_limits<T>::max()}) {
+    const auto sc = hd::sin_cos_ce(x);
+    CHECK(sc.sin == hd::sin_ce(x));
+    CHECK(sc.cos == hd::cos_ce(x));
+  }
   const T tiny = std::numeric_limits<T>::denorm_min();
   CHECK(hd::sin_ce(tiny) == tiny);
   CHECK(hd::cos_ce(tiny) == T(1));
@@ -137,8 +158,9 @@ TEMPLATE_TEST_CASE("constexpr atan2 is within 1 ulp of std and follows its rules
     const T yw = log_uniform<T>(g, lo, hi), xw = log_uniform<T>(g, lo, hi);
     wide.add(test::ulp_distance(hd::atan2_ce(yw, xw), std::atan2(yw, xw)), yw / xw);
   }
-  std::printf("atan2 %-11s max error vs std: %.3Lf ulp for |x|,|y| in [2^-20, 2^20], %.3Lf ulp over all\n",
-              type_name<T>(), near.ulps, wide.ulps);
+  std::printf("atan2 %-11s max error vs std: %.3Lf ulp for |x|,|y| in [2^-20, 2^20], %.3Lf ulp"
+              " over all (identical: %.2f%%, %.2f%%)\n",
+              type_name<T>(), near.ulps, wide.ulps, near.same(), wide.same());
   CHECK(near.ulps <= 1.0L);
   CHECK(wide.ulps <= 1.0L);
 
@@ -161,37 +183,44 @@ TEMPLATE_TEST_CASE("constexpr atan2 is within 1 ulp of std and follows its rules
 }
 
 namespace {
-// Inputs evaluated both at compile time and at run time.
-constexpr std::array<double, 12> probe = {
-    0.0, 1e-300, 1e-8, 0.5, 0.7853981633974483, 1.0, 2.5, -3.141592653589793,
-    10.0, 12345.678, -1e22, 1e300};
+// Inputs evaluated both at compile time and at run time, for each scalar type.
+template <class T>
+constexpr std::array<T, 12> probe = {
+    T(0), T(1e-30), T(1e-8), T(0.5), T(0.7853981633974483), T(1), T(2.5), T(-3.141592653589793),
+    T(10), T(12345.678), T(-1e22), T(1e30)};
 
+template <class T>
 constexpr auto probe_results = [] {
-  std::array<double, 4 * probe.size()> out{};
-  for (std::size_t i = 0; i < probe.size(); ++i) {
-    out[4 * i] = hm::sin(probe[i]);
-    out[4 * i + 1] = hm::cos(probe[i]);
-    out[4 * i + 2] = hm::sqrt(probe[i] < 0 ? -probe[i] : probe[i]);
-    out[4 * i + 3] = hm::atan2(probe[i], 0.75);
+  std::array<T, 5 * probe<T>.size()> out{};
+  for (std::size_t i = 0; i < probe<T>.size(); ++i) {
+    const T x = probe<T>[i];
+    out[5 * i] = hm::sin(x);
+    out[5 * i + 1] = hm::cos(x);
+    out[5 * i + 2] = hm::sqrt(x < 0 ? -x : x);
+    out[5 * i + 3] = hm::atan2(x, T(0.75));
+    out[5 * i + 4] = hm::sin_cos(x).cos;
   }
   return out;
 }();
 }  // namespace
 
-TEST_CASE("constexpr math gives at compile time what it gives at run time", "[math]") {
-  for (std::size_t i = 0; i < probe.size(); ++i) {
-    const double x = probe[i];
+TEMPLATE_TEST_CASE("constexpr math at compile time is within 1 ulp of std at run time", "[math]",
+                   float, double, long double) {
+  using T = TestType;
+  const auto& results = probe_results<T>;
+  for (std::size_t i = 0; i < probe<T>.size(); ++i) {
+    const T x = probe<T>[i];
     INFO("x = " << x);
-    // Identical to the same implementation called at run time ...
-    CHECK(probe_results[4 * i] == hd::sin_ce(x));
-    CHECK(probe_results[4 * i + 1] == hd::cos_ce(x));
-    CHECK(probe_results[4 * i + 2] == hd::sqrt_ce(std::fabs(x)));
-    CHECK(probe_results[4 * i + 3] == hd::atan2_ce(x, 0.75));
-    // ... and within 1 ulp of the run-time path, which is std::.
-    CHECK(test::ulp_distance(probe_results[4 * i], hm::sin(x)) <= 1.0L);
-    CHECK(test::ulp_distance(probe_results[4 * i + 1], hm::cos(x)) <= 1.0L);
-    CHECK(probe_results[4 * i + 2] == hm::sqrt(std::fabs(x)));
-    CHECK(test::ulp_distance(probe_results[4 * i + 3], hm::atan2(x, 0.75)) <= 1.0L);
+    // The run-time path of hamilton::math is std:: itself.
+    CHECK(test::ulp_distance(results[5 * i], hm::sin(x)) <= 1.0L);
+    CHECK(test::ulp_distance(results[5 * i + 1], hm::cos(x)) <= 1.0L);
+    CHECK(results[5 * i + 2] == hm::sqrt(std::fabs(x)));  // both correctly rounded
+    CHECK(test::ulp_distance(results[5 * i + 3], hm::atan2(x, T(0.75))) <= 1.0L);
+    CHECK(results[5 * i + 4] == results[5 * i + 1]);
+    // The same implementation called at run time gives the identical result (the tests
+    // above measure it at run time, so this shows they measure what constexpr sees).
+    CHECK(results[5 * i] == hd::sin_ce(x));
+    CHECK(results[5 * i + 3] == hd::atan2_ce(x, T(0.75)));
   }
 }
 

@@ -189,7 +189,9 @@ TEMPLATE_TEST_CASE("norm neither overflows nor underflows, and propagates NaN", 
   using T = TestType;
   using Q = Quaternion<T>;
   const T big = std::numeric_limits<T>::max() / T(2);
-  CHECK(Q{big, big, 0, 0}.norm() == big * std::sqrt(T(2)));
+  // |(b, b, 0, 0)| = b sqrt(2), with sqrt(2) from long double: within 1 ulp.
+  CHECK(test::ulp_distance(Q{big, big, 0, 0}.norm(),
+                           static_cast<T>(static_cast<long double>(big) * std::sqrt(2.0L))) <= 1);
   const T d = std::numeric_limits<T>::denorm_min();
   CHECK(Q{0, T(3) * d, T(4) * d, 0}.norm() == T(5) * d);
   const T m = std::numeric_limits<T>::min();  // 3, 4, 12 -> 13; squares would underflow

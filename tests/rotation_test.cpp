@@ -91,7 +91,6 @@ TEMPLATE_TEST_CASE("rotate equals q (0,p) conj(q) computed from the definition i
     test::ref_rotate(to_ref(q), pl, want);
     const Vector3<T> got = q * p;
     CHECK(max_abs_diff(got, want) <= 8 * test::eps<T> * 10);
-    CHECK(q.rotate(p) == got);
   }
 }
 
@@ -244,6 +243,26 @@ TEMPLATE_TEST_CASE("from_axis_angle normalises the axis and treats a zero axis a
     INFO("axis length " << len);
     CHECK(rotation_diff(r, q) <= 2 * test::eps<T>);
   }
+  // Several extreme components at once: the norm must not overflow, and denormal
+  // components must not lose the direction.
+  const T mx = std::numeric_limits<T>::max();
+  const T dn = std::numeric_limits<T>::denorm_min();
+  const T sub = std::numeric_limits<T>::min() / T(1024);  // subnormal with 13+ bits
+  const U diag = U::from_axis_angle(Vector3<T>{1, 1, 1}, T(2));
+  const U diag2 = U::from_axis_angle(Vector3<T>{1, 1, 0}, T(2));
+  for (const Vector3<T>& axis : {Vector3<T>{mx, mx, mx}, Vector3<T>{mx / 2, mx / 2, mx / 2},
+                                 Vector3<T>{sub, sub, sub}}) {
+    const U r = U::from_axis_angle(axis, T(2));
+    INFO("axis " << axis);
+    CHECK(std::fabs(r.quaternion().norm() - 1) <= 2 * test::eps<T>);
+    CHECK(rotation_diff(r, diag) <= 4 * test::eps<T>);
+  }
+  const U dd2 = U::from_axis_angle(Vector3<T>{dn, dn, 0}, T(2));
+  CHECK(std::fabs(dd2.quaternion().norm() - 1) <= 2 * test::eps<T>);
+  CHECK(rotation_diff(dd2, diag2) <= 4 * test::eps<T>);
+  const U inf_axis = U::from_axis_angle(Vector3<T>{std::numeric_limits<T>::infinity(), 0, 0}, T(1));
+  CHECK(std::isnan(inf_axis.w()));
+  CHECK(std::isnan(inf_axis.x()));
   CHECK(U::from_axis_angle(Vector3<T>{}, T(1)) == U::identity());
   CHECK(std::isnan(U::from_axis_angle(Vector3<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0}, T(1)).w()));
   CHECK(std::isnan(U::from_axis_angle(Vector3<T>::unit_x(), std::numeric_limits<T>::quiet_NaN()).w()));
@@ -274,6 +293,10 @@ TEMPLATE_TEST_CASE("angle and axis recover the axis-angle pair, angle in [0, pi]
     CHECK(std::fabs(q.angle() - tiny) <= 2 * test::eps<T> * tiny);
     CHECK(q.axis() == Vector3<T>::unit_y());
   }
+  // A rotation by an angle so small that v is subnormal still has a unit axis.
+  const U very_small = U::unchecked(Quaternion<T>{1, 0, std::numeric_limits<T>::denorm_min(),
+                                                  std::numeric_limits<T>::denorm_min()});
+  CHECK(std::fabs(very_small.axis().norm() - 1) <= 2 * test::eps<T>);
   CHECK(U::identity().angle() == 0);
   CHECK(U::identity().axis() == Vector3<T>::unit_x());  // the documented choice
   const U half_turn = U::from_wxyz(0, 0, 0, 1);

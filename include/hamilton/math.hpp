@@ -240,11 +240,31 @@ constexpr dd<T> sqrt_dd(dd<T> a) noexcept {  // requires a > 0
 }
 
 // ---------------------------------------------------------------------------------------
-// Constants in dd<long double>. pi/2 from tools/gen_math_constants.py (hi rounded to
-// nearest 64-bit significand, lo the rounded remainder).
-constexpr dd<L> half_pi_dd{0xc90fdaa22168c235p-63L, -0xece675d1fc8f8cbbp-129L};
-constexpr dd<L> pi_dd{half_pi_dd.hi * 2, half_pi_dd.lo * 2};
-constexpr dd<L> quarter_pi_dd{half_pi_dd.hi / 2, half_pi_dd.lo / 2};
+// pi/2 as eleven 24-bit pieces (264 bits, from tools/gen_math_constants.py): each piece is
+// exact in any long double format (53 bits or more), and k * piece is exact for integers
+// k < 2^(digits - 24), which the moderate-range reduction below relies on. Summed from the
+// smallest they give pi/2 in dd<long double> to full dd precision, on every format.
+inline constexpr L half_pi_pieces[11] = {
+    0xc90fdap-23L,  0xa22168p-47L,  0xc234c4p-71L,  0xc6628bp-95L,
+    0x80dc1cp-119L, 0xd12902p-143L, 0x4e088ap-167L, 0x67cc74p-191L,
+    0x020bbep-215L, 0xa63b13p-239L, 0x9b2251p-263L};
+
+inline constexpr dd<L> half_pi_dd = [] {
+  dd<L> sum{L(0), L(0)};
+  for (int i = 10; i >= 0; --i) sum = sum + dd<L>{half_pi_pieces[i], L(0)};
+  return sum;
+}();
+inline constexpr dd<L> pi_dd{half_pi_dd.hi * 2, half_pi_dd.lo * 2};
+inline constexpr dd<L> quarter_pi_dd{half_pi_dd.hi / 2, half_pi_dd.lo / 2};
+
+// dd divided by an ordinary number (one correction step; cheaper than dd / dd).
+template <class T>
+constexpr dd<T> div_scalar(dd<T> a, T b) noexcept {
+  const T q1 = a.hi / b;
+  const dd<T> p = two_prod(q1, b);
+  const T r = ((a.hi - p.hi) - p.lo) + a.lo;
+  return quick_two_sum(q1, r / b);
+}
 
 // ---------------------------------------------------------------------------------------
 // Argument reduction for sin and cos: x = (4n + q) pi/2 + r, |r| <= pi/4, exact for every
@@ -267,6 +287,8 @@ constexpr int two_over_pi_bit(int i) noexcept {  // b(i), i >= 1
 constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
   constexpr int digits = std::numeric_limits<L>::digits;
   static_assert(digits <= 128, "significands above 128 bits are not supported");
+  static_assert(std::numeric_limits<L>::is_iec559 && std::numeric_limits<L>::radix == 2,
+                "the constexpr math needs an IEEE binary long double (not IBM double-double)");
   // ax = m 2^E with m an integer in [2^(digits-1), 2^digits).
   const L top = scale2(L(1), digits);
   const L bottom = scale2(L(1), digits - 1);
@@ -359,14 +381,29 @@ constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
   return {quadrant & 3, r};
 }
 
+// Reduction for moderate |x| (below 2^(digits - 26)): k = nearest integer to x 2/pi, then
+// r = x - k pi/2 with pi/2 in 24-bit pieces, every product k * piece exact (Cody and Waite
+// 1980, carried to 264 bits of pi/2). Much cheaper in constant evaluation than the
+// general reduction, and as exact for these arguments.
+constexpr int moderate_reduction_bits = std::numeric_limits<L>::digits - 26;
+
+constexpr reduced reduce_half_pi_moderate(L ax) noexcept {  // pi/4 < ax < 2^bits
+  constexpr L two_over_pi = static_cast<L>(0xA2F9836E4E441529ull) / pow2_small<L>(32) /
+                            pow2_small<L>(32);
+  const auto k = static_cast<std::uint64_t>(ax * two_over_pi + L(0.5));
+  const L kl = static_cast<L>(k);
+  dd<L> r{ax - kl * half_pi_pieces[0], L(0)};  // exact (Sterbenz)
+  for (int i = 1; i < 11; ++i) r = r - dd<L>{kl * half_pi_pieces[i], L(0)};
+  return {static_cast<int>(k & 3u), r};
+}
+
 // Taylor series in dd; |r| <= pi/4 needs at most about 17 terms each.
 constexpr dd<L> sin_series(dd<L> r) noexcept {
   const dd<L> r2 = r * r;
   dd<L> term = r;
   dd<L> sum = r;
   for (int k = 1; k < 40; ++k) {
-    const L denom = static_cast<L>((2 * k) * (2 * k + 1));
-    term = (term * r2) / dd<L>{denom, L(0)};
+    term = div_scalar(term * r2, static_cast<L>((2 * k) * (2 * k + 1)));
     sum = (k % 2 != 0) ? sum - term : sum + term;
     const L t = term.hi < 0 ? -term.hi : term.hi;
     const L s = sum.hi < 0 ? -sum.hi : sum.hi;
@@ -380,8 +417,7 @@ constexpr dd<L> cos_series(dd<L> r) noexcept {
   dd<L> term{L(1), L(0)};
   dd<L> sum{L(1), L(0)};
   for (int k = 1; k < 40; ++k) {
-    const L denom = static_cast<L>((2 * k - 1) * (2 * k));
-    term = (term * r2) / dd<L>{denom, L(0)};
+    term = div_scalar(term * r2, static_cast<L>((2 * k - 1) * (2 * k)));
     sum = (k % 2 != 0) ? sum - term : sum + term;
     const L t = term.hi < 0 ? -term.hi : term.hi;
     if (t <= scale2(L(1), -130)) break;
@@ -389,40 +425,63 @@ constexpr dd<L> cos_series(dd<L> r) noexcept {
   return sum;
 }
 
-struct sin_cos_dd {
-  dd<L> s;
-  dd<L> c;
-};
+constexpr reduced reduce_any(L ax) noexcept {  // ax finite, >= 0
+  if (ax <= quarter_pi_dd.hi) return {0, {ax, L(0)}};
+  if (ax < pow2_small<L>(moderate_reduction_bits)) return reduce_half_pi_moderate(ax);
+  return reduce_half_pi(ax);
+}
 
-constexpr sin_cos_dd sin_cos_ce(L x) noexcept {  // x finite
-  const bool neg = x < 0;
-  const L ax = neg ? -x : x;
-  reduced red{0, {ax, L(0)}};
-  if (ax > quarter_pi_dd.hi) red = reduce_half_pi(ax);
-  const dd<L> s = sin_series(red.r);
-  const dd<L> c = cos_series(red.r);
-  sin_cos_dd out{s, c};
+// Which series to sum and with which sign: sin(x) = s(r), c(r), -s(r), -c(r) for
+// quadrants 0..3; cos(x) is sin shifted by one quadrant.
+constexpr dd<L> sin_of_reduced(const reduced& red) noexcept {
   switch (red.quadrant) {
-    case 1: out = {c, -s}; break;
-    case 2: out = {-s, -c}; break;
-    case 3: out = {-c, s}; break;
-    default: break;
+    case 1: return cos_series(red.r);
+    case 2: return -sin_series(red.r);
+    case 3: return -cos_series(red.r);
+    default: return sin_series(red.r);
   }
-  if (neg) out.s = -out.s;
-  return out;
 }
 
 template <class T>
 constexpr T sin_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
   if (x == T(0)) return x;  // keeps the sign of zero
-  return static_cast<T>(sin_cos_ce(static_cast<L>(x)).s.hi);
+  const bool neg = x < T(0);
+  const dd<L> s = sin_of_reduced(reduce_any(neg ? -static_cast<L>(x) : static_cast<L>(x)));
+  return static_cast<T>(neg ? -s.hi : s.hi);
 }
 
 template <class T>
 constexpr T cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
-  return static_cast<T>(sin_cos_ce(static_cast<L>(x)).c.hi);
+  reduced red = reduce_any(x < T(0) ? -static_cast<L>(x) : static_cast<L>(x));
+  red.quadrant = (red.quadrant + 1) & 3;
+  return static_cast<T>(sin_of_reduced(red).hi);
+}
+
+template <class T>
+struct sin_cos_result {
+  T sin;
+  T cos;
+};
+
+// Both at once: one reduction, and each series once.
+template <class T>
+constexpr sin_cos_result<T> sin_cos_ce(T x) noexcept {
+  if (is_nan(x) || is_inf(x)) return {quiet_nan<T>(), quiet_nan<T>()};
+  if (x == T(0)) return {x, T(1)};
+  const bool neg = x < T(0);
+  const reduced red = reduce_any(neg ? -static_cast<L>(x) : static_cast<L>(x));
+  const dd<L> s = sin_series(red.r);
+  const dd<L> c = cos_series(red.r);
+  L sv = s.hi, cv = c.hi;
+  switch (red.quadrant) {
+    case 1: sv = c.hi; cv = -s.hi; break;
+    case 2: sv = -s.hi; cv = -c.hi; break;
+    case 3: sv = -c.hi; cv = s.hi; break;
+    default: break;
+  }
+  return {static_cast<T>(neg ? -sv : sv), static_cast<T>(cv)};
 }
 
 // atan(t) for t in [0, 1] in dd: three argument halvings
@@ -543,6 +602,27 @@ constexpr T cos(T x) noexcept {
   } else {
     using std::cos;
     return cos(x);
+  }
+}
+
+/// sin(x) and cos(x) together ({sin, cos}); in constant evaluation one argument reduction.
+template <class T>
+struct SinCos {
+  T sin;
+  T cos;
+};
+template <class T>
+constexpr SinCos<T> sin_cos(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) {
+      const auto r = detail::sin_cos_ce(x);
+      return {r.sin, r.cos};
+    }
+    return {std::sin(x), std::cos(x)};
+  } else {
+    using std::cos;
+    using std::sin;
+    return {sin(x), cos(x)};
   }
 }
 

@@ -42,8 +42,9 @@ class Matrix3 {
     requires EigenMatrix3<Derived, T>
   Matrix3(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
+    const auto& m = e.eval();  // an expression is evaluated once, not per coefficient
     for (Eigen::Index c = 0; c < 3; ++c) {
-      for (Eigen::Index r = 0; r < 3; ++r) m_[3 * c + r] = e.coeff(r, c);
+      for (Eigen::Index r = 0; r < 3; ++r) m_[3 * c + r] = m.coeff(r, c);
     }
   }
 

@@ -53,17 +53,17 @@ class UnitQuaternion {
 
   /// The rotation by `angle` radians about `axis` (right-hand rule). The axis need not be
   /// unit: it is normalised here, without overflow or underflow for any finite length. A
-  /// zero axis gives the identity (for every angle); NaN in either argument gives NaN.
+  /// zero axis gives the identity (for every angle); NaN in either argument, or an
+  /// infinite axis component, gives all NaN.
   static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis, T angle) noexcept {
-    const T n = axis.norm();
-    if (n == T(0)) return {};
-    if (!(n == n) || !(angle == angle)) {
+    const Vector3<T> u = axis.normalized();
+    if (u == Vector3<T>{}) return {};
+    if (!(u[0] == u[0]) || !(angle == angle)) {
       const T nan = std::numeric_limits<T>::quiet_NaN();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
-    const T half = angle / T(2);
-    const Vector3<T> u = axis / n;
-    return UnitQuaternion(Quaternion<T>{math::cos(half), u * math::sin(half)});
+    const auto sc = math::sin_cos(angle / T(2));
+    return UnitQuaternion(Quaternion<T>{sc.cos, u * sc.sin});
   }
 
   /// The rotation closest to R when R is a rotation matrix, by Shepperd's largest-pivot
@@ -140,10 +140,9 @@ class UnitQuaternion {
   /// that the angle is in [0, pi]). The identity has no axis: it gives (1, 0, 0), as
   /// Eigen's AngleAxis does. NaN gives NaN.
   [[nodiscard]] constexpr Vector3<T> axis() const noexcept {
-    const Vector3<T> v = q_.vec();
-    const T n = v.norm();
-    if (n == T(0)) return Vector3<T>::unit_x();
-    return (q_.w() < T(0) ? -v : v) / n;
+    const Vector3<T> u = q_.vec().normalized();
+    if (u == Vector3<T>{}) return Vector3<T>::unit_x();
+    return q_.w() < T(0) ? -u : u;
   }
 
   /// The rotation matrix R with R p == rotate(p):

@@ -42,7 +42,14 @@ class Vector3 {
   template <class Derived>
     requires EigenVector3<Derived, T>
   Vector3(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
-      : v_{e.coeff(0), e.coeff(1), e.coeff(2)} {}
+  {
+    // eval() is a reference for plain vectors and evaluates an expression (a product,
+    // say) once, instead of once per coefficient.
+    const auto& v = e.eval();
+    v_[0] = v.coeff(0);
+    v_[1] = v.coeff(1);
+    v_[2] = v.coeff(2);
+  }
 
   /// To an Eigen column vector (implicit).
   operator Eigen::Matrix<T, 3, 1>() const {  // NOLINT(google-explicit-constructor)
@@ -86,16 +93,21 @@ class Vector3 {
     return detail::scaled_norm(v_);
   }
 
-  /// This vector divided by its length. The zero vector gives the zero vector; NaN
-  /// components give NaN; a vector with an infinite component gives NaN components.
+  /// This vector divided by its length, unit to rounding for every finite nonzero vector
+  /// (scaled by its largest component when the plain sum of squares would overflow or
+  /// lose precision to underflow). The zero vector gives the zero vector; a NaN or an
+  /// infinite component gives all NaN.
   [[nodiscard]] constexpr Vector3 normalized() const noexcept {
-    const T n = norm();
-    if (n == T(0)) return {};
-    if (n == std::numeric_limits<T>::infinity()) {
+    const T n2 = squared_norm();
+    if (detail::squared_norm_is_safe(n2)) return *this / math::sqrt(n2);
+    const T m = detail::max_abs(v_);
+    if (m == T(0)) return {};
+    if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
       const T nan = std::numeric_limits<T>::quiet_NaN();
       return {nan, nan, nan};
     }
-    return *this / n;
+    const Vector3 s = *this / m;
+    return s / math::sqrt(s.squared_norm());
   }
 
   constexpr Vector3& operator+=(const Vector3& b) noexcept {

@@ -8,6 +8,11 @@ set(_options
 # as their own (add_subdirectory, vendored): hamilton must not add warnings to them.
 set(_strict "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}")
 
+if(NOT HAMILTON_INSTALL)
+  message(STATUS "hamilton: HAMILTON_INSTALL is OFF, so the install consumer tests are skipped")
+endif()
+
+if(HAMILTON_INSTALL)
 # 1. Install into a staging prefix: the fixture the others need.
 add_test(NAME consumer.install
   COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DPREFIX=${_staging}"
@@ -22,6 +27,17 @@ add_test(NAME consumer.find_package
           --build-options ${_options} "-DCMAKE_PREFIX_PATH=${_staging}"
           --test-command consumer)
 set_tests_properties(consumer.find_package PROPERTIES FIXTURES_REQUIRED hamilton_staging)
+
+# 2b. The version file accepts 0.1 and rejects 0.2 and 1.0 (SameMinorVersion), and the
+#     package still works from a moved copy of the installed tree.
+add_test(NAME consumer.package_versions
+  COMMAND "${CMAKE_COMMAND}" "-DPREFIX=${_staging}" "-DMOVED=${CMAKE_CURRENT_BINARY_DIR}/moved_cmake"
+          "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/find_package"
+          "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_versions"
+          "-DGENERATOR=${CMAKE_GENERATOR}" "-DCXX=${CMAKE_CXX_COMPILER}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_package_versions.cmake")
+set_tests_properties(consumer.package_versions PROPERTIES FIXTURES_REQUIRED hamilton_staging)
+endif()
 
 # 3. add_subdirectory of the source tree.
 add_test(NAME consumer.add_subdirectory
@@ -40,6 +56,7 @@ add_test(NAME consumer.vendored
           --build-options ${_options} "${_strict}" "-DHAMILTON_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
           --test-command consumer)
 
+if(HAMILTON_INSTALL)
 # 5. pkg-config: the staged hamilton.pc gives working flags, also after the installed
 #    tree is moved elsewhere (the file is relocatable).
 find_program(HAMILTON_PKG_CONFIG pkg-config)
@@ -53,4 +70,5 @@ if(HAMILTON_PKG_CONFIG)
   set_tests_properties(consumer.pkg_config PROPERTIES FIXTURES_REQUIRED hamilton_staging)
 else()
   message(WARNING "pkg-config not found: the hamilton.pc consumer test is not registered")
+endif()
 endif()

@@ -3,6 +3,7 @@
 // compiled by every compiler the CI uses (GCC and Clang: Clang rejects std::sin in
 // constant expressions, so this proves the math layer's own implementations are used).
 #include <limits>
+#include <type_traits>
 
 #include <hamilton/hamilton.hpp>
 
@@ -98,7 +99,7 @@ constexpr bool value_types() {
 
 template <class T>
 constexpr bool math_layer() {
-  static_assert(math::sqrt(T(2)) * math::sqrt(T(2)) - T(2) <= 2 * std::numeric_limits<T>::epsilon());
+  static_assert(math::sqrt(T(4)) == 2 && math::sqrt(T(0.25)) == T(0.5));
   static_assert(math::sin(T(0)) == 0 && math::cos(T(0)) == 1);
   static_assert(near(math::sin(math::pi<T> / 6), T(0.5)));
   static_assert(near(math::cos(math::pi<T> / 3), T(0.5)));
@@ -106,6 +107,32 @@ constexpr bool math_layer() {
   static_assert(math::atan2(T(0), T(-1)) == math::pi<T>);
   return true;
 }
+
+// sqrt(2) correctly rounded, from integer square roots (tools/gen_math_constants.py style
+// exact arithmetic): the constexpr sqrt must give exactly these.
+static_assert(math::sqrt(2.0f) == 0xb504f3p-23f);
+static_assert(math::sqrt(2.0) == 0x16a09e667f3bcdp-52);
+static_assert(std::numeric_limits<long double>::digits != 64 ||
+              math::sqrt(2.0L) == 0xb504f333f9de6484p-63L);
+
+// Layout: plain arrays of scalars, whatever the flags this file is compiled with (CMake
+// compiles it a second time with -mavx2 -mfma, where Eigen's own types change).
+template <class T>
+constexpr bool layout_is_plain() {
+  using Q = Quaternion<T>;
+  using U = UnitQuaternion<T>;
+  return std::is_trivially_copyable_v<Q> && std::is_trivially_copyable_v<U> &&
+         std::is_trivially_copyable_v<Vector3<T>> && std::is_trivially_copyable_v<Matrix3<T>> &&
+         std::is_standard_layout_v<Q> && std::is_standard_layout_v<U> &&
+         std::is_standard_layout_v<Vector3<T>> && std::is_standard_layout_v<Matrix3<T>> &&
+         sizeof(Q) == 4 * sizeof(T) && sizeof(U) == 4 * sizeof(T) &&
+         sizeof(Vector3<T>) == 3 * sizeof(T) && sizeof(Matrix3<T>) == 9 * sizeof(T) &&
+         alignof(Q) == alignof(T) && alignof(U) == alignof(T) &&
+         alignof(Vector3<T>) == alignof(T) && alignof(Matrix3<T>) == alignof(T);
+}
+static_assert(layout_is_plain<float>() && layout_is_plain<double>() &&
+              layout_is_plain<long double>());
+static_assert(sizeof(Quaternion<float>) == 16 && sizeof(UnitQuaternion<double>) == 32);
 
 static_assert(algebra<float>() && algebra<double>() && algebra<long double>());
 static_assert(rotations<float>() && rotations<double>() && rotations<long double>());

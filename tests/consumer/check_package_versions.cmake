@@ -1,0 +1,38 @@
+# cmake -DPREFIX=... -DMOVED=... -DSOURCE=... -DWORK=... -DGENERATOR=... -DCXX=...
+#       -P check_package_versions.cmake
+file(REMOVE_RECURSE "${MOVED}" "${WORK}")
+file(COPY "${PREFIX}/" DESTINATION "${MOVED}")
+function(configure version expect_ok)
+  set(dir "${WORK}/v${version}")
+  execute_process(
+    COMMAND "${CMAKE_COMMAND}" -S "${SOURCE}" -B "${dir}" -G "${GENERATOR}"
+            "-DCMAKE_CXX_COMPILER=${CXX}" "-DCMAKE_PREFIX_PATH=${MOVED}"
+            "-DHAMILTON_REQUESTED_VERSION=${version}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(expect_ok AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "find_package(hamilton ${version}) failed from ${MOVED}:\n${out}\n${err}")
+  endif()
+  if(NOT expect_ok)
+    if(rc EQUAL 0)
+      message(FATAL_ERROR "find_package(hamilton ${version}) was accepted; 0.1.x must reject it")
+    endif()
+    if(NOT err MATCHES "compatible with requested version")
+      message(FATAL_ERROR "find_package(hamilton ${version}) failed for another reason:\n${err}")
+    endif()
+  endif()
+  if(expect_ok)
+    execute_process(COMMAND "${CMAKE_COMMAND}" --build "${dir}" RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "building against the moved package failed")
+    endif()
+    execute_process(COMMAND "${dir}/consumer" RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "the consumer built against the moved package failed")
+    endif()
+  endif()
+  message(STATUS "find_package(hamilton ${version}): as expected")
+endfunction()
+configure(0.1 TRUE)
+configure(0.1.0 TRUE)
+configure(0.2 FALSE)
+configure(1.0 FALSE)
