@@ -66,6 +66,39 @@ class UnitQuaternion {
     return UnitQuaternion(Quaternion<T>{sc.cos, u * sc.sin});
   }
 
+  /// The rotation by |v| radians about v/|v| (the exponential map of so(3)); v of any
+  /// length, the zero vector gives the identity. Below a threshold the factor
+  /// sin(|v|/2)/|v| comes from its Taylor series 1/2 (1 - h^2/6 + h^4/120), h = |v|/2: the
+  /// threshold h < eps^(1/4) keeps the dropped term h^6/5040 below eps^1.5/5040, and the
+  /// series keeps derivatives right for automatic differentiation at and near zero.
+  static constexpr UnitQuaternion from_rotation_vector(const Vector3<T>& v) noexcept {
+    const T theta = v.norm();
+    const T half = theta / T(2);
+    const T h2 = half * half;
+    T factor;  // sin(theta/2) / theta
+    T c;       // cos(theta/2)
+    if (half < series_threshold()) {
+      factor = T(0.5) * (T(1) - h2 / T(6) * (T(1) - h2 / T(20)));
+      c = T(1) - h2 / T(2) * (T(1) - h2 / T(12));
+    } else {
+      const auto sc = math::sin_cos(half);
+      factor = sc.sin / theta;
+      c = sc.cos;
+    }
+    return Quaternion<T>{c, v * factor}.normalized();
+  }
+
+  /// The rotation vector axis * angle with angle in [0, pi]: for w < 0 the equivalent -q
+  /// is used, so the short vector is returned. The identity gives the zero vector.
+  [[nodiscard]] constexpr Vector3<T> to_rotation_vector() const noexcept {
+    const Vector3<T> v = q_.w() < T(0) ? -q_.vec() : q_.vec();
+    const T w = math::abs(q_.w());
+    const T n = v.norm();
+    if (n == T(0)) return {};
+    // 2 atan2(n, w) / n, well conditioned for every n > 0 (no cancellation).
+    return v * (T(2) * math::atan2(n, w) / n);
+  }
+
   /// The rotation closest to R when R is a rotation matrix, by Shepperd's largest-pivot
   /// method (J. Guidance and Control 1(3), 1978): of 4w^2, 4x^2, 4y^2, 4z^2, which sum to
   /// 4 for every matrix, the largest is found from the diagonal (so it is >= 1 and nothing
@@ -206,6 +239,14 @@ class UnitQuaternion {
   constexpr explicit UnitQuaternion(const Quaternion<T>& q) noexcept : q_(q) {}
   friend class Quaternion<T>;
 
+  static constexpr T series_threshold() noexcept {
+    if constexpr (math::StandardFloat<T>) {
+      return math::sqrt(math::sqrt(std::numeric_limits<T>::epsilon()));
+    } else {
+      return T(1e-4);
+    }
+  }
+
   Quaternion<T> q_{T(1), T(0), T(0), T(0)};
 };
 
@@ -226,6 +267,22 @@ constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
   }
   const Quaternion s = *this / m;
   return UnitQuaternion<T>(s / math::sqrt(s.squared_norm()));
+}
+
+/// q^t = cos(t theta) + u sin(t theta) for q = cos(theta) + u sin(theta), theta in
+/// [0, pi] taken from q itself (not from the shorter of q and -q), so that pow(q, 1/2)^2
+/// == q for every q, w < 0 included; pow(q, t) rotates by t times q's rotation angle
+/// when w >= 0. Any real t, negative and above 1 included. The identity (and -1, where
+/// the axis is undefined) keeps its axis-free form: pow(1, t) = 1, pow(-1, t) =
+/// cos(t pi) + i sin(t pi), with the x axis as documented for axis().
+template <class T>
+constexpr UnitQuaternion<T> pow(const UnitQuaternion<T>& q, T t) noexcept {
+  const Vector3<T> v = q.vec();
+  const T n = v.norm();
+  const T theta = math::atan2(n, q.w());  // in [0, pi]
+  const Vector3<T> u = n == T(0) ? Vector3<T>::unit_x() : v / n;
+  const auto sc = math::sin_cos(t * theta);
+  return Quaternion<T>{sc.cos, u * sc.sin}.normalized();
 }
 
 using UnitQuaternionf = UnitQuaternion<float>;

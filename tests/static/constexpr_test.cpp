@@ -76,6 +76,14 @@ constexpr bool rotations() {
       UnitQuaternion<T>::from_matrix(Matrix3<T>{1, 0, 0, 0, -1, 0, 0, 0, -1});
   static_assert(half_turn.x() == 1 && half_turn.w() == 0);
   static_assert(UnitQuaternion<T>::from_wxyz(2, 0, 0, 0) == UnitQuaternion<T>{});
+  // Rotation vectors and powers.
+  constexpr auto rv = UnitQuaternion<T>::from_rotation_vector(Vector3<T>{0, 0, pi / 2});
+  static_assert(near(rv.w(), r.w()) && near(rv.z(), r.z()));
+  static_assert(near(rv.to_rotation_vector().z(), pi / 2));
+  static_assert(UnitQuaternion<T>::from_rotation_vector(Vector3<T>{}) == UnitQuaternion<T>{});
+  constexpr auto root = pow(r, T(0.5));
+  static_assert(near((root * root).w(), r.w()) && near((root * root).z(), r.z()));
+  static_assert(near(root.angle(), pi / 4));
   return true;
 }
 
