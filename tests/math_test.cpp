@@ -182,6 +182,49 @@ TEMPLATE_TEST_CASE("constexpr atan2 is within 1 ulp of std and follows its rules
   CHECK(std::isnan(hd::atan2_ce(T(1), std::numeric_limits<T>::quiet_NaN())));
 }
 
+TEMPLATE_TEST_CASE("constexpr exp and log are within 1 ulp of std over their whole range",
+                   "[math]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(4);
+  MaxError ee, el;
+  std::uniform_real_distribution<long double> u(-1.0L, 1.0L);
+  const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int hi = std::numeric_limits<T>::max_exponent;
+  // exp over (-range, range) where range covers overflow and the subnormal results.
+  const long double range = static_cast<long double>(hi - lo) * 0.6931471805599453L / 2;
+  for (int i = 0; i < cases; ++i) {
+    const T x = static_cast<T>(i % 2 == 0 ? u(g) * range : u(g) * 8);
+    ee.add(test::ulp_distance(hd::exp_ce(x), std::exp(x)), x);
+    const T y = std::fabs(log_uniform<T>(g, lo, hi));
+    el.add(test::ulp_distance(hd::log_ce(y), std::log(y)), y);
+  }
+  std::printf("exp   %-11s max error vs std: %.3Lf ulp (identical: %.2f%%)\n", type_name<T>(),
+              ee.ulps, ee.same());
+  std::printf("log   %-11s max error vs std: %.3Lf ulp (identical: %.2f%%)\n", type_name<T>(),
+              el.ulps, el.same());
+  CHECK(ee.ulps <= 1.0L);
+  CHECK(el.ulps <= 1.0L);
+  const T inf = std::numeric_limits<T>::infinity();
+  CHECK(hd::exp_ce(T(0)) == T(1));
+  CHECK(hd::exp_ce(inf) == inf);
+  CHECK(hd::exp_ce(-inf) == T(0));
+  CHECK(hd::exp_ce(T(1e6)) == inf);
+  CHECK(hd::exp_ce(T(-1e6)) == T(0));
+  CHECK(std::isnan(hd::exp_ce(std::numeric_limits<T>::quiet_NaN())));
+  CHECK(hd::log_ce(T(1)) == T(0));
+  CHECK(hd::log_ce(T(0)) == -inf);
+  CHECK(hd::log_ce(inf) == inf);
+  CHECK(std::isnan(hd::log_ce(T(-1))));
+  CHECK(test::ulp_distance(hd::log_ce(std::numeric_limits<T>::denorm_min()),
+                           std::log(std::numeric_limits<T>::denorm_min())) <= 1.0L);
+  CHECK(test::ulp_distance(hd::log_ce(std::numeric_limits<T>::max()),
+                           std::log(std::numeric_limits<T>::max())) <= 1.0L);
+  // log(exp(x)) == x to a few ulp where exp is well conditioned.
+  for (const T x : {T(0.5), T(-3), T(20)}) {
+    CHECK(test::ulp_distance(hd::log_ce(hd::exp_ce(x)), x) <= 2.0L);
+  }
+}
+
 namespace {
 // Inputs evaluated both at compile time and at run time, for each scalar type.
 template <class T>
@@ -191,7 +234,7 @@ constexpr std::array<T, 12> probe = {
 
 template <class T>
 constexpr auto probe_results = [] {
-  std::array<T, 5 * probe<T>.size()> out{};
+  std::array<T, 7 * probe<T>.size()> out{};
   for (std::size_t i = 0; i < probe<T>.size(); ++i) {
     const T x = probe<T>[i];
     out[5 * i] = hm::sin(x);
@@ -199,6 +242,8 @@ constexpr auto probe_results = [] {
     out[5 * i + 2] = hm::sqrt(x < 0 ? -x : x);
     out[5 * i + 3] = hm::atan2(x, T(0.75));
     out[5 * i + 4] = hm::sin_cos(x).cos;
+    out[5 * probe<T>.size() + i] = hm::exp(x < T(20) ? x : T(20));
+    out[6 * probe<T>.size() + i] = hm::log(x < 0 ? -x : (x == 0 ? T(1) : x));
   }
   return out;
 }();
@@ -217,6 +262,10 @@ TEMPLATE_TEST_CASE("constexpr math at compile time is within 1 ulp of std at run
     CHECK(results[5 * i + 2] == hm::sqrt(std::fabs(x)));  // both correctly rounded
     CHECK(test::ulp_distance(results[5 * i + 3], hm::atan2(x, T(0.75))) <= 1.0L);
     CHECK(results[5 * i + 4] == results[5 * i + 1]);
+    const T xe = x < T(20) ? x : T(20);
+    const T xl = x < 0 ? -x : (x == 0 ? T(1) : x);
+    CHECK(test::ulp_distance(results[5 * probe<T>.size() + i], hm::exp(xe)) <= 1.0L);
+    CHECK(test::ulp_distance(results[6 * probe<T>.size() + i], hm::log(xl)) <= 1.0L);
     // The same implementation called at run time gives the identical result (the tests
     // above measure it at run time, so this shows they measure what constexpr sees).
     CHECK(results[5 * i] == hd::sin_ce(x));

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Generate the high-precision constants used by include/hamilton/math.hpp.
 
-Computes pi with Machin's formula in exact integer arithmetic and prints
- * the bits of 2/pi as 32-bit words (most significant first), and
- * pi/2 as a pair of 64-bit-mantissa hexadecimal literals (hi + lo).
+Computes pi with Machin's formula and ln 2 as 2 atanh(1/3), in exact integer arithmetic,
+and prints
+ * the bits of 2/pi as 32-bit words (most significant first),
+ * pi/2 and ln 2 as eleven 24-bit pieces (hexadecimal literals), and
+ * pi/2 as a pair of 64-bit-mantissa hexadecimal literals (hi + lo), for reference.
 Run: python3 tools/gen_math_constants.py > /tmp/constants.txt
 """
 import sys
@@ -60,5 +62,37 @@ def main():
     out.write("half_pi lo = %s0x%xp%dL\n" % (sign, m_lo, e_lo))
 
 
+def atanh_inv(n, prec):
+    """atanh(1/n) * 2**prec, truncated."""
+    total, k = 0, 0
+    power = (1 << prec) // n
+    n2 = n * n
+    while power:
+        total += power // (2 * k + 1)
+        power //= n2
+        k += 1
+    return total
+
+
+def pieces24(value, prec, top_bit):
+    """Split value * 2**-prec (top bit at 2**top_bit) into eleven 24-bit pieces."""
+    out, rem = [], value
+    for i in range(11):
+        shift = prec + top_bit + 1 - 24 * (i + 1)
+        p = rem >> shift
+        out.append("0x%06xp%dL" % (p, shift - prec))
+        rem -= p << shift
+    return ", ".join(out)
+
+
+def print_pieces():
+    prec = 400
+    half_pi = pi_fixed(prec) >> 1
+    ln2 = (2 * atanh_inv(3, prec + 64)) >> 64
+    sys.stdout.write("half_pi pieces: %s\n" % pieces24(half_pi, prec, 0))
+    sys.stdout.write("ln2 pieces: %s\n" % pieces24(ln2, prec, -1))
+
+
 if __name__ == "__main__":
+    print_pieces()
     main()

@@ -5,11 +5,14 @@
 //   vector3.hpp          Vector3<T>
 //   matrix3.hpp          Matrix3<T>
 //   quaternion.hpp       Quaternion<T> (the algebra)
-//   unit_quaternion.hpp  UnitQuaternion<T> (rotations)
+//   unit_quaternion.hpp  UnitQuaternion<T> (rotations, rotation vectors, pow, two-vector
+//                        alignment, swing-twist)
+//   euler.hpp            Euler and fixed angles (all 12 sequences, both frames)
 //   io.hpp               operator<< (not included here, to keep <ostream> out)
 #ifndef HAMILTON_HAMILTON_HPP
 #define HAMILTON_HAMILTON_HPP
 
+#include "hamilton/euler.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
 #include "hamilton/quaternion.hpp"

@@ -1,4 +1,5 @@
-// hamilton/math.hpp - constexpr scalar functions: sqrt, sin, cos, atan2, abs, copysign.
+// hamilton/math.hpp - constexpr scalar functions: sqrt, sin, cos, atan2, exp, log, abs,
+// copysign.
 //
 // Each function calls the standard library at run time and, during constant evaluation,
 // an own implementation (std::is_constant_evaluated()). The own implementations work in
@@ -548,6 +549,128 @@ constexpr T atan2_ce(T y, T x) noexcept {
   return y < T(0) ? -result : result;
 }
 
+// ---------------------------------------------------------------------------------------
+// exp and log in dd. ln 2 as eleven 24-bit pieces (tools/gen_math_constants.py), exact in
+// every long double format; k * piece is exact for |k| < 2^(digits - 24).
+inline constexpr L ln2_pieces[11] = {
+    0xb17217p-24L,  0xf7d1cfp-48L,  0x79abc9p-72L,  0xe3b398p-96L,
+    0x03f2f6p-120L, 0xaf40f3p-144L, 0x432672p-168L, 0x98b62dp-192L,
+    0x8a0d17p-216L, 0x5b8baap-240L, 0xfa2be7p-264L};
+
+inline constexpr dd<L> ln2_dd = [] {
+  dd<L> sum{L(0), L(0)};
+  for (int i = 10; i >= 0; --i) sum = sum + dd<L>{ln2_pieces[i], L(0)};
+  return sum;
+}();
+
+// x * 2^k that saturates to +inf instead of overflowing inside the loop, and rounds once
+// at most into the subnormal range (k may be anything).
+constexpr L scale2_saturating(L x, int k) noexcept {
+  constexpr int max_e = std::numeric_limits<L>::max_exponent;
+  if (k > 0) {
+    while (k > 32) {
+      if (x > std::numeric_limits<L>::max() / pow2_small<L>(32)) return infinity<L>();
+      x *= pow2_small<L>(32);
+      k -= 32;
+    }
+    if (x > std::numeric_limits<L>::max() / pow2_small<L>(k)) return infinity<L>();
+    return x * pow2_small<L>(k);
+  }
+  static_cast<void>(max_e);
+  // Downwards: stay normal until the last step, so only one rounding can happen.
+  while (k < -32 && x >= std::numeric_limits<L>::min() * pow2_small<L>(32)) {
+    x /= pow2_small<L>(32);
+    k += 32;
+  }
+  while (k < 0) {
+    x /= L(2);
+    ++k;
+    if (x == L(0)) break;
+  }
+  return x;
+}
+
+template <class T>
+constexpr T exp_ce(T x) noexcept {
+  if (is_nan(x)) return x;
+  if (x == infinity<T>()) return x;
+  if (x == -infinity<T>()) return T(0);
+  constexpr int max_e = std::numeric_limits<T>::max_exponent;
+  constexpr int min_e = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const L xl = x;
+  // Far outside the range: no reduction needed (and k would not fit its exactness bound).
+  if (xl > L(max_e + 1) * L(0.6931471805599453)) return infinity<T>();
+  if (xl < L(min_e - 2) * L(0.6931471805599453)) return T(0);
+  // x = k ln2 + r, |r| <= ln2/2; then exp(r) = exp(r / 256)^256.
+  const L kf = xl / ln2_dd.hi;
+  const int k = static_cast<int>(kf < 0 ? kf - L(0.5) : kf + L(0.5));
+  const L kl = static_cast<L>(k);
+  dd<L> r{xl - kl * ln2_pieces[0], L(0)};
+  for (int i = 1; i < 11; ++i) r = r - dd<L>{kl * ln2_pieces[i], L(0)};
+  r = {r.hi / L(256), r.lo / L(256)};
+  dd<L> term{L(1), L(0)};
+  dd<L> sum{L(1), L(0)};
+  for (int n = 1; n < 30; ++n) {
+    term = div_scalar(term * r, static_cast<L>(n));
+    sum = sum + term;
+    const L t = term.hi < 0 ? -term.hi : term.hi;
+    if (t <= scale2(L(1), -130)) break;
+  }
+  for (int i = 0; i < 8; ++i) sum = sum * sum;
+  // Round to T before scaling when T is narrower, so that only one rounding happens for
+  // normal results; the subnormal range of T rounds in the final conversion.
+  const L scaled = scale2_saturating(sum.hi, k);
+  if (scaled == infinity<L>()) return infinity<T>();
+  return static_cast<T>(scaled);
+}
+
+template <class T>
+constexpr T log_ce(T x) noexcept {
+  if (is_nan(x)) return x;
+  if (x < T(0)) return quiet_nan<T>();
+  if (x == T(0)) return -infinity<T>();
+  if (x == infinity<T>()) return x;
+  // x = m 2^e with m in [sqrt(1/2), sqrt(2)); every step an exact power-of-two scaling.
+  L m = x;
+  int e = 0;
+  while (m >= pow2_small<L>(32)) {
+    m /= pow2_small<L>(32);
+    e += 32;
+  }
+  while (m < L(1) / pow2_small<L>(32)) {
+    m *= pow2_small<L>(32);
+    e -= 32;
+  }
+  constexpr L sqrt2 = 1.41421356237309504880168872420969808L;
+  while (m >= sqrt2) {
+    m /= L(2);
+    ++e;
+  }
+  while (m < sqrt2 / L(2)) {
+    m *= L(2);
+    --e;
+  }
+  // log m = 2 atanh(u), u = (m - 1) / (m + 1), |u| < 0.172: m - 1 is exact (Sterbenz),
+  // m + 1 exact as a dd.
+  const dd<L> u = dd<L>{m - L(1), L(0)} / two_sum(m, L(1));
+  const dd<L> u2 = u * u;
+  dd<L> power = u;
+  dd<L> sum = u;
+  for (int k = 1; k < 60; ++k) {
+    power = power * u2;
+    const dd<L> term = div_scalar(power, static_cast<L>(2 * k + 1));
+    sum = sum + term;
+    const L t = term.hi < 0 ? -term.hi : term.hi;
+    const L sabs = sum.hi < 0 ? -sum.hi : sum.hi;
+    if (t <= sabs * scale2(L(1), -130)) break;
+  }
+  sum = {sum.hi * 2, sum.lo * 2};
+  const L el = static_cast<L>(e);
+  dd<L> result = sum;
+  for (int i = 10; i >= 0; --i) result = result + dd<L>{el * ln2_pieces[i], L(0)};
+  return static_cast<T>(result.hi);
+}
+
 }  // namespace detail
 
 /// |x|. Constexpr for the standard floating types; abs(-0) is +0.
@@ -623,6 +746,31 @@ constexpr SinCos<T> sin_cos(T x) noexcept {
     using std::cos;
     using std::sin;
     return {sin(x), cos(x)};
+  }
+}
+
+/// e^x; in constant evaluation exact argument reduction, overflow to +inf and underflow
+/// to 0 as std::exp.
+template <class T>
+constexpr T exp(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::exp_ce(x);
+    return std::exp(x);
+  } else {
+    using std::exp;
+    return exp(x);
+  }
+}
+
+/// Natural logarithm; log(0) = -inf, log(x < 0) = NaN, as std::log.
+template <class T>
+constexpr T log(T x) noexcept {
+  if constexpr (StandardFloat<T>) {
+    if (std::is_constant_evaluated()) return detail::log_ce(x);
+    return std::log(x);
+  } else {
+    using std::log;
+    return log(x);
   }
 }
 

@@ -7,6 +7,7 @@
 #ifndef HAMILTON_UNIT_QUATERNION_HPP
 #define HAMILTON_UNIT_QUATERNION_HPP
 
+#include <cstddef>
 #include <limits>
 #include <span>
 
@@ -18,6 +19,59 @@
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
+
+// Defined in euler.hpp (included at the end of this header).
+enum class EulerAxes : int;
+enum class EulerFrame : int;
+
+namespace detail {
+
+// a x b with each component a difference of exact products (Kahan's determinant trick
+// with Dekker's product instead of fma), so that it is accurate to a few ulp of its own
+// size even when a and b are nearly parallel or antiparallel. Inputs of magnitude <= 1.
+template <class T>
+constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    auto diff = [](T p, T q, T r, T t) {  // p q - r t
+      const auto x = math::detail::two_prod(p, q);
+      const auto y = math::detail::two_prod(r, t);
+      return (x.hi - y.hi) + (x.lo - y.lo);
+    };
+    return {diff(a[1], b[2], a[2], b[1]), diff(a[2], b[0], a[0], b[2]),
+            diff(a[0], b[1], a[1], b[0])};
+  } else {
+    return a.cross(b);
+  }
+}
+
+// A unit vector perpendicular to the unit vector u: u x e_k normalised, e_k the
+// coordinate axis least aligned with u.
+template <class T>
+constexpr Vector3<T> perpendicular(const Vector3<T>& u) noexcept {
+  const T ax = math::abs(u[0]), ay = math::abs(u[1]), az = math::abs(u[2]);
+  Vector3<T> e = Vector3<T>::unit_z();
+  if (ax <= ay && ax <= az) {
+    e = Vector3<T>::unit_x();
+  } else if (ay <= az) {
+    e = Vector3<T>::unit_y();
+  }
+  return u.cross(e).normalized();
+}
+
+// Whether |M|_F^2 = n2 is in the range where from_matrix can form the determinant and
+// the scale without overflow or underflow (entries within about 2^(+-max_exponent/4)).
+template <class T>
+constexpr bool matrix_scale_is_safe(T n2) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    constexpr T hi = math::sqrt(std::numeric_limits<T>::max());
+    constexpr T lo = math::sqrt(std::numeric_limits<T>::min());
+    return n2 >= lo && n2 <= hi;
+  } else {
+    return true;
+  }
+}
+
+}  // namespace detail
 
 /// A unit quaternion, used as a rotation. Invariant: |q| = 1 to rounding, established by
 /// every factory (which normalise) except unchecked(); NaN input yields NaN components,
@@ -99,30 +153,100 @@ class UnitQuaternion {
     return v * (T(2) * math::atan2(n, w) / n);
   }
 
-  /// The rotation closest to R when R is a rotation matrix, by Shepperd's largest-pivot
-  /// method (J. Guidance and Control 1(3), 1978): of 4w^2, 4x^2, 4y^2, 4z^2, which sum to
-  /// 4 for every matrix, the largest is found from the diagonal (so it is >= 1 and nothing
-  /// is divided by a small number), and the row of the symmetric 4x4 product matrix it
-  /// heads is normalised. Input that is not orthonormal still gives a unit result; the zero
-  /// matrix gives the identity; NaN entries give NaN. The sign is that of the pivot (the
-  /// result is q or -q: both are the rotation).
-  static constexpr UnitQuaternion from_matrix(const Matrix3<T>& r) noexcept {
+  /// The rotation of a rotation matrix, by Shepperd's largest-pivot method (J. Guidance
+  /// and Control 1(3), 1978), made scale-aware: with s = |M|_F / sqrt(3), the four values
+  /// s + m00 + m11 + m22, s + m00 - m11 - m22, ... are 4sw^2, 4sx^2, 4sy^2, 4sz^2 for M = sR,
+  /// so the largest (>= s) heads a row of the symmetric 4x4 matrix proportional to
+  /// (w, x, y, z), which is normalised. Hence:
+  /// - a rotation, or a uniformly scaled one s R with s > 0, gives q exactly to rounding;
+  /// - a perturbed rotation gives a nearby rotation; any finite matrix gives a unit result
+  ///   (entries are rescaled first when they are huge or tiny);
+  /// - a matrix with det < 0 (a reflection; -R for an improper orthogonal matrix) gives
+  ///   the rotation of -M; the zero matrix gives the identity; NaN or inf entries give NaN.
+  /// The sign is that of the pivot (q or -q: the same rotation; see canonical()).
+  static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m_in) noexcept {
+    Matrix3<T> r = m_in;
+    T n2 = T(0);
+    for (std::size_t c = 0; c < 3; ++c) n2 += r.col(c).squared_norm();
+    if (!detail::matrix_scale_is_safe(n2)) {
+      T m = T(0);
+      bool bad = false;
+      for (std::size_t c = 0; c < 3; ++c) {
+        for (std::size_t i = 0; i < 3; ++i) {
+          const T e = r(i, c);
+          bad = bad || !(e == e) || math::abs(e) == std::numeric_limits<T>::infinity();
+          if (math::abs(e) > m) m = math::abs(e);
+        }
+      }
+      if (bad) {
+        const T nan = std::numeric_limits<T>::quiet_NaN();
+        return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
+      }
+      if (m == T(0)) return {};
+      for (std::size_t c = 0; c < 3; ++c) {
+        for (std::size_t i = 0; i < 3; ++i) r(i, c) /= m;
+      }
+      n2 = T(0);
+      for (std::size_t c = 0; c < 3; ++c) n2 += r.col(c).squared_norm();
+    }
+    if (r.determinant() < T(0)) r = -r;
+    const T s = math::sqrt(n2 / T(3));
     const T m00 = r(0, 0), m11 = r(1, 1), m22 = r(2, 2);
-    const T tw = T(1) + m00 + m11 + m22;  // 4w^2
-    const T tx = T(1) + m00 - m11 - m22;  // 4x^2
-    const T ty = T(1) - m00 + m11 - m22;  // 4y^2
-    const T tz = T(1) - m00 - m11 + m22;  // 4z^2
+    const T tw = s + m00 + m11 + m22;  // 4 s w^2
+    const T tx = s + m00 - m11 - m22;  // 4 s x^2
+    const T ty = s - m00 + m11 - m22;  // 4 s y^2
+    const T tz = s - m00 - m11 + m22;  // 4 s z^2
     Quaternion<T> q;
-    if (tw >= tx && tw >= ty && tw >= tz) {  // 4w * (w, x, y, z)
+    if (tw >= tx && tw >= ty && tw >= tz) {  // 4 s w (w, x, y, z)
       q = {tw, r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)};
-    } else if (tx >= ty && tx >= tz) {  // 4x * (w, x, y, z)
+    } else if (tx >= ty && tx >= tz) {  // 4 s x (w, x, y, z)
       q = {r(2, 1) - r(1, 2), tx, r(0, 1) + r(1, 0), r(0, 2) + r(2, 0)};
-    } else if (ty >= tz) {  // 4y * (w, x, y, z)
+    } else if (ty >= tz) {  // 4 s y (w, x, y, z)
       q = {r(0, 2) - r(2, 0), r(0, 1) + r(1, 0), ty, r(1, 2) + r(2, 1)};
-    } else {  // 4z * (w, x, y, z)
+    } else {  // 4 s z (w, x, y, z)
       q = {r(1, 0) - r(0, 1), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1), tz};
     }
     return q.normalized();
+  }
+
+  /// The smallest rotation taking the direction of a to the direction of b (any lengths):
+  /// axis a x b, angle atan2(|a x b|, a.b). Computed as (1 + a.b, a x b) normalised for
+  /// a.b >= 0 and as (|a x b|^2 / (1 - a.b), a x b) for a.b < 0, with a x b from exact
+  /// products, so that nothing cancels: near-antiparallel inputs b = -a + e p rotate a onto
+  /// b to a few ulp for every e down to 0. Parallel inputs give the identity exactly;
+  /// exactly antiparallel ones a half-turn about the axis a x e_k / |a x e_k|, e_k the
+  /// coordinate axis least aligned with a. A zero vector gives the identity; NaN gives NaN.
+  static constexpr UnitQuaternion from_two_vectors(const Vector3<T>& a,
+                                                   const Vector3<T>& b) noexcept {
+    const Vector3<T> ua = a.normalized();
+    const Vector3<T> ub = b.normalized();
+    if (ua == Vector3<T>{} || ub == Vector3<T>{}) return {};
+    const Vector3<T> c = detail::accurate_cross(ua, ub);
+    const T d = ua.dot(ub);
+    if (d >= T(0)) return Quaternion<T>{T(1) + d, c}.normalized();
+    if (c == Vector3<T>{} && d == d) {
+      return UnitQuaternion(Quaternion<T>{T(0), detail::perpendicular(ua)});
+    }
+    return Quaternion<T>{c.squared_norm() / (T(1) - d), c}.normalized();
+  }
+
+  /// The rotation with the given Euler or fixed angles, in SciPy's conventions (see
+  /// euler.hpp): intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
+  /// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles.
+  static constexpr UnitQuaternion from_euler(const Vector3<T>& angles, EulerAxes seq,
+                                             EulerFrame frame) noexcept;
+  /// The canonical Euler angles: first and third in (-pi, pi], middle in [-pi/2, pi/2]
+  /// (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is 0.
+  /// from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
+  [[nodiscard]] constexpr Vector3<T> to_euler(EulerAxes seq, EulerFrame frame) const noexcept;
+
+  /// The same rotation with w >= 0 (and, when w == 0, the first nonzero of x, y, z
+  /// positive): one representative of {q, -q}, so canonical forms compare with ==.
+  [[nodiscard]] constexpr UnitQuaternion canonical() const noexcept {
+    const T w = q_.w(), x = q_.x(), y = q_.y(), z = q_.z();
+    bool flip = w < T(0);
+    if (w == T(0)) flip = x < T(0) || (x == T(0) && (y < T(0) || (y == T(0) && z < T(0))));
+    return flip ? -*this : *this;
   }
 
   /// From an Eigen quaternion (or a Map of one), normalised as from_wxyz does.
@@ -130,6 +254,13 @@ class UnitQuaternion {
   explicit UnitQuaternion(const Eigen::QuaternionBase<Derived>& q)
       : UnitQuaternion(Quaternion<T>(q).normalized()) {}
   [[nodiscard]] Eigen::Quaternion<T> to_eigen() const { return q_.to_eigen(); }
+  /// From an Eigen angle-axis pair (the axis is normalised here, as from_axis_angle does).
+  explicit UnitQuaternion(const Eigen::AngleAxis<T>& aa)
+      : UnitQuaternion(from_axis_angle(Vector3<T>(aa.axis()), aa.angle())) {}
+  /// To an Eigen angle-axis pair with angle in [0, pi] and axis() as documented there.
+  [[nodiscard]] Eigen::AngleAxis<T> to_angle_axis() const {
+    return Eigen::AngleAxis<T>(angle(), axis().to_eigen());
+  }
 
   [[nodiscard]] constexpr const T& w() const noexcept { return q_.w(); }
   [[nodiscard]] constexpr const T& x() const noexcept { return q_.x(); }
@@ -269,6 +400,35 @@ constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
   return UnitQuaternion<T>(s / math::sqrt(s.squared_norm()));
 }
 
+/// True when a and b are the same rotation to within `tolerance` radians: the angle of
+/// a^-1 b, from atan2 (so q and -q are the same rotation). NaN gives false.
+template <class T>
+constexpr bool is_same_rotation(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
+                                T tolerance = T(8) * std::numeric_limits<T>::epsilon()) noexcept {
+  return (a.conjugate() * b).angle() <= tolerance;
+}
+
+template <class T>
+struct SwingTwist {
+  UnitQuaternion<T> swing;  ///< a rotation about an axis perpendicular to the twist axis
+  UnitQuaternion<T> twist;  ///< a rotation about the twist axis
+};
+
+/// Splits q = swing * twist, twist a rotation about `axis` (any length) and swing about an
+/// axis perpendicular to it: twist = (w, (v.n) n) normalised. When q has no component
+/// about the axis at all (w = 0 and v perpendicular to n: q is a half-turn about an axis
+/// perpendicular to n) the twist is undefined and the identity is returned, so swing = q;
+/// a zero axis gives the same.
+template <class T>
+constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q, const Vector3<T>& axis) noexcept {
+  const Vector3<T> n = axis.normalized();
+  const Vector3<T> p = n * q.vec().dot(n);
+  const Quaternion<T> t{q.w(), p};
+  if (t == Quaternion<T>{}) return {q, UnitQuaternion<T>{}};
+  const UnitQuaternion<T> twist = t.normalized();
+  return {q * twist.conjugate(), twist};
+}
+
 /// q^t = cos(t theta) + u sin(t theta) for q = cos(theta) + u sin(theta), theta in
 /// [0, pi] taken from q itself (not from the shorter of q and -q), so that pow(q, 1/2)^2
 /// == q for every q, w < 0 included; pow(q, t) rotates by t times q's rotation angle
@@ -290,5 +450,7 @@ using UnitQuaterniond = UnitQuaternion<double>;
 using UnitQuaternionld = UnitQuaternion<long double>;
 
 }  // namespace hamilton
+
+#include "hamilton/euler.hpp"
 
 #endif  // HAMILTON_UNIT_QUATERNION_HPP

@@ -1,0 +1,170 @@
+// hamilton/euler.hpp - Euler and fixed (Tait-Bryan) angles: all 12 axis sequences,
+// intrinsic and extrinsic.
+//
+// Conventions, exactly SciPy's Rotation.from_euler / as_euler: angles[i] belongs to the
+// i-th letter of the sequence. Intrinsic rotations are about the moving axes, extrinsic
+// about the fixed ones: intrinsic XYZ (a, b, c) is R = Rx(a) Ry(b) Rz(c); extrinsic XYZ
+// (a, b, c) is R = Rz(c) Ry(b) Rx(a) (so intrinsic ABC (a, b, c) equals extrinsic CBA
+// (c, b, a)). Canonical ranges: first and third angles in (-pi, pi]; the middle angle in
+// [-pi/2, pi/2] for Tait-Bryan sequences (three different axes) and [0, pi] for proper
+// Euler sequences (first axis == third axis). At exact gimbal lock (middle angle at an end
+// of its range) only the sum or difference of the outer angles is defined: as SciPy, the
+// third angle is 0 and the first takes the whole coupled rotation.
+//
+// to_euler is the direct quaternion method of Bernardes and Viollet (PLoS ONE 17(11),
+// 2022): the middle angle is 2 atan2(hypot(c, d), hypot(a, b)) and the outer angles are the
+// half-sum and half-difference atan2(b, a), atan2(d, c), so no acos or asin appears and,
+// unlike SciPy (which treats anything within 1e-7 rad of the lock as locked), nothing but
+// the exact lock is special: from_euler(to_euler(q)) == q to a few ulp arbitrarily close
+// to it.
+#ifndef HAMILTON_EULER_HPP
+#define HAMILTON_EULER_HPP
+
+#include "hamilton/math.hpp"
+#include "hamilton/quaternion.hpp"
+#include "hamilton/unit_quaternion.hpp"
+#include "hamilton/vector3.hpp"
+
+namespace hamilton {
+
+/// The twelve axis sequences: six Tait-Bryan (three different axes), six proper Euler.
+enum class EulerAxes : int { XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ };
+
+/// Intrinsic: about the moving (body) axes. Extrinsic: about the fixed (world) axes.
+enum class EulerFrame : int { intrinsic, extrinsic };
+
+namespace detail {
+
+struct AxisTriple {
+  int first, second, third;  // 0 = x, 1 = y, 2 = z, in the order of the sequence's letters
+};
+
+constexpr AxisTriple axes_of(EulerAxes seq) noexcept {
+  switch (seq) {
+    case EulerAxes::XYZ: return {0, 1, 2};
+    case EulerAxes::XZY: return {0, 2, 1};
+    case EulerAxes::YXZ: return {1, 0, 2};
+    case EulerAxes::YZX: return {1, 2, 0};
+    case EulerAxes::ZXY: return {2, 0, 1};
+    case EulerAxes::ZYX: return {2, 1, 0};
+    case EulerAxes::XYX: return {0, 1, 0};
+    case EulerAxes::XZX: return {0, 2, 0};
+    case EulerAxes::YXY: return {1, 0, 1};
+    case EulerAxes::YZY: return {1, 2, 1};
+    case EulerAxes::ZXZ: return {2, 0, 2};
+    case EulerAxes::ZYZ: return {2, 1, 2};
+  }
+  return {0, 1, 2};
+}
+
+template <class T>
+constexpr UnitQuaternion<T> elementary(int axis, T angle) noexcept {
+  const auto sc = math::sin_cos(angle / T(2));
+  Vector3<T> v;
+  v[static_cast<std::size_t>(axis)] = sc.sin;
+  return UnitQuaternion<T>::unchecked(Quaternion<T>{sc.cos, v});
+}
+
+// Into (-pi, pi]: atan2 sums and differences lie in [-2 pi, 2 pi].
+template <class T>
+constexpr T wrap_angle(T a) noexcept {
+  constexpr T pi = math::pi<T>;
+  constexpr T two_pi = T(2) * math::pi<T>;
+  if (a > pi) a -= two_pi;
+  if (a <= -pi) a += two_pi;
+  return a;
+}
+
+template <class T>
+constexpr T hypot2(T a, T b) noexcept {
+  return Vector3<T>{a, b, T(0)}.norm();
+}
+
+template <class T>
+constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerAxes seq,
+                                                EulerFrame frame) noexcept {
+  const detail::AxisTriple ax = detail::axes_of(seq);
+  const UnitQuaternion<T> q1 = detail::elementary(ax.first, angles[0]);
+  const UnitQuaternion<T> q2 = detail::elementary(ax.second, angles[1]);
+  const UnitQuaternion<T> q3 = detail::elementary(ax.third, angles[2]);
+  // Intrinsic: R = R1 R2 R3 (each later rotation about the already moved axes);
+  // extrinsic: R = R3 R2 R1 (the first rotation is applied first, about fixed axes).
+  const UnitQuaternion<T> q = frame == EulerFrame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  return q.quaternion().normalized();
+}
+
+template <class T>
+constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes seq,
+                                         EulerFrame frame) noexcept {
+  const detail::AxisTriple ax = detail::axes_of(seq);
+  const bool extrinsic = frame == EulerFrame::extrinsic;
+  // Work on the extrinsic form: intrinsic (a1, a2, a3) with angles (x, y, z) is extrinsic
+  // (a3, a2, a1) with angles (z, y, x).
+  const int i = extrinsic ? ax.first : ax.third;
+  const int j = ax.second;
+  const bool proper = ax.first == ax.third;
+  const int k = proper ? 3 - i - j : (extrinsic ? ax.third : ax.first);
+  const T sign = static_cast<T>((i - j) * (j - k) * (k - i) / 2);  // +1 cyclic, -1 not
+  const T qw = q.w();
+  const T qi = q.data()[i];
+  const T qj = q.data()[j];
+  const T qk = q.data()[k] * sign;
+  T a, b, c, d;
+  if (proper) {
+    a = qw;
+    b = qi;
+    c = qj;
+    d = qk;
+  } else {
+    // Rotating the frame turns the Tait-Bryan sequence into a proper one whose middle
+    // angle is larger by pi/2 (Bernardes and Viollet, section 2.2).
+    a = qw - qj;
+    b = qi + qk;
+    c = qj + qw;
+    d = qk - qi;
+  }
+  T middle = T(2) * math::atan2(detail::hypot2(c, d), detail::hypot2(a, b));
+  const T half_sum = math::atan2(b, a);
+  const T half_diff = math::atan2(d, c);
+  T e1, e3;  // the extrinsic first and third angles
+  const bool locked_sum = c == T(0) && d == T(0);   // middle at 0 (proper) / -pi/2 (TB)
+  const bool locked_diff = a == T(0) && b == T(0);  // middle at pi (proper) / +pi/2 (TB)
+  if (locked_sum || locked_diff) {
+    // Only e1 + e3 (or e3 - e1) is defined: SciPy's choice, the user's third angle 0.
+    const T coupled = locked_sum ? T(2) * half_sum : T(2) * half_diff;
+    if (extrinsic) {
+      e3 = T(0);
+      e1 = locked_sum ? coupled : -coupled;
+    } else {
+      e1 = T(0);
+      e3 = coupled;
+    }
+  } else {
+    e1 = half_sum - half_diff;
+    e3 = half_sum + half_diff;
+  }
+  if (!proper) {
+    middle -= math::pi<T> / T(2);
+    e3 *= sign;
+  }
+  e1 = detail::wrap_angle(e1);
+  e3 = detail::wrap_angle(e3);
+  return extrinsic ? Vector3<T>{e1, middle, e3} : Vector3<T>{e3, middle, e1};
+}
+
+}  // namespace detail
+
+template <class T>
+constexpr UnitQuaternion<T> UnitQuaternion<T>::from_euler(const Vector3<T>& angles, EulerAxes seq,
+                                                          EulerFrame frame) noexcept {
+  return detail::euler_to_quaternion(angles, seq, frame);
+}
+
+template <class T>
+constexpr Vector3<T> UnitQuaternion<T>::to_euler(EulerAxes seq, EulerFrame frame) const noexcept {
+  return detail::quaternion_to_euler(*this, seq, frame);
+}
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_EULER_HPP
