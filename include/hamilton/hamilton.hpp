@@ -8,6 +8,9 @@
 //   unit_quaternion.hpp  UnitQuaternion<T> (rotations, rotation vectors, pow, two-vector
 //                        alignment, swing-twist)
 //   euler.hpp            Euler and fixed angles (all 12 sequences, both frames)
+//   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
+//   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
+//   orthonormalize.hpp   orthonormalize, orthogonality_error
 //   io.hpp               operator<< (not included here, to keep <ostream> out)
 #ifndef HAMILTON_HAMILTON_HPP
 #define HAMILTON_HAMILTON_HPP
@@ -15,8 +18,12 @@
 #include "hamilton/euler.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
+#include "hamilton/orthonormalize.hpp"
 #include "hamilton/quaternion.hpp"
+#include "hamilton/rotation2d.hpp"
+#include "hamilton/transform.hpp"
 #include "hamilton/unit_quaternion.hpp"
+#include "hamilton/vector2.hpp"
 #include "hamilton/vector3.hpp"
 #include "hamilton/version.hpp"
 

@@ -9,6 +9,9 @@
 #include <ostream>
 
 #include "hamilton/matrix3.hpp"
+#include "hamilton/rotation2d.hpp"
+#include "hamilton/transform.hpp"
+#include "hamilton/vector2.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector3.hpp"
@@ -39,6 +42,21 @@ std::ostream& operator<<(std::ostream& os, const Matrix3<T>& m) {
     os << (r == 0 ? "[" : ", [") << m(r, 0) << ", " << m(r, 1) << ", " << m(r, 2) << ']';
   }
   return os << ']';
+}
+
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Vector2<T>& v) {
+  return os << "(x=" << v.x() << ", y=" << v.y() << ')';
+}
+
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Rotation2D<T>& r) {
+  return os << "(re=" << r.real() << ", im=" << r.imag() << ')';
+}
+
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Transform<T>& t) {
+  return os << "{rotation=" << t.rotation() << ", translation=" << t.translation() << '}';
 }
 
 }  // namespace hamilton

@@ -1,0 +1,133 @@
+// hamilton/orthonormalize.hpp - bringing a drifted rotation matrix back to a rotation.
+#ifndef HAMILTON_ORTHONORMALIZE_HPP
+#define HAMILTON_ORTHONORMALIZE_HPP
+
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Geometry>  // brings Eigen/SVD
+
+#include "hamilton/math.hpp"
+#include "hamilton/matrix3.hpp"
+#include "hamilton/vector3.hpp"
+
+namespace hamilton {
+
+/// The classic methods. Costs are for one call on a 3x3 matrix.
+enum class Orthonormalization {
+  /// Columns in order: c0 normalised, c1 made orthogonal to c0 and normalised, c2 = c0 x c1.
+  /// About 30 flops and 2 square roots. Exactly orthonormal to rounding and always a
+  /// rotation (det +1), but biased: the first column keeps its direction, so the error is
+  /// pushed onto the others.
+  gram_schmidt,
+  /// The nearest rotation in the Frobenius norm: U diag(1, 1, det(U V^T)) V^T from the SVD
+  /// M = U S V^T (Eigen's JacobiSVD at run time; in constant evaluation the Newton
+  /// iteration below to convergence, the same matrix for det M > 0). Unbiased and optimal;
+  /// the most expensive (an SVD, some hundreds of flops).
+  nearest,
+  /// Newton's iteration for the orthogonal polar factor, X <- (g X + X^-T / g) / 2 with
+  /// Higham's scaling g = sqrt(|X^-1|_F / |X|_F), until it stops changing (quadratic
+  /// convergence: 3 to 6 iterations of about 60 flops for a drifted matrix). The result is
+  /// the nearest orthogonal matrix: a rotation for det M > 0, a reflection for det M < 0.
+  /// A singular M gives NaN.
+  newton_higham,
+  /// One step R (3 I - R^T R) / 2 (the first-order Newton-Schulz correction): 2 matrix
+  /// products, about 90 flops, no square root. Leaves an error of order e^2 from an error e:
+  /// for the small drift of repeated products, not for arbitrary matrices.
+  first_order
+};
+
+namespace detail {
+
+template <class T>
+constexpr T frobenius(const Matrix3<T>& m) noexcept {
+  T s = T(0);
+  for (std::size_t c = 0; c < 3; ++c) s += m.col(c).squared_norm();
+  return math::sqrt(s);
+}
+
+// M^-1 = adj(M) / det(M); singular M gives NaN entries.
+template <class T>
+constexpr Matrix3<T> inverse3(const Matrix3<T>& m) noexcept {
+  const Vector3<T> c0 = m.col(0), c1 = m.col(1), c2 = m.col(2);
+  const Vector3<T> r0 = c1.cross(c2), r1 = c2.cross(c0), r2 = c0.cross(c1);
+  const T det = c0.dot(r0);
+  if (det == T(0)) {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    return Matrix3<T>{nan, nan, nan, nan, nan, nan, nan, nan, nan};
+  }
+  return Matrix3<T>::from_rows(r0 / det, r1 / det, r2 / det);
+}
+
+template <class T>
+constexpr Matrix3<T> newton_polar(const Matrix3<T>& m) noexcept {
+  Matrix3<T> x = m;
+  for (int k = 0; k < 100; ++k) {
+    const Matrix3<T> xi = inverse3(x);
+    if (!(xi(0, 0) == xi(0, 0))) return xi;  // singular: NaN
+    // Higham's scaling for the early iterations; plain Newton once nearly converged.
+    T g = T(1);
+    if (k < 4) g = math::sqrt(frobenius(xi) / frobenius(x));
+    const Matrix3<T> next = (g * x + xi.transpose() * (T(1) / g)) * T(0.5);
+    const T change = frobenius(next - x);
+    x = next;
+    if (change <= T(4) * std::numeric_limits<T>::epsilon() && k >= 1) break;
+  }
+  return x;
+}
+
+// U diag(1, 1, det(U V^T)) V^T from Eigen's SVD (run time only: Eigen is not constexpr).
+template <class T>
+Matrix3<T> nearest_rotation_svd(const Matrix3<T>& m) {
+  const Eigen::Matrix<T, 3, 3> e = m.to_eigen();
+  const Eigen::JacobiSVD<Eigen::Matrix<T, 3, 3>> svd(e, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix<T, 3, 3> u = svd.matrixU();
+  const Eigen::Matrix<T, 3, 3> v = svd.matrixV();
+  const Eigen::Matrix<T, 3, 1> d(T(1), T(1),
+                                 (u * v.transpose()).determinant() < T(0) ? T(-1) : T(1));
+  return Matrix3<T>(Eigen::Matrix<T, 3, 3>(u * d.asDiagonal() * v.transpose()));
+}
+
+}  // namespace detail
+
+/// |M^T M - I|_F: zero exactly for orthogonal matrices.
+template <class T>
+constexpr T orthogonality_error(const Matrix3<T>& m) noexcept {
+  return detail::frobenius(m.transpose() * m - Matrix3<T>::identity());
+}
+
+/// M brought back to an orthonormal matrix by the chosen method (see Orthonormalization
+/// for cost and error behaviour of each). A zero or rank-deficient M gives NaN for
+/// newton_higham and nearest-in-constant-evaluation, and an unspecified orthonormal
+/// completion for gram_schmidt (zero columns are replaced by a perpendicular).
+template <class T>
+constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization method) noexcept {
+  switch (method) {
+    case Orthonormalization::gram_schmidt: {
+      const Vector3<T> c0 = m.col(0).normalized();
+      Vector3<T> c1 = (m.col(1) - c0 * c0.dot(m.col(1))).normalized();
+      if (c1 == Vector3<T>{}) {  // c1 parallel to c0 (or zero): any perpendicular
+        const Vector3<T> e = math::abs(c0[0]) < T(0.5) ? Vector3<T>::unit_x() : Vector3<T>::unit_y();
+        c1 = (e - c0 * c0.dot(e)).normalized();
+      }
+      return Matrix3<T>::from_columns(c0, c1, c0.cross(c1));
+    }
+    case Orthonormalization::first_order:
+      return m * (T(3) * Matrix3<T>::identity() - m.transpose() * m) * T(0.5);
+    case Orthonormalization::newton_higham:
+      return detail::newton_polar(m);
+    case Orthonormalization::nearest:
+      break;
+  }
+  if constexpr (math::StandardFloat<T>) {
+    if (!std::is_constant_evaluated()) return detail::nearest_rotation_svd(m);
+  }
+  // Constant evaluation: the polar factor by Newton; for det M < 0, the nearest rotation
+  // flips the direction of least stretch, which Newton cannot see, so negate instead.
+  const Matrix3<T> p = detail::newton_polar(m);
+  return p.determinant() < T(0) ? -p : p;
+}
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_ORTHONORMALIZE_HPP

@@ -1,0 +1,151 @@
+// hamilton/transform.hpp - Transform<T>, a rigid motion p -> R p + t, and Matrix4<T>, the
+// literal 4x4 matrix its homogeneous form is given as.
+#ifndef HAMILTON_TRANSFORM_HPP
+#define HAMILTON_TRANSFORM_HPP
+
+#include <cstddef>
+
+#include <Eigen/Geometry>
+
+#include "hamilton/matrix3.hpp"
+#include "hamilton/unit_quaternion.hpp"
+#include "hamilton/vector3.hpp"
+
+namespace hamilton {
+
+/// A 4x4 matrix of T; zero by default; entries in reading order, stored column-major.
+template <class T>
+class Matrix4 {
+ public:
+  using Scalar = T;
+  constexpr Matrix4() noexcept = default;
+  static constexpr Matrix4 identity() noexcept {
+    Matrix4 m;
+    for (std::size_t i = 0; i < 4; ++i) m(i, i) = T(1);
+    return m;
+  }
+  template <class Derived>
+    requires std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
+             (Derived::RowsAtCompileTime == 4) && (Derived::ColsAtCompileTime == 4) &&
+             std::is_same_v<typename Derived::Scalar, T>
+  Matrix4(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  {
+    const auto& m = e.eval();
+    for (Eigen::Index c = 0; c < 4; ++c) {
+      for (Eigen::Index r = 0; r < 4; ++r) m_[4 * c + r] = m.coeff(r, c);
+    }
+  }
+  operator Eigen::Matrix<T, 4, 4>() const {  // NOLINT(google-explicit-constructor)
+    return to_eigen();
+  }
+  [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
+    return Eigen::Map<const Eigen::Matrix<T, 4, 4>>(m_);
+  }
+  constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[4 * c + r]; }
+  constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+    return m_[4 * c + r];
+  }
+  [[nodiscard]] constexpr const T* data() const noexcept { return m_; }
+  friend constexpr Matrix4 operator*(const Matrix4& a, const Matrix4& b) noexcept {
+    Matrix4 p;
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (std::size_t r = 0; r < 4; ++r) {
+        T s = T(0);
+        for (std::size_t k = 0; k < 4; ++k) s += a(r, k) * b(k, c);
+        p(r, c) = s;
+      }
+    }
+    return p;
+  }
+  friend constexpr bool operator==(const Matrix4& a, const Matrix4& b) noexcept {
+    for (std::size_t i = 0; i < 16; ++i) {
+      if (!(a.m_[i] == b.m_[i])) return false;
+    }
+    return true;
+  }
+
+ private:
+  T m_[16]{};
+};
+
+/// A rigid motion of 3-space: p -> R p + t, R a rotation (UnitQuaternion), t a
+/// translation. Default: the identity. (a * b) applies b first.
+template <class T>
+class Transform {
+ public:
+  using Scalar = T;
+
+  constexpr Transform() noexcept = default;
+  constexpr Transform(const UnitQuaternion<T>& rotation, const Vector3<T>& translation) noexcept
+      : r_(rotation), t_(translation) {}
+  static constexpr Transform identity() noexcept { return {}; }
+
+  /// From a homogeneous matrix [R t; 0 1]: R through UnitQuaternion::from_matrix (so a
+  /// block that is not quite orthonormal gives the nearby rotation), t from the last
+  /// column. The bottom row is not read (a projective matrix is not a rigid motion).
+  static constexpr Transform from_matrix(const Matrix4<T>& m) noexcept {
+    const Matrix3<T> r{m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
+                       m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
+    return {UnitQuaternion<T>::from_matrix(r), Vector3<T>{m(0, 3), m(1, 3), m(2, 3)}};
+  }
+  /// From an Eigen isometry (its linear part through from_matrix).
+  explicit Transform(const Eigen::Transform<T, 3, Eigen::Isometry>& iso)
+      : Transform(UnitQuaternion<T>::from_matrix(Matrix3<T>(iso.linear())),
+                  Vector3<T>(iso.translation())) {}
+  [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> to_isometry() const {
+    Eigen::Transform<T, 3, Eigen::Isometry> iso = Eigen::Transform<T, 3, Eigen::Isometry>::Identity();
+    iso.linear() = r_.to_matrix().to_eigen();
+    iso.translation() = t_.to_eigen();
+    return iso;
+  }
+
+  [[nodiscard]] constexpr const UnitQuaternion<T>& rotation() const noexcept { return r_; }
+  [[nodiscard]] constexpr const Vector3<T>& translation() const noexcept { return t_; }
+
+  /// R p + t.
+  [[nodiscard]] constexpr Vector3<T> apply_to_point(const Vector3<T>& p) const noexcept {
+    return r_.rotate(p) + t_;
+  }
+  /// R d: directions (differences of points) are not translated.
+  [[nodiscard]] constexpr Vector3<T> apply_to_direction(const Vector3<T>& d) const noexcept {
+    return r_.rotate(d);
+  }
+  /// The inverse motion p -> R^-1 (p - t).
+  [[nodiscard]] constexpr Transform inverse() const noexcept {
+    const UnitQuaternion<T> ri = r_.inverse();
+    return {ri, -ri.rotate(t_)};
+  }
+  /// [R t; 0 0 0 1].
+  [[nodiscard]] constexpr Matrix4<T> to_matrix() const noexcept {
+    const Matrix3<T> r = r_.to_matrix();
+    Matrix4<T> m = Matrix4<T>::identity();
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) m(i, j) = r(i, j);
+      m(i, 3) = t_[i];
+    }
+    return m;
+  }
+
+  /// Composition: (a * b)(p) == a(b(p)).
+  friend constexpr Transform operator*(const Transform& a, const Transform& b) noexcept {
+    return {a.r_ * b.r_, a.r_.rotate(b.t_) + a.t_};
+  }
+  /// Applies the transform to a point.
+  friend constexpr Vector3<T> operator*(const Transform& a, const Vector3<T>& p) noexcept {
+    return a.apply_to_point(p);
+  }
+  friend constexpr bool operator==(const Transform& a, const Transform& b) noexcept {
+    return a.r_ == b.r_ && a.t_ == b.t_;
+  }
+
+ private:
+  UnitQuaternion<T> r_{};
+  Vector3<T> t_{};
+};
+
+using Transformf = Transform<float>;
+using Transformd = Transform<double>;
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_TRANSFORM_HPP

@@ -1,0 +1,117 @@
+// hamilton/vector2.hpp - Vector2<T> and Matrix2<T>, literal 2-D value types for
+// Rotation2D, converting to and from Eigen's fixed-size 2-vectors and 2x2 matrices.
+#ifndef HAMILTON_VECTOR2_HPP
+#define HAMILTON_VECTOR2_HPP
+
+#include <cstddef>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "hamilton/math.hpp"
+
+namespace hamilton {
+
+/// Eigen expressions of shape R x C and scalar T.
+template <class Derived, class T, int R, int C>
+concept EigenShape = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
+                     Derived::RowsAtCompileTime == R && Derived::ColsAtCompileTime == C &&
+                     std::is_same_v<typename Derived::Scalar, T>;
+
+/// A 2-vector of T; zero by default; exactly two T, aligned as T.
+template <class T>
+class Vector2 {
+ public:
+  using Scalar = T;
+  constexpr Vector2() noexcept = default;
+  constexpr Vector2(T x, T y) noexcept : v_{x, y} {}
+  template <class Derived>
+    requires EigenShape<Derived, T, 2, 1>
+  Vector2(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  {
+    const auto& v = e.eval();
+    v_[0] = v.coeff(0);
+    v_[1] = v.coeff(1);
+  }
+  operator Eigen::Matrix<T, 2, 1>() const {  // NOLINT(google-explicit-constructor)
+    return to_eigen();
+  }
+  [[nodiscard]] Eigen::Matrix<T, 2, 1> to_eigen() const {
+    return Eigen::Matrix<T, 2, 1>(v_[0], v_[1]);
+  }
+  constexpr T& operator[](std::size_t i) noexcept { return v_[i]; }
+  constexpr const T& operator[](std::size_t i) const noexcept { return v_[i]; }
+  [[nodiscard]] constexpr const T& x() const noexcept { return v_[0]; }
+  [[nodiscard]] constexpr const T& y() const noexcept { return v_[1]; }
+  [[nodiscard]] constexpr const T* data() const noexcept { return v_; }
+  [[nodiscard]] constexpr T dot(const Vector2& b) const noexcept {
+    return v_[0] * b.v_[0] + v_[1] * b.v_[1];
+  }
+  friend constexpr Vector2 operator+(const Vector2& a, const Vector2& b) noexcept {
+    return {a.v_[0] + b.v_[0], a.v_[1] + b.v_[1]};
+  }
+  friend constexpr Vector2 operator-(const Vector2& a, const Vector2& b) noexcept {
+    return {a.v_[0] - b.v_[0], a.v_[1] - b.v_[1]};
+  }
+  friend constexpr Vector2 operator*(T s, const Vector2& a) noexcept {
+    return {s * a.v_[0], s * a.v_[1]};
+  }
+  friend constexpr bool operator==(const Vector2& a, const Vector2& b) noexcept {
+    return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1];
+  }
+
+ private:
+  T v_[2]{};
+};
+
+/// A 2x2 matrix of T; zero by default; entries in reading order, stored column-major.
+template <class T>
+class Matrix2 {
+ public:
+  using Scalar = T;
+  constexpr Matrix2() noexcept = default;
+  constexpr Matrix2(T m00, T m01, T m10, T m11) noexcept : m_{m00, m10, m01, m11} {}
+  template <class Derived>
+    requires EigenShape<Derived, T, 2, 2>
+  Matrix2(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  {
+    const auto& m = e.eval();
+    m_[0] = m.coeff(0, 0);
+    m_[1] = m.coeff(1, 0);
+    m_[2] = m.coeff(0, 1);
+    m_[3] = m.coeff(1, 1);
+  }
+  operator Eigen::Matrix<T, 2, 2>() const {  // NOLINT(google-explicit-constructor)
+    return to_eigen();
+  }
+  [[nodiscard]] Eigen::Matrix<T, 2, 2> to_eigen() const {
+    return Eigen::Map<const Eigen::Matrix<T, 2, 2>>(m_);
+  }
+  constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[2 * c + r]; }
+  constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+    return m_[2 * c + r];
+  }
+  [[nodiscard]] constexpr const T* data() const noexcept { return m_; }
+  friend constexpr Matrix2 operator*(const Matrix2& a, const Matrix2& b) noexcept {
+    return {a(0, 0) * b(0, 0) + a(0, 1) * b(1, 0), a(0, 0) * b(0, 1) + a(0, 1) * b(1, 1),
+            a(1, 0) * b(0, 0) + a(1, 1) * b(1, 0), a(1, 0) * b(0, 1) + a(1, 1) * b(1, 1)};
+  }
+  friend constexpr Vector2<T> operator*(const Matrix2& a, const Vector2<T>& v) noexcept {
+    return {a(0, 0) * v[0] + a(0, 1) * v[1], a(1, 0) * v[0] + a(1, 1) * v[1]};
+  }
+  friend constexpr bool operator==(const Matrix2& a, const Matrix2& b) noexcept {
+    return a.m_[0] == b.m_[0] && a.m_[1] == b.m_[1] && a.m_[2] == b.m_[2] && a.m_[3] == b.m_[3];
+  }
+
+ private:
+  T m_[4]{};
+};
+
+using Vector2d = Vector2<double>;
+using Vector2f = Vector2<float>;
+using Matrix2d = Matrix2<double>;
+using Matrix2f = Matrix2<float>;
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_VECTOR2_HPP
