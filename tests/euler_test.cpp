@@ -1,0 +1,251 @@
+// Euler and fixed angles: all 24 conventions against explicit products of elementary
+// rotation matrices, round trips with canonical ranges, the gimbal lock and its
+// neighbourhood, and a table of SciPy 1.10 results (tests/data/).
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <hamilton/euler.hpp>
+#include <hamilton/io.hpp>
+
+#include "support.hpp"
+
+using hamilton::EulerAxes;
+using hamilton::EulerFrame;
+using hamilton::Matrix3;
+using hamilton::UnitQuaternion;
+using hamilton::Vector3;
+
+namespace {
+
+constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+
+constexpr EulerAxes all_axes[] = {EulerAxes::XYZ, EulerAxes::XZY, EulerAxes::YXZ, EulerAxes::YZX,
+                                  EulerAxes::ZXY, EulerAxes::ZYX, EulerAxes::XYX, EulerAxes::XZX,
+                                  EulerAxes::YXY, EulerAxes::YZY, EulerAxes::ZXZ, EulerAxes::ZYZ};
+constexpr const char* axes_name[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+                                     "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+
+int letter(EulerAxes a, int i) {
+  const char* n = axes_name[static_cast<int>(a)];
+  return n[i] - 'X';
+}
+bool is_proper(EulerAxes a) { return letter(a, 0) == letter(a, 2); }
+
+// The elementary rotation matrix about coordinate axis `axis`, written out by hand in
+// long double (independent of the quaternion code).
+struct M3 {
+  long double m[3][3];
+};
+M3 elementary(int axis, long double t) {
+  const long double c = std::cos(t), s = std::sin(t);
+  switch (axis) {
+    case 0: return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+    case 1: return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+    default: return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+  }
+}
+M3 mul(const M3& a, const M3& b) {
+  M3 r{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      long double s = 0;
+      for (int k = 0; k < 3; ++k) s += a.m[i][k] * b.m[k][j];
+      r.m[i][j] = s;
+    }
+  }
+  return r;
+}
+
+template <class T>
+long double component_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
+  long double plus = 0, minus = 0;
+  for (int i = 0; i < 4; ++i) {
+    plus = std::fmax(plus, std::fabs(static_cast<long double>(a.data()[i]) - b.data()[i]));
+    minus = std::fmax(minus, std::fabs(static_cast<long double>(a.data()[i]) + b.data()[i]));
+  }
+  return std::fmin(plus, minus);  // as rotations: q and -q are the same
+}
+
+template <class T>
+Vector3<T> random_canonical_angles(std::mt19937_64& g, EulerAxes axes) {
+  std::uniform_real_distribution<long double> outer(-pi_l, pi_l);
+  std::uniform_real_distribution<long double> tb(-pi_l / 2, pi_l / 2);
+  std::uniform_real_distribution<long double> pe(0, pi_l);
+  return {static_cast<T>(outer(g)), static_cast<T>(is_proper(axes) ? pe(g) : tb(g)),
+          static_cast<T>(outer(g))};
+}
+
+template <class T>
+bool in_canonical_range(const Vector3<T>& a, EulerAxes axes) {
+  const T pi = static_cast<T>(pi_l);
+  const bool outer = a[0] > -pi && a[0] <= pi && a[2] > -pi && a[2] <= pi;
+  const bool middle = is_proper(axes) ? (a[1] >= 0 && a[1] <= pi) : (a[1] >= -pi / 2 && a[1] <= pi / 2);
+  return outer && middle && std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+struct ScipyCase {
+  EulerAxes axes;
+  bool extrinsic;
+  double w, x, y, z;
+  double a0, a1, a2;
+  bool locked;
+};
+constexpr ScipyCase scipy_cases[] = {
+#include "data/scipy_euler_cases.inc"
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24 conventions",
+                   "[euler]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(40);
+  std::uniform_real_distribution<long double> any(-4.0L, 4.0L);  // not only canonical
+  for (const EulerAxes axes : all_axes) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      for (int n = 0; n < 500; ++n) {
+        const Vector3<T> a{static_cast<T>(any(g)), static_cast<T>(any(g)), static_cast<T>(any(g))};
+        const M3 r1 = elementary(letter(axes, 0), a[0]);
+        const M3 r2 = elementary(letter(axes, 1), a[1]);
+        const M3 r3 = elementary(letter(axes, 2), a[2]);
+        // Intrinsic: R = R1 R2 R3; extrinsic: R = R3 R2 R1.
+        const M3 want = frame == EulerFrame::intrinsic ? mul(mul(r1, r2), r3) : mul(mul(r3, r2), r1);
+        const Matrix3<T> got = UnitQuaternion<T>::from_euler(a, axes, frame).to_matrix();
+        long double err = 0;
+        for (std::size_t i = 0; i < 3; ++i) {
+          for (std::size_t j = 0; j < 3; ++j) err = std::fmax(err, std::fabs(got(i, j) - want.m[i][j]));
+        }
+        INFO(axes_name[static_cast<int>(axes)] << (frame == EulerFrame::intrinsic ? " intrinsic" : " extrinsic")
+                                              << " angles " << a);
+        CHECK(err <= 16 * test::eps<T>);
+      }
+    }
+  }
+  // The two worked conventions, by hand: intrinsic ZYX (a, b, c) = Rz(a) Ry(b) Rx(c)
+  // and extrinsic XYZ (a, b, c) = Rz(c) Ry(b) Rx(a) are the same rotation.
+  const Vector3<T> a{T(0.3), T(-0.2), T(1.1)};
+  const auto zyx = UnitQuaternion<T>::from_euler(a, EulerAxes::ZYX, EulerFrame::intrinsic);
+  const auto xyz = UnitQuaternion<T>::from_euler(Vector3<T>{a[2], a[1], a[0]}, EulerAxes::XYZ,
+                                                 EulerFrame::extrinsic);
+  CHECK(component_diff(zyx, xyz) <= 2 * test::eps<T>);
+}
+
+TEMPLATE_TEST_CASE("to_euler round-trips 10000 random rotations in every convention, in canonical ranges",
+                   "[euler]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(41);
+  for (const EulerAxes axes : all_axes) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      long double worst = 0;
+      for (int n = 0; n < 10000 / 12; ++n) {
+        const auto r = test::random_ref_rotation(g);
+        const auto q = UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
+                                                    static_cast<T>(r.y), static_cast<T>(r.z));
+        const Vector3<T> e = q.to_euler(axes, frame);
+        INFO(axes_name[static_cast<int>(axes)] << " q " << q << " angles " << e);
+        CHECK(in_canonical_range(e, axes));
+        const long double d = component_diff(UnitQuaternion<T>::from_euler(e, axes, frame), q);
+        worst = std::fmax(worst, d);
+        CHECK(d <= 8 * test::eps<T>);
+        // Canonical angles come back as themselves (away from the lock, where the split
+        // of the outer angles is well conditioned).
+        const Vector3<T> c = random_canonical_angles<T>(g, axes);
+        const T lock_distance = is_proper(axes) ? std::fmin(c[1], static_cast<T>(pi_l) - c[1])
+                                                : static_cast<T>(pi_l / 2) - std::fabs(c[1]);
+        if (lock_distance > T(0.1) && std::fabs(c[0]) < T(3.1) && std::fabs(c[2]) < T(3.1)) {
+          const Vector3<T> back = UnitQuaternion<T>::from_euler(c, axes, frame).to_euler(axes, frame);
+          CHECK((back - c).norm() <= 64 * test::eps<T>);
+        }
+      }
+      CHECK(worst <= 8 * test::eps<T>);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce the rotation",
+                   "[euler]", float, double, long double) {
+  using T = TestType;
+  for (const EulerAxes axes : all_axes) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      const long double locks[] = {is_proper(axes) ? 0.0L : pi_l / 2, is_proper(axes) ? pi_l : -pi_l / 2};
+      for (const long double lock : locks) {
+        for (const long double delta : {1e-3L, 1e-6L, 1e-7L, 1e-9L, 1e-12L, 1e-15L, 0.0L}) {
+          for (const long double side : {-1.0L, 1.0L}) {
+            const Vector3<T> a{T(0.7), static_cast<T>(lock + side * delta), T(-0.4)};
+            const auto q = UnitQuaternion<T>::from_euler(a, axes, frame);
+            const Vector3<T> e = q.to_euler(axes, frame);
+            INFO(axes_name[static_cast<int>(axes)] << " lock " << static_cast<double>(lock)
+                                                  << " delta " << static_cast<double>(side * delta)
+                                                  << " angles " << e);
+            CHECK(std::isfinite(e[0]));
+            CHECK(std::isfinite(e[1]));
+            CHECK(std::isfinite(e[2]));
+            // SciPy misses by up to 2e-7 rad here; the requirement is a few ulp.
+            CHECK(component_diff(UnitQuaternion<T>::from_euler(e, axes, frame), q) <= 8 * test::eps<T>);
+          }
+        }
+      }
+    }
+  }
+  // An exactly locked quaternion: pure rotation about the shared axis for proper
+  // sequences (q = cos + sin e_i, the middle angle exactly 0): SciPy's convention puts
+  // it all in the first angle and sets the third to 0.
+  for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+    const auto q = UnitQuaternion<T>::from_axis_angle(Vector3<T>::unit_z(), T(1));
+    const Vector3<T> e = q.to_euler(EulerAxes::ZXZ, frame);
+    CHECK(e[2] == 0);
+    CHECK(e[1] == 0);
+    CHECK(std::fabs(e[0] - T(1)) <= 2 * test::eps<T>);
+    // Tait-Bryan ZYX at +pi/2: exactly locked quaternion built from products with zeros.
+    const T h = static_cast<T>(std::sqrt(0.5L));
+    const auto ql = UnitQuaternion<T>::from_wxyz(h, 0, h, 0);  // pi/2 about y
+    const Vector3<T> f = ql.to_euler(EulerAxes::ZYX, frame);
+    CHECK(f[2] == 0);
+    CHECK(std::fabs(f[1] - static_cast<T>(pi_l / 2)) <= 2 * test::eps<T>);
+    CHECK(component_diff(UnitQuaternion<T>::from_euler(f, EulerAxes::ZYX, frame), ql) <= 4 * test::eps<T>);
+  }
+}
+
+TEST_CASE("to_euler agrees with SciPy 1.10's as_euler on the committed table", "[euler]") {
+  int compared = 0, locked = 0;
+  for (const ScipyCase& c : scipy_cases) {
+    const EulerFrame frame = c.extrinsic ? EulerFrame::extrinsic : EulerFrame::intrinsic;
+    const auto q = UnitQuaternion<double>::from_wxyz(c.w, c.x, c.y, c.z);
+    const Vector3<double> e = q.to_euler(c.axes, frame);
+    const Vector3<double> s{c.a0, c.a1, c.a2};
+    INFO(axes_name[static_cast<int>(c.axes)] << (c.extrinsic ? " extrinsic" : " intrinsic")
+                                            << " q " << q << " ours " << e << " scipy " << s);
+    // Both triples are the rotation (SciPy's to its own accuracy, 1e-7 near the lock).
+    CHECK(component_diff(UnitQuaternion<double>::from_euler(s, c.axes, frame), q) <= 2e-7);
+    CHECK(component_diff(UnitQuaternion<double>::from_euler(e, c.axes, frame), q) <= 8 * test::eps<double>);
+    if (c.locked) {
+      // SciPy's middle angle is itself off by up to 1e-7 there; ours is the rotation's.
+      CHECK(std::fabs(e[1] - s[1]) <= 1e-7);
+      ++locked;
+      continue;
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      double d = std::fabs(e[i] - s[i]);
+      if (std::fabs(d - 2 * 3.141592653589793) < 1e-9) d = 0;  // -pi and pi: same angle
+      CHECK(d <= 1e-9);
+    }
+    ++compared;
+  }
+  std::printf("SciPy table: %d rotations compared angle by angle, %d at gimbal lock\n", compared,
+              locked);
+  CHECK(compared >= 24 * 40);
+}
+
+TEST_CASE("Eigen's ZYX example comes back as it went in", "[euler]") {
+  // Eigen's eulerAngles(2, 1, 0) returns (pi - 0.1, pi - 0.05, pi - 0.02) for this one.
+  const Vector3<double> a{-0.1, 0.05, -0.02};
+  const auto q = UnitQuaternion<double>::from_euler(a, EulerAxes::ZYX, EulerFrame::intrinsic);
+  const Eigen::Quaterniond e = Eigen::AngleAxisd(-0.1, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(-0.02, Eigen::Vector3d::UnitX());
+  CHECK(component_diff(q, UnitQuaternion<double>(e)) <= 2 * test::eps<double>);
+  CHECK((q.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic) - a).norm() <= 4 * test::eps<double>);
+}
