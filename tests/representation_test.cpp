@@ -4,11 +4,14 @@
 #include <limits>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include <hamilton/hamilton.hpp>
 #include <hamilton/io.hpp>
 
 #include "support.hpp"
 
+using hamilton::Matrix3;
 using hamilton::Quaternion;
 using hamilton::UnitQuaternion;
 using hamilton::Vector3;
@@ -165,4 +168,215 @@ TEMPLATE_TEST_CASE("pow follows q^t = cos(t theta) + u sin(t theta) and pow(q, 1
   // For w >= 0, pow(q, t) rotates by t times the angle.
   const U r = U::from_axis_angle(Vector3<T>{0, 1, 1}, T(1.2));
   CHECK(std::fabs(hamilton::pow(r, T(0.25)).angle() - T(0.3)) <= 4 * test::eps<T>);
+}
+
+// ---------------------------------------------------------------------------------------
+// exp and log of general quaternions.
+
+namespace {
+template <class T>
+long double qdiff(const Quaternion<T>& a, const Quaternion<T>& b) {
+  return std::fmax(std::fmax(std::fabs(static_cast<long double>(a.w()) - b.w()),
+                             std::fabs(static_cast<long double>(a.x()) - b.x())),
+                   std::fmax(std::fabs(static_cast<long double>(a.y()) - b.y()),
+                             std::fabs(static_cast<long double>(a.z()) - b.z())));
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other", "[representation]",
+                   float, double, long double) {
+  using T = TestType;
+  using Q = Quaternion<T>;
+  auto g = test::rng(33);
+  std::uniform_real_distribution<long double> d(-2.0L, 2.0L);
+  for (int n = 0; n < 10000; ++n) {
+    const Q q{static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g))};
+    // e^q = e^w (cos|v| + v sin|v|/|v|), in long double.
+    const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+    const long double nv = std::sqrt(x * x + y * y + z * z);
+    const long double ew = std::exp(w), f = ew * std::sin(nv) / nv;
+    const Q want{static_cast<T>(ew * std::cos(nv)), static_cast<T>(x * f), static_cast<T>(y * f),
+                 static_cast<T>(z * f)};
+    const Q e = hamilton::exp(q);
+    CHECK(qdiff(e, want) <= 8 * test::eps<T> * ew * std::fmax(1.0L, nv));
+    // log(exp(q)) == q while |v| < pi (the principal branch); exp(log(q)) == q always.
+    if (nv < 3) CHECK(qdiff(hamilton::log(e), q) <= 16 * test::eps<T> * std::fmax(1.0L, nv));
+    CHECK(qdiff(hamilton::exp(hamilton::log(q)), q) <= 16 * test::eps<T> * std::fmax(T(1), q.norm()));
+  }
+  // exp of a pure quaternion v/2 is the rotation by v.
+  const Vector3<T> v{T(0.3), T(-1.2), T(0.4)};
+  const Q ev = hamilton::exp(Q{T(0), v * T(0.5)});
+  CHECK(qdiff(ev, UnitQuaternion<T>::from_rotation_vector(v).quaternion()) <= 4 * test::eps<T>);
+  // Exact at zero, series just above it.
+  CHECK(hamilton::exp(Q{}) == Q{1, 0, 0, 0});
+  CHECK(hamilton::log(Q{1, 0, 0, 0}) == Q{});
+  const long double h = std::sqrt(std::sqrt(static_cast<long double>(test::eps<T>)));
+  for (const long double f : {1e-20L, 0.5L, 0.999L, 1.001L, 2.0L}) {
+    const T s = static_cast<T>(h * f);
+    const Q e = hamilton::exp(Q{0, s, 0, 0});
+    CHECK(std::fabs(e.x() - std::sin(static_cast<long double>(s))) <= 2 * test::eps<T> * s);
+    CHECK(std::fabs(e.w() - std::cos(static_cast<long double>(s))) <= test::eps<T>);
+  }
+  // Documented special values.
+  const Q lm = hamilton::log(Q{-2, 0, 0, 0});
+  CHECK(std::fabs(lm.w() - std::log(T(2))) <= test::eps<T>);
+  CHECK(lm.x() == static_cast<T>(pi_l));
+  CHECK(hamilton::log(Q{}).w() == -std::numeric_limits<T>::infinity());
+  CHECK(std::isnan(hamilton::log(Q{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0}).w()));
+}
+
+TEMPLATE_TEST_CASE("pow(q, t) equals exp(t log q)", "[representation]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(34);
+  std::uniform_real_distribution<long double> tdist(-3.0L, 3.0L);
+  for (int n = 0; n < 2000; ++n) {
+    const auto r = test::random_ref_rotation(g);
+    const auto q = UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
+                                                static_cast<T>(r.y), static_cast<T>(r.z));
+    const T t = static_cast<T>(tdist(g));
+    const Quaternion<T> via_exp = hamilton::exp(t * hamilton::log(q.quaternion()));
+    CHECK(qdiff(hamilton::pow(q, t).quaternion(), via_exp) <= 16 * test::eps<T>);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// from_matrix, hardened.
+
+TEMPLATE_TEST_CASE("from_matrix is exact for scaled rotations and unit for every finite matrix",
+                   "[representation]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(35);
+  const T big = std::numeric_limits<T>::max() / T(8);
+  const T small = std::numeric_limits<T>::min() * T(8);
+  for (int n = 0; n < 2000; ++n) {
+    const auto r = test::random_ref_rotation(g);
+    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
+                             static_cast<T>(r.z));
+    const Matrix3<T> m = q.to_matrix();
+    for (const T s : {T(1), T(1e-3), T(3), T(1e20), big, small}) {
+      INFO("scale " << s);
+      CHECK(rotation_diff(U::from_matrix(s * m), q) <= 8 * test::eps<T>);
+    }
+    // A reflection -R gives R back (documented), whatever the scale.
+    CHECK(rotation_diff(U::from_matrix(T(-2) * m), q) <= 8 * test::eps<T>);
+    // Arbitrary finite matrices, huge entries included: a unit quaternion.
+    std::uniform_real_distribution<T> e(T(-1), T(1));
+    Matrix3<T> junk;
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) junk(i, j) = e(g) * (n % 3 == 0 ? big : T(1));
+    }
+    CHECK(std::fabs(U::from_matrix(junk).quaternion().norm() - 1) <= 4 * test::eps<T>);
+  }
+  CHECK(U::from_matrix(Matrix3<T>{}) == U::identity());
+  Matrix3<T> inf_m = Matrix3<T>::identity();
+  inf_m(0, 0) = std::numeric_limits<T>::infinity();
+  CHECK(std::isnan(U::from_matrix(inf_m).w()));
+  // diag(1, 1, -1), a mirror: the rotation of -M = diag(-1, -1, 1), pi about z.
+  CHECK(rotation_diff(U::from_matrix(Matrix3<T>{1, 0, 0, 0, 1, 0, 0, 0, -1}), U::from_wxyz(0, 0, 0, 1)) == 0);
+}
+
+// ---------------------------------------------------------------------------------------
+// from_two_vectors.
+
+TEMPLATE_TEST_CASE("from_two_vectors rotates a onto b to a few ulp, antiparallel included",
+                   "[representation]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(36);
+  std::uniform_real_distribution<long double> len(-30.0L, 30.0L);
+  for (int n = 0; n < 10000; ++n) {
+    const Vector3<T> a = random_unit<T>(g) * static_cast<T>(std::pow(10.0L, len(g)));
+    const Vector3<T> b = random_unit<T>(g) * static_cast<T>(std::pow(10.0L, len(g)));
+    const U q = U::from_two_vectors(a, b);
+    CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<T>);
+    CHECK((q * a.normalized() - b.normalized()).norm() <= 8 * test::eps<T>);
+    // The smallest rotation: its angle is the angle between a and b, its axis normal to both.
+    const long double ang = std::atan2(static_cast<long double>(a.normalized().cross(b.normalized()).norm()),
+                                       static_cast<long double>(a.normalized().dot(b.normalized())));
+    CHECK(std::fabs(q.angle() - ang) <= 16 * test::eps<T>);
+  }
+  // b = -a + e p for e down to 0 (Eigen loses 1.8e-5 at e = 1e-5 in double).
+  for (int n = 0; n < 200; ++n) {
+    const Vector3<T> a = random_unit<T>(g);
+    const Vector3<T> p = random_unit<T>(g);
+    for (const long double e : {1e-1L, 1e-3L, 1e-5L, 1e-7L, 1e-9L, 1e-12L, 1e-15L, 1e-20L, 1e-30L, 0.0L}) {
+      const Vector3<T> b = -a + p * static_cast<T>(e);
+      const U q = U::from_two_vectors(a, b);
+      INFO("e = " << static_cast<double>(e));
+      CHECK((q * a - b.normalized()).norm() <= 8 * test::eps<T>);
+      CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<T>);
+    }
+  }
+  const Vector3<T> a{1, 2, 3};
+  CHECK(U::from_two_vectors(a, T(5) * a) == U::identity());  // parallel: exactly the identity
+  const U half = U::from_two_vectors(a, -a);
+  CHECK(half.w() == 0);
+  CHECK(std::fabs(half.vec().dot(a)) <= 4 * test::eps<T>);  // a half-turn about an axis normal to a
+  CHECK(U::from_two_vectors(Vector3<T>{}, a) == U::identity());
+  CHECK(U::from_two_vectors(a, Vector3<T>{}) == U::identity());
+}
+
+// ---------------------------------------------------------------------------------------
+// Equality of rotations, swing-twist, Eigen's AngleAxis.
+
+TEMPLATE_TEST_CASE("q and -q are the same rotation: is_same_rotation and canonical",
+                   "[representation]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(37);
+  for (int n = 0; n < 1000; ++n) {
+    const auto r = test::random_ref_rotation(g);
+    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
+                             static_cast<T>(r.z));
+    CHECK(hamilton::is_same_rotation(q, -q));
+    CHECK(q.canonical() == (-q).canonical());
+    CHECK(q.canonical().w() >= 0);
+    const U other = q * U::from_axis_angle(Vector3<T>::unit_x(), T(1e-2));
+    CHECK(!hamilton::is_same_rotation(q, other));
+    CHECK(hamilton::is_same_rotation(q, other, T(1.1e-2)));
+  }
+  const U w0 = U::from_wxyz(0, -1, 0, 0);
+  CHECK(w0.canonical() == U::from_wxyz(0, 1, 0, 0));
+  CHECK(U::from_wxyz(0, 0, -1, 0).canonical() == U::from_wxyz(0, 0, 1, 0));
+}
+
+TEMPLATE_TEST_CASE("swing_twist splits q = swing * twist about the given axis", "[representation]",
+                   float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(38);
+  for (int n = 0; n < 2000; ++n) {
+    const auto r = test::random_ref_rotation(g);
+    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
+                             static_cast<T>(r.z));
+    const Vector3<T> axis = random_unit<T>(g) * T(3);
+    const auto st = hamilton::swing_twist(q, axis);
+    CHECK(component_diff(st.swing * st.twist, q) <= 8 * test::eps<T>);
+    const Vector3<T> n_hat = axis.normalized();
+    CHECK(st.twist.vec().cross(n_hat).norm() <= 4 * test::eps<T>);  // twist about the axis
+    CHECK(std::fabs(st.swing.vec().dot(n_hat)) <= 8 * test::eps<T>);  // swing normal to it
+  }
+  // q entirely a half-turn about x, twist axis z: no twist component, identity twist.
+  const U hx = U::from_wxyz(0, 1, 0, 0);
+  const auto st = hamilton::swing_twist(hx, Vector3<T>::unit_z());
+  CHECK(st.twist == U::identity());
+  CHECK(st.swing == hx);
+  CHECK(hamilton::swing_twist(hx, Vector3<T>{}).twist == U::identity());
+}
+
+TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(39);
+  std::uniform_real_distribution<T> ang(T(0), static_cast<T>(pi_l));
+  for (int n = 0; n < 1000; ++n) {
+    const Eigen::Matrix<T, 3, 1> axis = random_unit<T>(g).to_eigen();
+    const Eigen::AngleAxis<T> aa(ang(g), axis);
+    const U q(aa);
+    CHECK(rotation_diff(q, U(Eigen::Quaternion<T>(aa))) <= 4 * test::eps<T>);
+    const Eigen::AngleAxis<T> back = q.to_angle_axis();
+    CHECK(std::fabs(back.angle() - aa.angle()) <= 8 * test::eps<T>);
+    CHECK((back.axis() - aa.axis()).norm() <= 8 * test::eps<T>);
+  }
 }

@@ -179,6 +179,26 @@ constexpr T scale2(T x, int k) noexcept {
   return k >= 0 ? x * pow2_small<T>(k) : x / pow2_small<T>(-k);
 }
 
+// x * 2^k for any k, in steps that are exact while the value stays normal (so at most one
+// rounding, at the end, when the result is subnormal).
+template <class T>
+constexpr T scale2_any(T x, int k) noexcept {
+  while (k > 30) {
+    x *= pow2_small<T>(30);
+    k -= 30;
+  }
+  while (k < -30 && (x >= std::numeric_limits<T>::min() * pow2_small<T>(30) ||
+                     x <= -std::numeric_limits<T>::min() * pow2_small<T>(30))) {
+    x /= pow2_small<T>(30);
+    k += 30;
+  }
+  while (k < 0) {
+    x /= T(2);
+    ++k;
+  }
+  return k > 0 ? x * pow2_small<T>(k) : x;
+}
+
 template <class T>
 constexpr T sqrt_ce(T x) noexcept {
   if (is_nan(x)) return x;

@@ -7,9 +7,11 @@
 #ifndef HAMILTON_UNIT_QUATERNION_HPP
 #define HAMILTON_UNIT_QUATERNION_HPP
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
@@ -41,6 +43,44 @@ constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) no
             diff(a[0], b[1], a[1], b[0])};
   } else {
     return a.cross(b);
+  }
+}
+
+// v * 2^-k with its largest component in [1/2, 1): an exact scaling (components far
+// below the largest may lose bits to underflow, a relative change below eps^2). Zero
+// stays zero; a NaN or infinite component gives all NaN.
+template <class T>
+constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    T m = T(0);
+    bool bad = false;
+    for (std::size_t i = 0; i < 3; ++i) {
+      bad = bad || !(v[i] == v[i]) || math::abs(v[i]) == std::numeric_limits<T>::infinity();
+      if (math::abs(v[i]) > m) m = math::abs(v[i]);
+    }
+    if (bad) {
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      return {nan, nan, nan};
+    }
+    if (m == T(0)) return {};
+    int k = 0;
+    if (std::is_constant_evaluated()) {
+      T p = m;
+      while (p >= T(1)) {
+        p /= T(2);
+        ++k;
+      }
+      while (p < T(0.5)) {
+        p *= T(2);
+        --k;
+      }
+      return {math::detail::scale2_any(v[0], -k), math::detail::scale2_any(v[1], -k),
+              math::detail::scale2_any(v[2], -k)};
+    }
+    std::frexp(m, &k);
+    return {std::ldexp(v[0], -k), std::ldexp(v[1], -k), std::ldexp(v[2], -k)};
+  } else {
+    return v / v.norm();
   }
 }
 
@@ -210,24 +250,33 @@ class UnitQuaternion {
   }
 
   /// The smallest rotation taking the direction of a to the direction of b (any lengths):
-  /// axis a x b, angle atan2(|a x b|, a.b). Computed as (1 + a.b, a x b) normalised for
-  /// a.b >= 0 and as (|a x b|^2 / (1 - a.b), a x b) for a.b < 0, with a x b from exact
-  /// products, so that nothing cancels: near-antiparallel inputs b = -a + e p rotate a onto
-  /// b to a few ulp for every e down to 0. Parallel inputs give the identity exactly;
+  /// axis a x b, angle atan2(|a x b|, a.b). With a and b scaled by powers of two (exactly)
+  /// it is (|a||b| + a.b, a x b) normalised for a.b >= 0 and (|a x b|^2 / (|a||b| - a.b),
+  /// a x b) for a.b < 0, using (|a||b| + a.b)(|a||b| - a.b) = |a x b|^2, with a x b from
+  /// exact products: nothing cancels, so near-antiparallel inputs b = -a + e p rotate a onto
+  /// b to a few ulp for every e down to 0. Parallel inputs (b an exact positive multiple of
+  /// a) give the identity exactly;
   /// exactly antiparallel ones a half-turn about the axis a x e_k / |a x e_k|, e_k the
   /// coordinate axis least aligned with a. A zero vector gives the identity; NaN gives NaN.
   static constexpr UnitQuaternion from_two_vectors(const Vector3<T>& a,
                                                    const Vector3<T>& b) noexcept {
-    const Vector3<T> ua = a.normalized();
-    const Vector3<T> ub = b.normalized();
-    if (ua == Vector3<T>{} || ub == Vector3<T>{}) return {};
-    const Vector3<T> c = detail::accurate_cross(ua, ub);
-    const T d = ua.dot(ub);
-    if (d >= T(0)) return Quaternion<T>{T(1) + d, c}.normalized();
-    if (c == Vector3<T>{} && d == d) {
-      return UnitQuaternion(Quaternion<T>{T(0), detail::perpendicular(ua)});
+    // Scaled by powers of two only (exact), so that parallel inputs have an exactly zero
+    // cross product and every product below is in range.
+    const Vector3<T> as = detail::scale_to_unit_binade(a);
+    const Vector3<T> bs = detail::scale_to_unit_binade(b);
+    if (as == Vector3<T>{} || bs == Vector3<T>{}) return {};
+    if (!(as[0] == as[0]) || !(bs[0] == bs[0])) {
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
-    return Quaternion<T>{c.squared_norm() / (T(1) - d), c}.normalized();
+    const Vector3<T> c = detail::accurate_cross(as, bs);
+    const T d = as.dot(bs);
+    const T nn = as.norm() * bs.norm();
+    if (d >= T(0)) return Quaternion<T>{nn + d, c}.normalized();
+    if (c == Vector3<T>{}) {
+      return UnitQuaternion(Quaternion<T>{T(0), detail::perpendicular(as.normalized())});
+    }
+    return Quaternion<T>{c.squared_norm() / (nn - d), c}.normalized();
   }
 
   /// The rotation with the given Euler or fixed angles, in SciPy's conventions (see
