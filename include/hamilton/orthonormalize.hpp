@@ -15,8 +15,8 @@ namespace hamilton {
 
 /// The classic methods. Costs are for one call on a 3x3 matrix.
 enum class Orthonormalization {
-  /// Columns in order: c0 normalised, c1 made orthogonal to c0 and normalised, c2 = c0 x c1.
-  /// About 30 flops and 2 square roots. Exactly orthonormal to rounding and always a
+  /// Columns in order: c0 normalised, c1 made orthogonal to c0 (two passes) and
+  /// normalised, c2 = c0 x c1. About 45 flops and 3 square roots. Exactly orthonormal to rounding and always a
   /// rotation (det +1), but biased: the first column keeps its direction, so the error is
   /// pushed onto the others.
   gram_schmidt,
@@ -85,7 +85,10 @@ Matrix3<T> nearest_rotation_svd(const Matrix3<T>& m) {
   const Eigen::Matrix<T, 3, 3> v = svd.matrixV();
   const Eigen::Matrix<T, 3, 1> d(T(1), T(1),
                                  (u * v.transpose()).determinant() < T(0) ? T(-1) : T(1));
-  return Matrix3<T>(Eigen::Matrix<T, 3, 3>(u * d.asDiagonal() * v.transpose()));
+  // U and V are orthogonal only to some tens of eps; one Newton step (X + X^-T) / 2
+  // polishes the product to rounding.
+  const Matrix3<T> x(Eigen::Matrix<T, 3, 3>(u * d.asDiagonal() * v.transpose()));
+  return (x + inverse3(x).transpose()) * T(0.5);
 }
 
 }  // namespace detail
@@ -104,8 +107,12 @@ template <class T>
 constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization method) noexcept {
   switch (method) {
     case Orthonormalization::gram_schmidt: {
-      const Vector3<T> c0 = m.col(0).normalized();
+      Vector3<T> c0 = m.col(0).normalized();
+      if (c0 == Vector3<T>{}) c0 = Vector3<T>::unit_x();  // a zero first column
       Vector3<T> c1 = (m.col(1) - c0 * c0.dot(m.col(1))).normalized();
+      // Orthogonalise twice ("twice is enough", Kahan and Parlett): when the second
+      // column is nearly parallel to the first, one pass leaves mostly rounding noise.
+      c1 = (c1 - c0 * c0.dot(c1)).normalized();
       if (c1 == Vector3<T>{}) {  // c1 parallel to c0 (or zero): any perpendicular
         const Vector3<T> e = math::abs(c0[0]) < T(0.5) ? Vector3<T>::unit_x() : Vector3<T>::unit_y();
         c1 = (e - c0 * c0.dot(e)).normalized();
