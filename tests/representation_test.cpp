@@ -1,5 +1,6 @@
 // Rotation vectors and powers of unit quaternions (part of issue 3), against long-double
 // references written from the definitions and against the algebra (q^1/2 q^1/2 = q).
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -378,5 +379,54 @@ TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", f
     const Eigen::AngleAxis<T> back = q.to_angle_axis();
     CHECK(std::fabs(back.angle() - aa.angle()) <= 8 * test::eps<T>);
     CHECK((back.axis() - aa.axis()).norm() <= 8 * test::eps<T>);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Compile time against run time for every new function (the constexpr math differs from
+// std:: by at most 1 ulp, so the results agree to a few ulp of their scale).
+
+namespace {
+template <class T>
+struct Probe {
+  static constexpr int n = 14;
+  static constexpr auto compute = [] {
+    std::array<T, n> out{};
+    const UnitQuaternion<T> q = UnitQuaternion<T>::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2));
+    const Vector3<T> e = q.to_euler(hamilton::EulerAxes::YXZ, hamilton::EulerFrame::intrinsic);
+    out[0] = e[0];
+    out[1] = e[1];
+    out[2] = e[2];
+    const auto f = UnitQuaternion<T>::from_euler(Vector3<T>{T(2), T(-1), T(0.5)},
+                                                 hamilton::EulerAxes::ZXZ, hamilton::EulerFrame::extrinsic);
+    out[3] = f.w();
+    out[4] = f.x();
+    const auto tv = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 2, 3}, Vector3<T>{-1, T(-2.001), -3});
+    out[5] = tv.w();
+    out[6] = tv.y();
+    const Quaternion<T> ex = hamilton::exp(Quaternion<T>{T(0.2), T(0.4), T(-0.1), T(1.5)});
+    out[7] = ex.w();
+    out[8] = ex.z();
+    const Quaternion<T> lg = hamilton::log(Quaternion<T>{T(-0.2), T(0.4), T(-0.1), T(1.5)});
+    out[9] = lg.w();
+    out[10] = lg.x();
+    out[11] = hamilton::orthonormalize(Matrix3<T>{1, T(0.01), 0, T(0.02), 1, 0, 0, 0, T(1.01)},
+                                       hamilton::Orthonormalization::nearest)(0, 1);
+    out[12] = hamilton::Rotation2D<T>::from_angle(T(2.5)).angle();
+    out[13] = q.to_rotation_vector()[1];
+    return out;
+  };
+  static constexpr std::array<T, n> at_compile_time = compute();
+};
+}  // namespace
+
+TEMPLATE_TEST_CASE("the new functions give the same at compile time as at run time",
+                   "[representation]", float, double, long double) {
+  using T = TestType;
+  const auto runtime = Probe<T>::compute();
+  for (int i = 0; i < Probe<T>::n; ++i) {
+    INFO("probe " << i << ": compile time " << Probe<T>::at_compile_time[i] << ", run time " << runtime[i]);
+    CHECK(std::fabs(Probe<T>::at_compile_time[i] - runtime[i]) <=
+          8 * test::eps<T> * std::fmax(T(1), std::fabs(runtime[i])));
   }
 }

@@ -142,6 +142,73 @@ static_assert(layout_is_plain<float>() && layout_is_plain<double>() &&
               layout_is_plain<long double>());
 static_assert(sizeof(Quaternion<float>) == 16 && sizeof(UnitQuaternion<double>) == 32);
 
+template <class T>
+constexpr bool representations() {
+  constexpr T pi = math::pi<T>;
+  // exp / log
+  constexpr Quaternion<T> e = exp(Quaternion<T>{0, pi / 2, 0, 0});  // = i
+  static_assert(near(e.w(), T(0)) && near(e.x(), T(1)));
+  constexpr Quaternion<T> l = log(Quaternion<T>{0, 0, 2, 0});  // log 2 + (pi/2) j
+  static_assert(near(l.w(), math::log(T(2))) && near(l.y(), pi / 2));
+  static_assert(near(math::exp(T(1)), T(2.718281828459045235360287471352662498L)));
+  static_assert(near(math::log(T(10)), T(2.302585092994045684017991454684364208L)));
+  // Euler angles: intrinsic ZYX (a, b, c) == extrinsic XYZ (c, b, a), and round trips
+  constexpr Vector3<T> ang{T(0.3), T(-0.2), T(1.1)};
+  constexpr auto qe = UnitQuaternion<T>::from_euler(ang, EulerAxes::ZYX, EulerFrame::intrinsic);
+  constexpr auto qx = UnitQuaternion<T>::from_euler(Vector3<T>{T(1.1), T(-0.2), T(0.3)},
+                                                    EulerAxes::XYZ, EulerFrame::extrinsic);
+  static_assert(near(qe.w(), qx.w()) && near(qe.x(), qx.x()) && near(qe.z(), qx.z()));
+  constexpr Vector3<T> back = qe.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic);
+  static_assert(near(back[0], ang[0], T(16)) && near(back[1], ang[1], T(16)) &&
+                near(back[2], ang[2], T(16)));
+  constexpr Vector3<T> zxz =
+      UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(1)).to_euler(EulerAxes::ZXZ,
+                                                                            EulerFrame::extrinsic);
+  static_assert(near(zxz[0], T(1)) && zxz[1] == 0 && zxz[2] == 0);  // the lock: third is 0
+  // two vectors, canonical, same rotation, swing-twist
+  constexpr auto tv = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 0, 0}, Vector3<T>{0, 3, 0});
+  static_assert(near(tv.z(), math::sqrt(T(0.5))) && near(tv.w(), math::sqrt(T(0.5))));
+  static_assert(UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 2, 3}, Vector3<T>{2, 4, 6}) ==
+                UnitQuaternion<T>{});
+  constexpr auto anti = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 0, 0}, Vector3<T>{-1, 0, 0});
+  static_assert(anti.w() == 0 && anti.x() == 0);
+  static_assert((-tv).canonical() == tv);
+  static_assert(is_same_rotation(tv, -tv));
+  constexpr auto st = swing_twist(qe, Vector3<T>{0, 0, 1});
+  static_assert(near((st.swing * st.twist).w(), qe.w()) && st.twist.x() == 0 && st.twist.y() == 0);
+  // from_matrix of a scaled rotation and of a reflection
+  constexpr auto fm = UnitQuaternion<T>::from_matrix(T(5) * qe.to_matrix());
+  static_assert(near(fm.w(), qe.w()) && near(fm.y(), qe.y()));
+  constexpr auto fr = UnitQuaternion<T>::from_matrix(T(-1) * qe.to_matrix());
+  static_assert(near(fr.w(), qe.w()) && near(fr.y(), qe.y()));
+  // Rotation2D
+  constexpr auto r2 = Rotation2D<T>::from_angle(T(1)) * Rotation2D<T>::from_angle(T(0.5));
+  static_assert(near(r2.angle(), T(1.5)));
+  static_assert(near(interpolate(Rotation2D<T>{}, Rotation2D<T>::from_angle(T(3)), T(0.5)).angle(), T(1.5)));
+  static_assert(near(Rotation2D<T>::from_matrix(r2.to_matrix()).imag(), r2.imag()));
+  // Transform
+  constexpr Transform<T> tf{UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, pi / 2),
+                            Vector3<T>{1, 2, 3}};
+  constexpr Vector3<T> p = tf * Vector3<T>{1, 0, 0};
+  static_assert(near(p[0], T(1)) && near(p[1], T(3)) && near(p[2], T(3)));
+  constexpr Vector3<T> p0 = tf.inverse() * p;
+  static_assert(near(p0[0], T(1)) && near(p0[1], T(0)));
+  static_assert(near(Transform<T>::from_matrix(tf.to_matrix()).translation()[1], T(2)));
+  // orthonormalize
+  constexpr Matrix3<T> drift{1, T(0.01), 0, 0, 1, 0, 0, 0, 1};
+  static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::gram_schmidt)) <=
+                8 * std::numeric_limits<T>::epsilon());
+  static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::newton_higham)) <=
+                8 * std::numeric_limits<T>::epsilon());
+  static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::nearest)) <=
+                8 * std::numeric_limits<T>::epsilon());
+  static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::first_order)) < T(1e-3));
+  return true;
+}
+
+static_assert(representations<float>() && representations<double>() &&
+              representations<long double>());
+
 static_assert(algebra<float>() && algebra<double>() && algebra<long double>());
 static_assert(rotations<float>() && rotations<double>() && rotations<long double>());
 static_assert(value_types<float>() && value_types<double>() && value_types<long double>());
