@@ -30,4 +30,13 @@ add_test(NAME readme_example_matches
           "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/readme.cpp"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
 
+# Every example in the README's Representations section compiles.
+get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_includes 0 _eigen_include)
+add_test(NAME readme_snippets_compile
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+          "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+          "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.cmake")
+
 add_subdirectory(consumer)

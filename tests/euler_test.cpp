@@ -165,6 +165,35 @@ TEMPLATE_TEST_CASE("to_euler round-trips 10000 random rotations in every convent
   }
 }
 
+TEMPLATE_TEST_CASE("curated rotations round-trip in every convention", "[euler]", float, double,
+                   long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const T h = static_cast<T>(std::sqrt(0.5L));
+  const T tiny = T(1e-8);
+  const U cases[] = {
+      U::identity(),
+      U::from_wxyz(0, 1, 0, 0),                                     // pi about x
+      U::from_wxyz(0, 0, 1, 0),                                     // pi about y
+      U::from_wxyz(0, 0, 0, 1),                                     // pi about z
+      U::from_axis_angle(Vector3<T>{1, 2, 3}, tiny),                // 1e-8 rad
+      U::from_axis_angle(Vector3<T>{-1, 0, 2}, static_cast<T>(pi_l) - tiny),
+      U::from_wxyz(0, T(0.6), T(-0.8), 0),                          // w = 0
+      U::from_wxyz(T(-0.9), T(0.1), T(0.3), T(-0.2)),              // w < 0
+      U::from_wxyz(h, h, 0, 0), U::from_wxyz(h, 0, h, 0), U::from_wxyz(h, 0, 0, h),
+      U::from_wxyz(T(-1), 0, 0, 0)};
+  for (const EulerAxes axes : all_axes) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      for (const U& q : cases) {
+        const Vector3<T> e = q.to_euler(axes, frame);
+        INFO(axes_name[static_cast<int>(axes)] << " q " << q << " angles " << e);
+        CHECK(in_canonical_range(e, axes));
+        CHECK(component_diff(U::from_euler(e, axes, frame), q) <= 8 * test::eps<T>);
+      }
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce the rotation",
                    "[euler]", float, double, long double) {
   using T = TestType;

@@ -389,7 +389,7 @@ TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", f
 namespace {
 template <class T>
 struct Probe {
-  static constexpr int n = 14;
+  static constexpr std::size_t n = 14;
   static constexpr auto compute = [] {
     std::array<T, n> out{};
     const UnitQuaternion<T> q = UnitQuaternion<T>::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2));
@@ -424,7 +424,7 @@ TEMPLATE_TEST_CASE("the new functions give the same at compile time as at run ti
                    "[representation]", float, double, long double) {
   using T = TestType;
   const auto runtime = Probe<T>::compute();
-  for (int i = 0; i < Probe<T>::n; ++i) {
+  for (std::size_t i = 0; i < Probe<T>::n; ++i) {
     INFO("probe " << i << ": compile time " << Probe<T>::at_compile_time[i] << ", run time " << runtime[i]);
     CHECK(std::fabs(Probe<T>::at_compile_time[i] - runtime[i]) <=
           8 * test::eps<T> * std::fmax(T(1), std::fabs(runtime[i])));
