@@ -59,15 +59,6 @@ M3 mul(const M3& a, const M3& b) {
   return r;
 }
 
-template <class T>
-long double component_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
-  long double plus = 0, minus = 0;
-  for (int i = 0; i < 4; ++i) {
-    plus = std::fmax(plus, std::fabs(static_cast<long double>(a.data()[i]) - b.data()[i]));
-    minus = std::fmax(minus, std::fabs(static_cast<long double>(a.data()[i]) + b.data()[i]));
-  }
-  return std::fmin(plus, minus);  // as rotations: q and -q are the same
-}
 
 template <class T>
 Vector3<T> random_canonical_angles(std::mt19937_64& g, EulerAxes axes) {
@@ -97,6 +88,7 @@ constexpr ScipyCase scipy_cases[] = {
 #include "data/scipy_euler_cases.inc"
 };
 
+constexpr auto component_diff = [](const auto& a, const auto& b) { return test::rotation_diff(a, b); };
 }  // namespace
 
 TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24 conventions",

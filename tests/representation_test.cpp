@@ -21,15 +21,6 @@ namespace {
 
 constexpr long double pi_l = 3.141592653589793238462643383279502884L;
 
-template <class T>
-long double rotation_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
-  long double plus = 0, minus = 0;
-  for (int i = 0; i < 4; ++i) {
-    plus = std::fmax(plus, std::fabs(static_cast<long double>(a.data()[i]) - b.data()[i]));
-    minus = std::fmax(minus, std::fabs(static_cast<long double>(a.data()[i]) + b.data()[i]));
-  }
-  return std::fmin(plus, minus);
-}
 
 template <class T>
 long double component_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
@@ -62,6 +53,7 @@ Vector3<T> random_unit(std::mt19937_64& g) {
   return Vector3<T>{static_cast<T>(r.x), static_cast<T>(r.y), static_cast<T>(r.z)}.normalized();
 }
 
+using test::rotation_diff;
 }  // namespace
 
 TEMPLATE_TEST_CASE("from_rotation_vector is exp of v/2 for every length, on both sides of the series threshold",

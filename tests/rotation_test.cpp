@@ -58,16 +58,6 @@ long double max_abs_diff(const Vector3<T>& a, const long double (&b)[3]) {
                    std::fmax(std::fabs(a[1] - b[1]), std::fabs(a[2] - b[2])));
 }
 
-// Distance between two unit quaternions as rotations (q and -q are the same).
-template <class T>
-long double rotation_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
-  long double plus = 0, minus = 0;
-  for (int i = 0; i < 4; ++i) {
-    plus = std::fmax(plus, std::fabs(static_cast<long double>(a.data()[i]) - b.data()[i]));
-    minus = std::fmax(minus, std::fabs(static_cast<long double>(a.data()[i]) + b.data()[i]));
-  }
-  return std::fmin(plus, minus);
-}
 
 template <class T>
 Vector3<T> random_point(std::mt19937_64& g) {
@@ -77,6 +67,7 @@ Vector3<T> random_point(std::mt19937_64& g) {
 
 constexpr long double pi_l = 3.141592653589793238462643383279502884L;
 
+using test::rotation_diff;
 }  // namespace
 
 TEMPLATE_TEST_CASE("rotate equals q (0,p) conj(q) computed from the definition in long double",

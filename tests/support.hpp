@@ -83,6 +83,20 @@ inline void ref_rotate(const RefQuat& q, const long double p[3], long double out
   out[2] = r.z / n2;
 }
 
+/// The larger component difference of a and b as rotations (the smaller of |a - b| and
+/// |a + b| in the max norm, so q and -q count as equal). Works for any type with data()
+/// giving four scalars (hamilton's UnitQuaternion).
+template <class Q>
+long double rotation_diff(const Q& a, const Q& b) {
+  long double plus = 0, minus = 0;
+  for (int i = 0; i < 4; ++i) {
+    const long double x = a.data()[i], y = b.data()[i];
+    plus = std::fmax(plus, std::fabs(x - y));
+    minus = std::fmax(minus, std::fabs(x + y));
+  }
+  return std::fmin(plus, minus);
+}
+
 }  // namespace test
 
 #endif  // HAMILTON_TESTS_SUPPORT_HPP
