@@ -20,6 +20,8 @@
 #ifndef HAMILTON_EULER_HPP
 #define HAMILTON_EULER_HPP
 
+#include <limits>
+
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/unit_quaternion.hpp"
@@ -80,6 +82,18 @@ constexpr T hypot2(T a, T b) noexcept {
   return Vector3<T>{a, b, T(0)}.norm();
 }
 
+// p q - r t with exact products (Dekker), accurate to a few ulp of the result.
+template <class T>
+constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    const auto x = math::detail::two_prod(p, q);
+    const auto y = math::detail::two_prod(r, t);
+    return (x.hi - y.hi) + (x.lo - y.lo);
+  } else {
+    return p * q - r * t;
+  }
+}
+
 template <class T>
 constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerAxes seq,
                                                 EulerFrame frame) noexcept {
@@ -123,12 +137,26 @@ constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes s
     c = qj + qw;
     d = qk - qi;
   }
-  T middle = T(2) * math::atan2(detail::hypot2(c, d), detail::hypot2(a, b));
+  const T r_ab = detail::hypot2(a, b);
+  const T r_cd = detail::hypot2(c, d);
+  T middle;
+  if (proper) {
+    middle = T(2) * math::atan2(r_cd, r_ab);  // in [0, pi]
+  } else {
+    // 2 atan2(r_cd, r_ab) - pi/2 = atan2(r_cd^2 - r_ab^2, 2 r_ab r_cd), and
+    // r_cd^2 - r_ab^2 = 4 (qw qj - qi qk): no cancellation for small middle angles.
+    middle = math::atan2(T(2) * detail::diff_of_products(qw, qj, qi, qk), r_ab * r_cd);
+  }
   const T half_sum = math::atan2(b, a);
   const T half_diff = math::atan2(d, c);
   T e1, e3;  // the extrinsic first and third angles
-  const bool locked_sum = c == T(0) && d == T(0);   // middle at 0 (proper) / -pi/2 (TB)
-  const bool locked_diff = a == T(0) && b == T(0);  // middle at pi (proper) / +pi/2 (TB)
+  // At the lock one of the pairs vanishes. Within eps of it (relative), the other pair
+  // carries the whole rotation to rounding, so it is treated as locked: the result then
+  // matches SciPy's convention for rotations built at the lock in floating point, and
+  // from_euler(to_euler(q)) is still q to rounding.
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const bool locked_sum = r_cd <= eps * r_ab;   // middle at 0 (proper) / -pi/2 (TB)
+  const bool locked_diff = r_ab <= eps * r_cd;  // middle at pi (proper) / +pi/2 (TB)
   if (locked_sum || locked_diff) {
     // Only e1 + e3 (or e3 - e1) is defined: SciPy's choice, the user's third angle 0.
     const T coupled = locked_sum ? T(2) * half_sum : T(2) * half_diff;
@@ -143,10 +171,7 @@ constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes s
     e1 = half_sum - half_diff;
     e3 = half_sum + half_diff;
   }
-  if (!proper) {
-    middle -= math::pi<T> / T(2);
-    e3 *= sign;
-  }
+  if (!proper) e3 *= sign;
   e1 = detail::wrap_angle(e1);
   e3 = detail::wrap_angle(e3);
   return extrinsic ? Vector3<T>{e1, middle, e3} : Vector3<T>{e3, middle, e1};

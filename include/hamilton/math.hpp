@@ -179,24 +179,45 @@ constexpr T scale2(T x, int k) noexcept {
   return k >= 0 ? x * pow2_small<T>(k) : x / pow2_small<T>(-k);
 }
 
-// x * 2^k for any k, in steps that are exact while the value stays normal (so at most one
-// rounding, at the end, when the result is subnormal).
+// 2^k exactly, for any k from min_exponent - digits to max_exponent - 1.
 template <class T>
-constexpr T scale2_any(T x, int k) noexcept {
-  while (k > 30) {
-    x *= pow2_small<T>(30);
+constexpr T pow2_any(int k) noexcept {
+  T p = T(1);
+  while (k >= 30) {
+    p *= pow2_small<T>(30);
     k -= 30;
   }
-  while (k < -30 && (x >= std::numeric_limits<T>::min() * pow2_small<T>(30) ||
-                     x <= -std::numeric_limits<T>::min() * pow2_small<T>(30))) {
-    x /= pow2_small<T>(30);
+  while (k <= -30) {
+    p /= pow2_small<T>(30);  // exact: powers of two down to denorm_min are representable
     k += 30;
   }
-  while (k < 0) {
-    x /= T(2);
-    ++k;
+  return k >= 0 ? p * pow2_small<T>(k) : p / pow2_small<T>(-k);
+}
+
+// x * 2^k for any k with a single rounding (as std::ldexp): exact power-of-two steps
+// while the value stays normal, then one multiplication by an exact power of two.
+template <class T>
+constexpr T scale2_any(T x, int k) noexcept {
+  constexpr T big = pow2_small<T>(30);
+  while (k > 30 && (x < std::numeric_limits<T>::max() / big && x > -std::numeric_limits<T>::max() / big)) {
+    x *= big;
+    k -= 30;
   }
-  return k > 0 ? x * pow2_small<T>(k) : x;
+  const T floor_normal = std::numeric_limits<T>::min() * big;
+  while (k < -30 && (x >= floor_normal || x <= -floor_normal)) {
+    x /= big;
+    k += 30;
+  }
+  if (k > std::numeric_limits<T>::max_exponent || x == T(0)) {
+    return x == T(0) ? x : (x > 0 ? infinity<T>() : -infinity<T>());
+  }
+  constexpr int lowest = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  if (k < lowest - 1) {  // the remaining factor is not representable: two steps
+    x *= pow2_any<T>(lowest);
+    k -= lowest;
+    if (k < lowest) return x * T(0);
+  }
+  return x * pow2_any<T>(k);
 }
 
 template <class T>
@@ -406,8 +427,13 @@ constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
 // r = x - k pi/2 with pi/2 in 24-bit pieces, every product k * piece exact (Cody and Waite
 // 1980, carried to 264 bits of pi/2). Much cheaper in constant evaluation than the
 // general reduction, and as exact for these arguments.
-constexpr int moderate_reduction_bits = std::numeric_limits<L>::digits - 26;
+// Capped at 62 so that k fits a uint64_t and 2^bits a pow2_small, whatever the format
+// (113-bit long double included).
+constexpr int moderate_reduction_bits =
+    std::numeric_limits<L>::digits - 26 < 62 ? std::numeric_limits<L>::digits - 26 : 62;
 
+// k may be off by one where 2/pi in 64 bits is not enough (113-bit formats near 2^62);
+// r is then up to 3pi/4 and the series still converge, with the quadrant matching r.
 constexpr reduced reduce_half_pi_moderate(L ax) noexcept {  // pi/4 < ax < 2^bits
   constexpr L two_over_pi = static_cast<L>(0xA2F9836E4E441529ull) / pow2_small<L>(32) /
                             pow2_small<L>(32);
@@ -583,33 +609,6 @@ inline constexpr dd<L> ln2_dd = [] {
   return sum;
 }();
 
-// x * 2^k that saturates to +inf instead of overflowing inside the loop, and rounds once
-// at most into the subnormal range (k may be anything).
-constexpr L scale2_saturating(L x, int k) noexcept {
-  constexpr int max_e = std::numeric_limits<L>::max_exponent;
-  if (k > 0) {
-    while (k > 32) {
-      if (x > std::numeric_limits<L>::max() / pow2_small<L>(32)) return infinity<L>();
-      x *= pow2_small<L>(32);
-      k -= 32;
-    }
-    if (x > std::numeric_limits<L>::max() / pow2_small<L>(k)) return infinity<L>();
-    return x * pow2_small<L>(k);
-  }
-  static_cast<void>(max_e);
-  // Downwards: stay normal until the last step, so only one rounding can happen.
-  while (k < -32 && x >= std::numeric_limits<L>::min() * pow2_small<L>(32)) {
-    x /= pow2_small<L>(32);
-    k += 32;
-  }
-  while (k < 0) {
-    x /= L(2);
-    ++k;
-    if (x == L(0)) break;
-  }
-  return x;
-}
-
 template <class T>
 constexpr T exp_ce(T x) noexcept {
   if (is_nan(x)) return x;
@@ -637,10 +636,24 @@ constexpr T exp_ce(T x) noexcept {
     if (t <= scale2(L(1), -130)) break;
   }
   for (int i = 0; i < 8; ++i) sum = sum * sum;
-  // Round to T before scaling when T is narrower, so that only one rounding happens for
-  // normal results; the subnormal range of T rounds in the final conversion.
-  const L scaled = scale2_saturating(sum.hi, k);
-  if (scaled == infinity<L>()) return infinity<T>();
+  // sum.hi is in [0.7, 1.5): one rounding into L's subnormal range at most (scale2_any),
+  // and the conversion to a narrower T rounds once more only for T's subnormals.
+  constexpr int max_el = std::numeric_limits<L>::max_exponent;
+  if (k > max_el + 1) return infinity<T>();
+  L scaled;
+  if (k >= max_el - 1) {  // near L's overflow: test on half the value, which is normal
+    const L half = scale2_any(sum.hi, k - 1);
+    if (half > std::numeric_limits<L>::max() / L(2)) return infinity<T>();
+    scaled = half * L(2);
+  } else {
+    scaled = scale2_any(sum.hi, k);
+  }
+  if constexpr (!std::is_same_v<T, L>) {
+    // Beyond T's largest value plus half an ulp the conversion would be undefined.
+    constexpr L overflow_at = static_cast<L>(std::numeric_limits<T>::max()) *
+                              (L(1) + L(std::numeric_limits<T>::epsilon()) / L(2));
+    if (scaled >= overflow_at) return infinity<T>();
+  }
   return static_cast<T>(scaled);
 }
 

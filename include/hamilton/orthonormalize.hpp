@@ -23,13 +23,16 @@ enum class Orthonormalization {
   /// The nearest rotation in the Frobenius norm: U diag(1, 1, det(U V^T)) V^T from the SVD
   /// M = U S V^T (Eigen's JacobiSVD at run time; in constant evaluation the Newton
   /// iteration below to convergence, the same matrix for det M > 0). Unbiased and optimal;
-  /// the most expensive (an SVD, some hundreds of flops).
+  /// the most expensive (an SVD, some hundreds of flops). For det M < 0 the nearest
+  /// rotation flips the direction of least stretch; when that direction is not unique
+  /// (e.g. an exact mirror) the result is one of the equally near rotations.
   nearest,
   /// Newton's iteration for the orthogonal polar factor, X <- (g X + X^-T / g) / 2 with
   /// Higham's scaling g = sqrt(|X^-1|_F / |X|_F), until it stops changing (quadratic
   /// convergence: 3 to 6 iterations of about 60 flops for a drifted matrix). The result is
   /// the nearest orthogonal matrix: a rotation for det M > 0, a reflection for det M < 0.
-  /// A singular M gives NaN.
+  /// M is first scaled by a power of two, so any finite scale works; a singular M gives
+  /// NaN.
   newton_higham,
   /// One step R (3 I - R^T R) / 2 (the first-order Newton-Schulz correction): 2 matrix
   /// products, about 90 flops, no square root. Leaves an error of order e^2 from an error e:
@@ -59,9 +62,40 @@ constexpr Matrix3<T> inverse3(const Matrix3<T>& m) noexcept {
   return Matrix3<T>::from_rows(r0 / det, r1 / det, r2 / det);
 }
 
+// m scaled by a power of two (exactly) so that its largest entry is in [1/2, 1): the
+// polar factor does not change, and the determinant and inverse cannot overflow or
+// underflow for any nonzero finite m.
+template <class T>
+constexpr Matrix3<T> scaled_to_unit_binade(const Matrix3<T>& m) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    T big = T(0);
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t r = 0; r < 3; ++r) big = math::abs(m(r, c)) > big ? math::abs(m(r, c)) : big;
+    }
+    if (!(big > T(0)) || big == std::numeric_limits<T>::infinity()) return m;
+    int k = 0;
+    T p = big;
+    while (p >= T(1)) {
+      p /= T(2);
+      ++k;
+    }
+    while (p < T(0.5)) {
+      p *= T(2);
+      --k;
+    }
+    Matrix3<T> out;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t r = 0; r < 3; ++r) out(r, c) = math::detail::scale2_any(m(r, c), -k);
+    }
+    return out;
+  } else {
+    return m;
+  }
+}
+
 template <class T>
 constexpr Matrix3<T> newton_polar(const Matrix3<T>& m) noexcept {
-  Matrix3<T> x = m;
+  Matrix3<T> x = scaled_to_unit_binade(m);
   for (int k = 0; k < 100; ++k) {
     const Matrix3<T> xi = inverse3(x);
     if (!(xi(0, 0) == xi(0, 0))) return xi;  // singular: NaN
@@ -74,6 +108,34 @@ constexpr Matrix3<T> newton_polar(const Matrix3<T>& m) noexcept {
     if (change <= T(4) * std::numeric_limits<T>::epsilon() && k >= 1) break;
   }
   return x;
+}
+
+// A unit eigenvector for the smallest eigenvalue of the symmetric 3x3 matrix h, in
+// closed form (the trigonometric solution of the characteristic cubic, then the largest
+// cross product of two rows of h - lambda I). Used only in constant evaluation; when the
+// smallest eigenvalue is not unique any unit vector of its eigenspace is as good.
+template <class T>
+constexpr Vector3<T> smallest_eigenvector(const Matrix3<T>& h) noexcept {
+  const T p1 = h(0, 1) * h(0, 1) + h(0, 2) * h(0, 2) + h(1, 2) * h(1, 2);
+  const T q = h.trace() / T(3);
+  const T p2 = (h(0, 0) - q) * (h(0, 0) - q) + (h(1, 1) - q) * (h(1, 1) - q) +
+               (h(2, 2) - q) * (h(2, 2) - q) + T(2) * p1;
+  const T p = math::sqrt(p2 / T(6));
+  if (p == T(0)) return Vector3<T>::unit_z();  // h = q I: every vector is an eigenvector
+  const Matrix3<T> b = (h - q * Matrix3<T>::identity()) * (T(1) / p);
+  T r = b.determinant() / T(2);
+  r = r < T(-1) ? T(-1) : (r > T(1) ? T(1) : r);
+  const T phi = math::atan2(math::sqrt(T(1) - r * r), r) / T(3);  // acos(r) / 3
+  const T smallest = q + T(2) * p * math::cos(phi + T(2) * math::pi<T> / T(3));
+  const Matrix3<T> a = h - smallest * Matrix3<T>::identity();
+  const Vector3<T> c01 = a.row(0).cross(a.row(1));
+  const Vector3<T> c02 = a.row(0).cross(a.row(2));
+  const Vector3<T> c12 = a.row(1).cross(a.row(2));
+  Vector3<T> best = c01;
+  if (c02.squared_norm() > best.squared_norm()) best = c02;
+  if (c12.squared_norm() > best.squared_norm()) best = c12;
+  if (best == Vector3<T>{}) return Vector3<T>::unit_z();  // a repeated smallest eigenvalue
+  return best.normalized();
 }
 
 // U diag(1, 1, det(U V^T)) V^T from Eigen's SVD (run time only: Eigen is not constexpr).
@@ -129,10 +191,17 @@ constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization meth
   if constexpr (math::StandardFloat<T>) {
     if (!std::is_constant_evaluated()) return detail::nearest_rotation_svd(m);
   }
-  // Constant evaluation: the polar factor by Newton; for det M < 0, the nearest rotation
-  // flips the direction of least stretch, which Newton cannot see, so negate instead.
+  // Constant evaluation: the polar factor P by Newton. For det M < 0, P is a reflection
+  // and the nearest rotation is P (I - 2 v v^T), v the eigenvector of the smallest
+  // eigenvalue of H = P^T M (the direction of least stretch).
   const Matrix3<T> p = detail::newton_polar(m);
-  return p.determinant() < T(0) ? -p : p;
+  if (!(p.determinant() < T(0))) return p;
+  const Vector3<T> v = detail::smallest_eigenvector(p.transpose() * detail::scaled_to_unit_binade(m));
+  Matrix3<T> householder = Matrix3<T>::identity();
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = 0; c < 3; ++c) householder(r, c) -= T(2) * v[r] * v[c];
+  }
+  return p * householder;
 }
 
 }  // namespace hamilton

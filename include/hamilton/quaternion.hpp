@@ -90,6 +90,9 @@ class Quaternion {
   /// sqrt(w^2 + x^2 + y^2 + z^2), scaled internally so that no finite input overflows or
   /// underflows. NaN propagates; an infinite component gives +inf.
   [[nodiscard]] constexpr T norm() const noexcept {
+    if (std::is_constant_evaluated() && !detail::squares_in_range(c_)) {
+      return detail::scaled_norm(c_);
+    }
     const T n2 = squared_norm();
     if (detail::squared_norm_is_safe(n2)) return math::sqrt(n2);
     return detail::scaled_norm(c_);
@@ -97,8 +100,9 @@ class Quaternion {
   /// The multiplicative inverse conj(q) / |q|^2, so q * q.inverse() == 1 to rounding.
   /// The zero quaternion has none: its result is all NaN. NaN propagates.
   [[nodiscard]] constexpr Quaternion inverse() const noexcept {
-    const T n2 = squared_norm();
-    if (detail::squared_norm_is_safe(n2)) return conjugate() / n2;
+    const bool plain = !std::is_constant_evaluated() || detail::squares_in_range(c_);
+    const T n2 = plain ? squared_norm() : T(0);
+    if (plain && detail::squared_norm_is_safe(n2)) return conjugate() / n2;
     const T m = detail::max_abs(c_);
     if (m == T(0)) {
       const T nan = std::numeric_limits<T>::quiet_NaN();
@@ -188,16 +192,21 @@ constexpr T sinc(T n) noexcept {
 }  // namespace detail
 
 /// The quaternion exponential e^q = e^w (cos|v| + v sin|v| / |v|), for every quaternion
-/// (exact at v = 0, series for sin|v|/|v| near it). e^w may overflow to +inf.
+/// (exact at v = 0, series for sin|v|/|v| near it). A component overflows to +-inf only
+/// when its own value does; zero components stay zero.
 template <class T>
 constexpr Quaternion<T> exp(const Quaternion<T>& q) noexcept {
-  const T e = math::exp(q.w());
   const Vector3<T> v = q.vec();
   const T n = v.norm();
-  if (n == T(0)) return {e, T(0), T(0), T(0)};
+  if (n == T(0)) return {math::exp(q.w()), T(0), T(0), T(0)};
+  // e^w applied as e^(w/2) twice, so that a component stays finite when its value is
+  // (e^w alone overflows for w > ln max, where e^w cos|v| may still fit), and zero
+  // components stay zero instead of becoming 0 * inf = NaN.
+  const T eh = math::exp(q.w() / T(2));
   const auto sc = math::sin_cos(n);
-  const T f = e * detail::sinc(n);
-  return {e * sc.cos, v * f};
+  const T f = detail::sinc(n);
+  auto scale = [eh](T c) { return c == T(0) ? c : (c * eh) * eh; };
+  return {scale(sc.cos), scale(v[0] * f), scale(v[1] * f), scale(v[2] * f)};
 }
 
 /// The principal quaternion logarithm log q = log|q| + (v/|v|) atan2(|v|, w), the inverse

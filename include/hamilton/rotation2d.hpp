@@ -45,7 +45,12 @@ class Rotation2D {
   /// normalised. Exact for rotations and scaled rotations; a matrix with no rotational
   /// part (m00 = -m11 and m01 = m10, e.g. a reflection) gives the identity.
   static constexpr Rotation2D from_matrix(const Matrix2<T>& m) noexcept {
-    return from_complex(m(0, 0) + m(1, 1), m(1, 0) - m(0, 1));
+    // Halved first when an entry is so large that the sums could overflow.
+    const T lim = std::numeric_limits<T>::max() / T(4);
+    const bool huge = math::abs(m(0, 0)) > lim || math::abs(m(1, 1)) > lim ||
+                      math::abs(m(0, 1)) > lim || math::abs(m(1, 0)) > lim;
+    const T s = huge ? T(0.5) : T(1);
+    return from_complex(s * m(0, 0) + s * m(1, 1), s * m(1, 0) - s * m(0, 1));
   }
   /// Wraps (re, im) without normalising. Precondition: re^2 + im^2 = 1 to rounding.
   static constexpr Rotation2D unchecked(T re, T im) noexcept { return Rotation2D(re, im); }
@@ -57,7 +62,9 @@ class Rotation2D {
   [[nodiscard]] constexpr T real() const noexcept { return c_[0]; }
   [[nodiscard]] constexpr T imag() const noexcept { return c_[1]; }
   /// The angle in (-pi, pi], from atan2.
-  [[nodiscard]] constexpr T angle() const noexcept { return math::atan2(c_[1], c_[0]); }
+  [[nodiscard]] constexpr T angle() const noexcept {
+    return math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi, never -pi
+  }
   [[nodiscard]] constexpr Rotation2D inverse() const noexcept { return Rotation2D(c_[0], -c_[1]); }
   [[nodiscard]] constexpr Rotation2D conjugate() const noexcept { return inverse(); }
   [[nodiscard]] constexpr Matrix2<T> to_matrix() const noexcept {

@@ -207,8 +207,18 @@ class UnitQuaternion {
   static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m_in) noexcept {
     Matrix3<T> r = m_in;
     T n2 = T(0);
-    for (std::size_t c = 0; c < 3; ++c) n2 += r.col(c).squared_norm();
-    if (!detail::matrix_scale_is_safe(n2)) {
+    bool plain = true;
+    if (std::is_constant_evaluated()) {  // GCC: no overflow allowed, not even on the way
+      T m = T(0);
+      for (std::size_t c = 0; c < 3; ++c) {
+        for (std::size_t i = 0; i < 3; ++i) m = math::abs(r(i, c)) > m ? math::abs(r(i, c)) : m;
+      }
+      plain = m == T(0) || detail::matrix_scale_is_safe(m * m);
+    }
+    if (plain) {
+      for (std::size_t c = 0; c < 3; ++c) n2 += r.col(c).squared_norm();
+    }
+    if (!plain || !detail::matrix_scale_is_safe(n2)) {
       T m = T(0);
       bool bad = false;
       for (std::size_t c = 0; c < 3; ++c) {
@@ -437,8 +447,11 @@ constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept
 
 template <class T>
 constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
-  const T n2 = squared_norm();
-  if (detail::squared_norm_is_safe(n2)) return UnitQuaternion<T>(*this / math::sqrt(n2));
+  const bool plain = !std::is_constant_evaluated() || detail::squares_in_range(c_);
+  const T n2 = plain ? squared_norm() : T(0);
+  if (plain && detail::squared_norm_is_safe(n2)) {
+    return UnitQuaternion<T>(*this / math::sqrt(n2));
+  }
   const T m = detail::max_abs(c_);
   if (m == T(0)) return UnitQuaternion<T>{};
   if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
@@ -471,6 +484,7 @@ struct SwingTwist {
 template <class T>
 constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q, const Vector3<T>& axis) noexcept {
   const Vector3<T> n = axis.normalized();
+  if (n == Vector3<T>{}) return {q, UnitQuaternion<T>{}};
   const Vector3<T> p = n * q.vec().dot(n);
   const Quaternion<T> t{q.w(), p};
   if (t == Quaternion<T>{}) return {q, UnitQuaternion<T>{}};

@@ -39,6 +39,21 @@ constexpr T max_abs(const T (&c)[N]) noexcept {
 // sqrt(sum c[i]^2) by scaling with the largest component: exact to rounding for every
 // finite input (1e300 and denormal components included); NaN in, NaN out; an infinite
 // component gives +inf.
+// In constant evaluation GCC refuses any operation that overflows, so the plain sum of
+// squares may only be formed when no square can overflow: this says whether every |c[i]|
+// is small enough for that (and large enough that nothing is lost to underflow).
+template <class T, std::size_t N>
+constexpr bool squares_in_range(const T (&c)[N]) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    const T m = max_abs(c);
+    constexpr T hi = math::sqrt(std::numeric_limits<T>::max()) / T(4);
+    constexpr T lo = math::sqrt(std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon());
+    return m <= hi && m >= lo;
+  } else {
+    return true;
+  }
+}
+
 template <class T, std::size_t N>
 constexpr T scaled_norm(const T (&c)[N]) noexcept {
   const T m = max_abs(c);
