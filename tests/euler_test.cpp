@@ -132,7 +132,7 @@ TEMPLATE_TEST_CASE("to_euler round-trips 10000 random rotations in every convent
   for (const EulerAxes axes : all_axes) {
     for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
       long double worst = 0;
-      for (int n = 0; n < 10000 / 12; ++n) {
+      for (int n = 0; n < 10000; ++n) {
         const auto r = test::random_ref_rotation(g);
         const auto q = UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
                                                     static_cast<T>(r.y), static_cast<T>(r.z));
@@ -243,21 +243,44 @@ TEST_CASE("to_euler agrees with SciPy 1.10's as_euler on the committed table", "
     CHECK(component_diff(UnitQuaternion<double>::from_euler(s, c.axes, frame), q) <= 2e-7);
     CHECK(component_diff(UnitQuaternion<double>::from_euler(e, c.axes, frame), q) <= 8 * test::eps<double>);
     if (c.locked) {
-      // SciPy's middle angle is itself off by up to 1e-7 there; ours is the rotation's.
+      // Same split as SciPy (third angle 0, the first takes the coupled rotation); SciPy's
+      // middle angle is itself off by up to 1e-7 there, ours is the rotation's.
+      CHECK(e[2] == 0);
+      CHECK(std::fabs(std::remainder(e[0] - s[0], 2 * 3.141592653589793)) <= 1e-12);
       CHECK(std::fabs(e[1] - s[1]) <= 1e-7);
       ++locked;
       continue;
     }
     for (std::size_t i = 0; i < 3; ++i) {
       double d = std::fabs(e[i] - s[i]);
-      if (std::fabs(d - 2 * 3.141592653589793) < 1e-9) d = 0;  // -pi and pi: same angle
-      CHECK(d <= 1e-9);
+      if (std::fabs(d - 2 * 3.141592653589793) < 1e-12) d = 0;  // -pi and pi: same angle
+      CHECK(d <= 1e-13);
     }
     ++compared;
   }
   std::printf("SciPy table: %d rotations compared angle by angle, %d at gimbal lock\n", compared,
               locked);
   CHECK(compared >= 24 * 40);
+}
+
+TEMPLATE_TEST_CASE("small middle angles keep their relative accuracy", "[euler]", float, double,
+                   long double) {
+  using T = TestType;
+  for (const EulerAxes axes : all_axes) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      // Tait-Bryan: a pure middle rotation of 1e-10..1e-30 rad; proper Euler: pi minus it
+      // is away from both locks only for the middle, so use the Tait-Bryan ones here.
+      if (is_proper(axes)) continue;
+      for (const long double tiny : {1e-6L, 1e-10L, 1e-14L, 1e-20L, 1e-30L}) {
+        const Vector3<T> a{0, static_cast<T>(tiny), 0};
+        const Vector3<T> e = UnitQuaternion<T>::from_euler(a, axes, frame).to_euler(axes, frame);
+        INFO(axes_name[static_cast<int>(axes)] << " middle " << static_cast<double>(tiny) << " -> " << e);
+        CHECK(std::fabs(e[1] - tiny) <= 4 * test::eps<T> * tiny);
+        CHECK(e[0] == 0);
+        CHECK(e[2] == 0);
+      }
+    }
+  }
 }
 
 TEST_CASE("Eigen's ZYX example comes back as it went in", "[euler]") {

@@ -210,6 +210,17 @@ TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other"
     CHECK(std::fabs(e.x() - std::sin(static_cast<long double>(s))) <= 2 * test::eps<T> * s);
     CHECK(std::fabs(e.w() - std::cos(static_cast<long double>(s))) <= test::eps<T>);
   }
+  // Large w: components that fit stay finite, zero components stay zero (no 0 * inf).
+  const T wbig = static_cast<T>(std::log(static_cast<long double>(std::numeric_limits<T>::max())) + 0.1L);
+  const Q big = hamilton::exp(Q{wbig, T(1.5), 0, 0});  // e^w overflows, e^w cos 1.5 does not
+  CHECK(std::isfinite(big.w()));
+  const long double eh = std::exp(static_cast<long double>(wbig) / 2);  // e^w itself overflows
+  CHECK(std::fabs(big.w() / (eh * std::cos(1.5L)) / eh - 1) <= 8 * test::eps<T>);
+  CHECK(big.y() == 0);
+  CHECK(big.z() == 0);
+  const Q huge = hamilton::exp(Q{T(4) * wbig, 1, 0, 0});
+  CHECK(std::isinf(huge.w()));
+  CHECK(huge.y() == 0);
   // Documented special values.
   const Q lm = hamilton::log(Q{-2, 0, 0, 0});
   CHECK(std::fabs(lm.w() - std::log(T(2))) <= test::eps<T>);
@@ -301,6 +312,16 @@ TEMPLATE_TEST_CASE("from_two_vectors rotates a onto b to a few ulp, antiparallel
       CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<T>);
     }
   }
+  // One ulp away from exactly antiparallel, in each component.
+  for (int n = 0; n < 1000; ++n) {
+    const Vector3<T> a = random_unit<T>(g) * T(3);
+    for (std::size_t i = 0; i < 3; ++i) {
+      Vector3<T> b = -a;
+      b[i] = std::nextafter(b[i], n % 2 ? T(10) : T(-10));
+      const U q = U::from_two_vectors(a, b);
+      CHECK((q * a.normalized() - b.normalized()).norm() <= 8 * test::eps<T>);
+    }
+  }
   const Vector3<T> a{1, 2, 3};
   CHECK(U::from_two_vectors(a, T(5) * a) == U::identity());  // parallel: exactly the identity
   const U half = U::from_two_vectors(a, -a);
@@ -339,7 +360,7 @@ TEMPLATE_TEST_CASE("swing_twist splits q = swing * twist about the given axis", 
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(38);
-  for (int n = 0; n < 2000; ++n) {
+  for (int n = 0; n < 10000; ++n) {
     const auto r = test::random_ref_rotation(g);
     const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
                              static_cast<T>(r.z));
@@ -356,14 +377,19 @@ TEMPLATE_TEST_CASE("swing_twist splits q = swing * twist about the given axis", 
   CHECK(st.twist == U::identity());
   CHECK(st.swing == hx);
   CHECK(hamilton::swing_twist(hx, Vector3<T>{}).twist == U::identity());
+  const U neg = U::from_wxyz(T(-0.8), T(0.6), 0, 0);
+  const auto zt = hamilton::swing_twist(neg, Vector3<T>{});
+  CHECK(zt.twist == U::identity());  // documented: a zero axis gives no twist
+  CHECK(zt.swing == neg);
 }
 
-TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", float, double) {
+TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", float, double,
+                   long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(39);
   std::uniform_real_distribution<T> ang(T(0), static_cast<T>(pi_l));
-  for (int n = 0; n < 1000; ++n) {
+  for (int n = 0; n < 10000; ++n) {
     const Eigen::Matrix<T, 3, 1> axis = random_unit<T>(g).to_eigen();
     const Eigen::AngleAxis<T> aa(ang(g), axis);
     const U q(aa);
@@ -381,7 +407,7 @@ TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", f
 namespace {
 template <class T>
 struct Probe {
-  static constexpr std::size_t n = 14;
+  static constexpr std::size_t n = 37;
   static constexpr auto compute = [] {
     std::array<T, n> out{};
     const UnitQuaternion<T> q = UnitQuaternion<T>::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2));
@@ -406,6 +432,25 @@ struct Probe {
                                        hamilton::Orthonormalization::nearest)(0, 1);
     out[12] = hamilton::Rotation2D<T>::from_angle(T(2.5)).angle();
     out[13] = q.to_rotation_vector()[1];
+    out[14] = hamilton::pow(q, T(0.3)).x();
+    out[15] = UnitQuaternion<T>::from_matrix(T(3) * q.to_matrix()).y();
+    out[16] = UnitQuaternion<T>::from_rotation_vector(Vector3<T>{T(0.1), T(2), T(-0.4)}).z();
+    out[17] = hamilton::swing_twist(q, Vector3<T>{1, 1, 0}).twist.w();
+    out[18] = (-q).canonical().z();
+    const hamilton::Transform<T> tf{q, Vector3<T>{1, 2, 3}};
+    out[19] = (tf.inverse() * Vector3<T>{T(0.5), -1, 2})[2];
+    const Matrix3<T> drift{1, T(0.01), 0, T(0.02), 1, 0, 0, 0, T(1.01)};
+    out[20] = hamilton::orthonormalize(drift, hamilton::Orthonormalization::gram_schmidt)(1, 0);
+    out[21] = hamilton::orthonormalize(drift, hamilton::Orthonormalization::newton_higham)(1, 0);
+    out[22] = hamilton::orthonormalize(drift, hamilton::Orthonormalization::first_order)(1, 0);
+    // nearest with det < 0 (constexpr: Newton and the smallest eigenvector; run time: SVD)
+    const Matrix3<T> improper{T(-1), T(0.1), 0, T(0.05), 1, T(0.2), 0, 0, T(0.9)};
+    out[23] = hamilton::orthonormalize(improper, hamilton::Orthonormalization::nearest)(0, 0);
+    out[24] = hamilton::orthonormalize(improper, hamilton::Orthonormalization::nearest)(1, 2);
+    for (std::size_t i = 0; i < 12; ++i) {
+      const auto axes = static_cast<hamilton::EulerAxes>(i);
+      out[25 + i] = q.to_euler(axes, i % 2 ? hamilton::EulerFrame::intrinsic : hamilton::EulerFrame::extrinsic)[i % 3];
+    }
     return out;
   };
   static constexpr std::array<T, n> at_compile_time = compute();
@@ -420,5 +465,42 @@ TEMPLATE_TEST_CASE("the new functions give the same at compile time as at run ti
     INFO("probe " << i << ": compile time " << Probe<T>::at_compile_time[i] << ", run time " << runtime[i]);
     CHECK(std::fabs(Probe<T>::at_compile_time[i] - runtime[i]) <=
           8 * test::eps<T> * std::fmax(T(1), std::fabs(runtime[i])));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Curated rotations through every conversion.
+
+TEMPLATE_TEST_CASE("curated rotations survive every conversion", "[representation]", float, double,
+                   long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const T h = static_cast<T>(std::sqrt(0.5L));
+  const U cases[] = {U::identity(),
+                     U::from_wxyz(0, 1, 0, 0),
+                     U::from_wxyz(0, 0, 1, 0),
+                     U::from_wxyz(0, 0, 0, 1),
+                     U::from_axis_angle(Vector3<T>{1, 2, 3}, T(1e-8)),
+                     U::from_axis_angle(Vector3<T>{-1, 0, 2}, static_cast<T>(pi_l) - T(1e-8)),
+                     U::from_axis_angle(Vector3<T>{3, -1, 1}, static_cast<T>(pi_l) - T(1e-9)),
+                     U::from_wxyz(0, T(0.6), T(-0.8), 0),
+                     U::from_wxyz(T(-0.9), T(0.1), T(0.3), T(-0.2)),
+                     U::from_wxyz(h, h, 0, 0),
+                     U::from_wxyz(T(-1), 0, 0, 0)};
+  for (const U& q : cases) {
+    INFO("q = " << q);
+    CHECK(rotation_diff(U::from_matrix(q.to_matrix()), q) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(U::from_matrix(T(7) * q.to_matrix()), q) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(U::from_rotation_vector(q.to_rotation_vector()), q) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(U::from_axis_angle(q.axis(), q.angle()), q) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(hamilton::exp(hamilton::log(q.quaternion())).normalized(), q) <= 8 * test::eps<T>);
+    const auto half = hamilton::pow(q, T(0.5));
+    CHECK(test::rotation_diff(half * half, q) <= 8 * test::eps<T>);
+    const Vector3<T> p{T(0.3), T(-1), T(2)};
+    CHECK((U::from_two_vectors(p, q * p) * p - q * p).norm() <= 16 * test::eps<T> * p.norm());
+    const auto st = hamilton::swing_twist(q, Vector3<T>{0, 1, 1});
+    CHECK(rotation_diff(st.swing * st.twist, q) <= 8 * test::eps<T>);
+    CHECK(q.canonical().w() >= 0);
+    CHECK(hamilton::is_same_rotation(q.canonical(), q));
   }
 }

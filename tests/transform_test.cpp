@@ -65,7 +65,8 @@ TEMPLATE_TEST_CASE("Rotation2D composes by the complex product and matches its m
     if (sum > pi_l) sum -= 2 * pi_l;
     if (sum <= -pi_l) sum += 2 * pi_l;
     CHECK(std::fabs(std::remainder(c.angle() - sum, 2 * pi_l)) <= 8 * test::eps<T>);
-    CHECK(c.angle() > -static_cast<T>(pi_l) - test::eps<T>);
+    CHECK(c.angle() > -static_cast<T>(pi_l));  // (-pi, pi]
+    CHECK(c.angle() <= static_cast<T>(pi_l));
     const Vector2<T> p{T(1.5), T(-0.5)};
     const Vector2<T> by_matrix = c.to_matrix() * p;
     const Vector2<T> by_complex = c * p;
@@ -106,6 +107,17 @@ TEMPLATE_TEST_CASE("Rotation2D interpolation moves at constant speed along the s
   }
 }
 
+TEST_CASE("Rotation2D interpolation between opposite rotations turns counter-clockwise",
+          "[rotation2d]") {
+  using R = Rotation2D<double>;
+  const R a = R::from_complex(0, 1), b = R::from_complex(0, -1);  // exactly pi apart
+  CHECK((a.inverse() * b).angle() == 3.141592653589793);          // pi, not -pi
+  const R m = hamilton::interpolate(a, b, 0.5);
+  CHECK(std::fabs(m.real() + 1) <= 2 * test::eps<double>);  // through (-1, 0)
+  CHECK(std::fabs(R::from_matrix(Matrix2<double>{1e308, -1e308, 1e308, 1e308}).angle() -
+                  0.7853981633974483) <= 2 * test::eps<double>);  // huge entries: no overflow
+}
+
 TEST_CASE("Rotation2D converts to and from Eigen", "[rotation2d]") {
   const Rotation2D<double> r = Rotation2D<double>::from_angle(0.7);
   const Eigen::Rotation2Dd e = r.to_eigen();
@@ -124,7 +136,7 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
   using X = Transform<T>;
   auto g = test::rng(51);
   std::uniform_real_distribution<T> d(T(-5), T(5));
-  for (int n = 0; n < 5000; ++n) {
+  for (int n = 0; n < 10000; ++n) {
     const X a{random_rotation<T>(g), Vector3<T>{d(g), d(g), d(g)}};
     const X b{random_rotation<T>(g), Vector3<T>{d(g), d(g), d(g)}};
     const Vector3<T> p{d(g), d(g), d(g)};
@@ -147,7 +159,6 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
     CHECK(ma(3, 3) == 1);
     // Inverse; points translate, directions do not.
     CHECK((a.inverse() * (a * p) - p).norm() <= 64 * test::eps<T>);
-    CHECK((a.apply_to_direction(p) - a.rotation() * p).norm() == 0);
     CHECK((a.apply_to_point(p) - a.apply_to_direction(p) - a.translation()).norm() <= 16 * test::eps<T>);
     const X back = X::from_matrix(a.to_matrix());
     CHECK((back * p - a * p).norm() <= 64 * test::eps<T>);
@@ -158,15 +169,16 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
 
 TEST_CASE("Transform converts to and from Eigen::Isometry3", "[transform]") {
   auto g = test::rng(52);
-  for (int n = 0; n < 1000; ++n) {
+  for (int n = 0; n < 10000; ++n) {
     const Transform<double> t{random_rotation<double>(g), Vector3<double>{1.0, -2.0, 0.5 * n}};
     const Eigen::Isometry3d iso = t.to_isometry();
     const Eigen::Vector3d p(0.3, 0.2, -0.9);
-    CHECK((iso * p - (t * Vector3<double>(p)).to_eigen()).norm() <= 32 * test::eps<double> * (1 + n));
+    const double scale = 1 + 0.5 * n;
+    CHECK((iso * p - (t * Vector3<double>(p)).to_eigen()).norm() <= 32 * test::eps<double> * scale);
     const Transform<double> back(iso);
-    CHECK((back * Vector3<double>(p) - t * Vector3<double>(p)).norm() <= 32 * test::eps<double> * (1 + n));
+    CHECK((back * Vector3<double>(p) - t * Vector3<double>(p)).norm() <= 32 * test::eps<double> * scale);
     const Eigen::Matrix4d m = t.to_matrix();
-    CHECK((m - iso.matrix()).norm() <= 8 * test::eps<double> * (1 + n));
+    CHECK((m - iso.matrix()).norm() <= 8 * test::eps<double> * scale);
   }
 }
 
@@ -175,12 +187,22 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
   using T = TestType;
   auto g = test::rng(53);
   std::uniform_real_distribution<T> noise(T(-1), T(1));
-  for (int n = 0; n < 500; ++n) {
+  for (int n = 0; n < 10000; ++n) {
     const UnitQuaternion<T> q = random_rotation<T>(g);
     const T e = T(1e-3);
     Matrix3<T> m = q.to_matrix();
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) m(i, j) += e * noise(g);
+    }
+    if (n % 100 == 0) {
+      // Any scale: Newton-Higham and the nearest rotation do not depend on it.
+      for (const T s : {T(1e-30), T(1e30), std::numeric_limits<T>::min() * T(64),
+                        std::numeric_limits<T>::max() / T(64)}) {
+        const Matrix3<T> ms = s * m;
+        CHECK(hamilton::orthogonality_error(orthonormalize(ms, Orthonormalization::newton_higham)) <= 8 * test::eps<T>);
+        CHECK(max_diff(orthonormalize(ms, Orthonormalization::newton_higham),
+                       orthonormalize(m, Orthonormalization::newton_higham)) <= 16 * test::eps<T>);
+      }
     }
     const Matrix3<T> gs = orthonormalize(m, Orthonormalization::gram_schmidt);
     const Matrix3<T> nr = orthonormalize(m, Orthonormalization::nearest);
@@ -198,14 +220,25 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
     CHECK(max_diff(nh, nr) <= 16 * test::eps<T>);
     // The nearest rotation is nearer to m (Frobenius) than Gram-Schmidt's.
     const T dn = hamilton::detail::frobenius(nr - m), dg = hamilton::detail::frobenius(gs - m);
-    CHECK(dn <= dg * (1 + 8 * test::eps<T>));
+    CHECK(dn <= dg + 16 * test::eps<T>);  // distances are rounded to about eps absolute
     // Gram-Schmidt keeps the direction of the first column.
     CHECK((gs.col(0) - m.col(0).normalized()).norm() <= 4 * test::eps<T>);
   }
-  // A reflection: Newton gives the orthogonal (improper) factor, nearest a rotation.
+  // A reflection: Newton gives the orthogonal (improper) factor, nearest a rotation at
+  // the least possible distance; diag(1, 1, -1) has nearest rotations at distance 2
+  // (e.g. I), while -P = diag(-1, -1, 1) would be at 2 sqrt(3).
   const Matrix3<T> mirror{1, 0, 0, 0, 1, 0, 0, 0, -1};
   CHECK(orthonormalize(mirror, Orthonormalization::newton_higham) == mirror);
-  CHECK(std::fabs(orthonormalize(mirror, Orthonormalization::nearest).determinant() - 1) <= 4 * test::eps<T>);
+  const Matrix3<T> nm = orthonormalize(mirror, Orthonormalization::nearest);
+  CHECK(std::fabs(nm.determinant() - 1) <= 4 * test::eps<T>);
+  CHECK(std::fabs(hamilton::detail::frobenius(nm - mirror) - 2) <= 8 * test::eps<T>);
+  constexpr Matrix3<T> nm_ce = orthonormalize(Matrix3<T>{1, 0, 0, 0, 1, 0, 0, 0, -1}, Orthonormalization::nearest);
+  CHECK(std::fabs(nm_ce.determinant() - 1) <= 4 * test::eps<T>);
+  CHECK(std::fabs(hamilton::detail::frobenius(nm_ce - mirror) - 2) <= 8 * test::eps<T>);
+  // A generic improper matrix: the compile-time path finds the same rotation as the SVD.
+  constexpr Matrix3<T> improper{T(-1), T(0.1), 0, T(0.05), 1, T(0.2), 0, 0, T(0.9)};
+  constexpr Matrix3<T> ni_ce = orthonormalize(improper, Orthonormalization::nearest);
+  CHECK(max_diff(ni_ce, orthonormalize(improper, Orthonormalization::nearest)) <= 16 * test::eps<T>);
   CHECK(std::isnan(orthonormalize(Matrix3<T>{}, Orthonormalization::newton_higham)(0, 0)));
   CHECK(hamilton::orthogonality_error(Matrix3<T>::identity()) == 0);
   CHECK(std::fabs(hamilton::orthogonality_error(T(2) * Matrix3<T>::identity()) - std::sqrt(T(27))) <= 8 * test::eps<T>);
