@@ -100,7 +100,8 @@ class Quaternion {
   /// The multiplicative inverse conj(q) / |q|^2, so q * q.inverse() == 1 to rounding.
   /// The zero quaternion has none: its result is all NaN. NaN propagates.
   [[nodiscard]] constexpr Quaternion inverse() const noexcept {
-    const bool plain = !std::is_constant_evaluated() || detail::squares_in_range(c_);
+    bool plain = true;  // in constant evaluation only: GCC refuses overflowing squares
+    if (std::is_constant_evaluated()) plain = detail::squares_in_range(c_);
     const T n2 = plain ? squared_norm() : T(0);
     if (plain && detail::squared_norm_is_safe(n2)) return conjugate() / n2;
     const T m = detail::max_abs(c_);

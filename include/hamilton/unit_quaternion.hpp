@@ -447,7 +447,8 @@ constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept
 
 template <class T>
 constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
-  const bool plain = !std::is_constant_evaluated() || detail::squares_in_range(c_);
+  bool plain = true;  // in constant evaluation only: GCC refuses overflowing squares
+  if (std::is_constant_evaluated()) plain = detail::squares_in_range(c_);
   const T n2 = plain ? squared_norm() : T(0);
   if (plain && detail::squared_norm_is_safe(n2)) {
     return UnitQuaternion<T>(*this / math::sqrt(n2));

@@ -101,7 +101,8 @@ class Vector3 {
   /// lose precision to underflow). The zero vector gives the zero vector; a NaN or an
   /// infinite component gives all NaN.
   [[nodiscard]] constexpr Vector3 normalized() const noexcept {
-    const bool plain = !std::is_constant_evaluated() || detail::squares_in_range(v_);
+    bool plain = true;  // in constant evaluation only: GCC refuses overflowing squares
+    if (std::is_constant_evaluated()) plain = detail::squares_in_range(v_);
     const T n2 = plain ? squared_norm() : T(0);
     if (plain && detail::squared_norm_is_safe(n2)) return *this / math::sqrt(n2);
     const T m = detail::max_abs(v_);
