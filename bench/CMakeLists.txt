@@ -1,4 +1,8 @@
-# Benchmarks arrive with issue 5 (concatenation cost, rotating many points, drift).
-# Until then HAMILTON_BUILD_BENCHMARKS=ON only checks that Google Benchmark is found.
+# Benchmarks (Google Benchmark). Families are named <Operation>_<Implementation> so that
+# compare.py can put any two side by side. Build in Release: the flags are printed by the
+# benchmark itself (see the context lines of its output).
 find_package(benchmark REQUIRED)
-message(STATUS "hamilton: benchmarks are not written yet; Google Benchmark ${benchmark_VERSION} found")
+add_executable(hamilton_bench bench.cpp)
+target_link_libraries(hamilton_bench PRIVATE hamilton::hamilton benchmark::benchmark)
+target_compile_definitions(hamilton_bench PRIVATE
+  "HAMILTON_BENCH_FLAGS=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}\"")

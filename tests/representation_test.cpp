@@ -407,7 +407,7 @@ TEMPLATE_TEST_CASE("Eigen's AngleAxis converts both ways", "[representation]", f
 namespace {
 template <class T>
 struct Probe {
-  static constexpr std::size_t n = 37;
+  static constexpr std::size_t n = 44;
   static constexpr auto compute = [] {
     std::array<T, n> out{};
     const UnitQuaternion<T> q = UnitQuaternion<T>::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2));
@@ -447,6 +447,15 @@ struct Probe {
     const Matrix3<T> improper{T(-1), T(0.1), 0, T(0.05), 1, T(0.2), 0, 0, T(0.9)};
     out[23] = hamilton::orthonormalize(improper, hamilton::Orthonormalization::nearest)(0, 0);
     out[24] = hamilton::orthonormalize(improper, hamilton::Orthonormalization::nearest)(1, 2);
+    const auto r2 = UnitQuaternion<T>::from_wxyz(T(0.1), T(0.9), T(-0.2), T(0.3));
+    out[37] = hamilton::slerp(q, r2, T(0.3)).w();
+    out[38] = hamilton::slerp(q, r2, T(1.7)).x();
+    out[39] = hamilton::slerp_long(q, r2, T(0.3)).y();
+    out[40] = hamilton::nlerp(q, r2, T(0.3)).z();
+    out[41] = hamilton::angular_distance(q, r2);
+    const UnitQuaternion<T> three[] = {q, r2, f};
+    out[42] = hamilton::average<T>(std::span<const UnitQuaternion<T>>(three)).x();
+    out[43] = hamilton::squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0.6)).y();
     for (std::size_t i = 0; i < 12; ++i) {
       const auto axes = static_cast<hamilton::EulerAxes>(i);
       out[25 + i] = q.to_euler(axes, i % 2 ? hamilton::EulerFrame::intrinsic : hamilton::EulerFrame::extrinsic)[i % 3];

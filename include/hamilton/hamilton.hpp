@@ -7,6 +7,7 @@
 //   quaternion.hpp       Quaternion<T> (the algebra)
 //   unit_quaternion.hpp  UnitQuaternion<T> (rotations, rotation vectors, pow, two-vector
 //                        alignment, swing-twist)
+//   interpolation.hpp    slerp, slerp_long, nlerp, squad, angular_distance, average
 //   euler.hpp            Euler and fixed angles (all 12 sequences, both frames)
 //   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
 //   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
@@ -16,6 +17,7 @@
 #define HAMILTON_HAMILTON_HPP
 
 #include "hamilton/euler.hpp"
+#include "hamilton/interpolation.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
 #include "hamilton/orthonormalize.hpp"

@@ -22,6 +22,26 @@
 
 namespace hamilton {
 
+namespace detail {
+
+// A uniform real in [0, 1) from any standard URBG, with the same sequence of values on
+// every standard library (std::generate_canonical's is implementation-defined): enough
+// calls to fill T's significand, combined in long double, kept below 1.
+template <class T, class URBG>
+T uniform01(URBG& g) {
+  const long double range = static_cast<long double>(URBG::max() - URBG::min()) + 1.0L;
+  long double sum = 0.0L, scale = 1.0L;
+  const long double needed = std::ldexp(1.0L, std::numeric_limits<T>::digits);
+  while (scale < needed) {
+    sum += static_cast<long double>(g() - URBG::min()) * scale;
+    scale *= range;
+  }
+  const T u = static_cast<T>(sum / scale);
+  return u < T(1) ? u : std::nextafter(T(1), T(0));
+}
+
+}  // namespace detail
+
 // Defined in euler.hpp (included at the end of this header).
 enum class EulerAxes : int;
 enum class EulerFrame : int;
@@ -298,6 +318,24 @@ class UnitQuaternion {
   /// (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is 0.
   /// from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
   [[nodiscard]] constexpr Vector3<T> to_euler(EulerAxes seq, EulerFrame frame) const noexcept;
+
+  /// A rotation drawn uniformly from SO(3) (Haar measure) with any standard uniform
+  /// random bit generator, by Shoemake's method ("Uniform random rotations", Graphics
+  /// Gems III, 1992): for u1, u2, u3 uniform in [0, 1), (sqrt(1-u1) sin 2pi u2,
+  /// sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3) as (x, y, z, w) is
+  /// uniform on the unit 3-sphere. Three uniforms per rotation, drawn the same way on
+  /// every standard library, so a seeded generator gives the same rotations everywhere.
+  template <class URBG>
+  static UnitQuaternion random(URBG& g) {
+    const T u1 = detail::uniform01<T>(g);
+    const T u2 = detail::uniform01<T>(g);
+    const T u3 = detail::uniform01<T>(g);
+    const T two_pi = T(2) * math::pi<T>;
+    const T r1 = math::sqrt(T(1) - u1), r2 = math::sqrt(u1);
+    const auto a = math::sin_cos(two_pi * u2);
+    const auto b = math::sin_cos(two_pi * u3);
+    return Quaternion<T>{r2 * b.cos, r1 * a.sin, r1 * a.cos, r2 * b.sin}.normalized();
+  }
 
   /// The same rotation with w >= 0 (and, when w == 0, the first nonzero of x, y, z
   /// positive): one representative of {q, -q}, so canonical forms compare with ==.

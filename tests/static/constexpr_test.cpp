@@ -206,6 +206,30 @@ constexpr bool representations() {
   return true;
 }
 
+template <class T>
+constexpr bool interpolation() {
+  constexpr T pi = math::pi<T>;
+  constexpr auto a = UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(1) / T(5));
+  constexpr auto b = UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(7) / T(5));
+  static_assert(slerp(a, b, T(0)) == a && slerp(a, b, T(1)) == b);
+  static_assert(near(slerp(a, b, T(0.5)).angle(), T(4) / T(5)));
+  static_assert(near(slerp(a, b, T(2)).angle(), T(13) / T(5)));            // extrapolation
+  static_assert(near(slerp(a, -b, T(0.25)).angle(), T(1) / T(2)));         // shorter arc
+  static_assert(near(nlerp(a, b, T(0.5)).angle(), T(4) / T(5)));           // the midpoint
+  static_assert(near(angular_distance(a, b), T(6) / T(5)));
+  static_assert(near(angular_distance(a, -b), T(6) / T(5)));
+  static_assert(angular_distance(a, a) == 0);
+  constexpr UnitQuaternion<T> keys[] = {a, b};
+  static_assert(near(average<T>(std::span<const UnitQuaternion<T>>(keys)).angle(), T(4) / T(5)));
+  static_assert(average<T>(std::span<const UnitQuaternion<T>>{}) == UnitQuaternion<T>{});
+  constexpr UnitQuaternion<T> three[] = {a, b, UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, pi / 2)};
+  static_assert(near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(1)).angle(), T(7) / T(5)));
+  static_assert(near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0)).angle(), T(1) / T(5)));
+  return true;
+}
+
+static_assert(interpolation<float>() && interpolation<double>() && interpolation<long double>());
+
 static_assert(representations<float>() && representations<double>() &&
               representations<long double>());
 

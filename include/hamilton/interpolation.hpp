@@ -1,0 +1,330 @@
+// hamilton/interpolation.hpp - slerp, nlerp, squad, angular distance, averaging and
+// uniform random rotations.
+#ifndef HAMILTON_INTERPOLATION_HPP
+#define HAMILTON_INTERPOLATION_HPP
+
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <type_traits>
+
+#include "hamilton/math.hpp"
+#include "hamilton/quaternion.hpp"
+#include "hamilton/unit_quaternion.hpp"
+#include "hamilton/vector3.hpp"
+
+namespace hamilton {
+
+namespace detail {
+
+// The great-circle arc from a to b (unit 4-vectors, any angle between them), at t.
+// With d = |a - b| and e = |a + b| (d^2 + e^2 = 4), the angle is theta = 2 atan2(d, e),
+// sin(theta) = d e / 2, and the part of b orthogonal to a is
+// p = (b - a) + (d^2 / 2) a, because 1 - a.b = d^2 / 2 exactly for unit vectors. Then
+// slerp = cos(t theta) a + sin(t theta) p / sin(theta): nothing cancels for nearby
+// inputs, nothing divides by a vanishing sine (for sin(theta) = 0 and a == b the limit
+// is a; for b == -a there is no arc and a perpendicular one is used), and the result is
+// renormalised so that it is unit to rounding.
+template <class T>
+constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
+  const Quaternion<T> diff = b - a;
+  const T d2 = diff.squared_norm();
+  const T e2 = (a + b).squared_norm();
+  const T d = math::sqrt(d2);
+  const T e = math::sqrt(e2);
+  const T theta = T(2) * math::atan2(d, e);
+  Quaternion<T> p = diff + a * (d2 / T(2));
+  T s = d * e / T(2);
+  if (s == T(0) && d2 > e2) {
+    // b == -a: every great circle through a and -a is an arc; take the one through
+    // a * i, which is perpendicular to a, so the motion is about a's own x axis.
+    p = a * Quaternion<T>{T(0), T(1), T(0), T(0)};
+    s = T(1);
+  }
+  const auto sc = math::sin_cos(t * theta);
+  const T k = s == T(0) ? t : sc.sin / s;
+  return (a * sc.cos + p * k).normalized();
+}
+
+// Coefficients of the trigonometry-free slerp (tools/gen_slerp_polys.py: Chebyshev
+// interpolants computed in long double, lowest degree first). atan(r)/r in u = r^2 on
+// [0, tan^2(pi/8)]; sin(x)/x and cos(x) in u = x^2 on [0, (pi/2)^2]. Largest errors of the
+// polynomials themselves (relative for atan and sin, absolute for cos): double 2e-18,
+// 8e-19, 4e-18; float 6e-10, 7e-9, 2e-10.
+template <class T>
+struct SlerpPolys;
+template <>
+struct SlerpPolys<double> {
+  static constexpr double atan[] = {9.9999999999999999962e-01, -3.3333333333333186116e-01, 1.9999999999953013432e-01, -1.4285714280194097390e-01, 1.1111110783115909221e-01, -9.0908977171899172215e-02, 7.6920588888383648992e-02, -6.6630828718621029657e-02, 5.8476993626017548509e-02, -5.0383258109415736928e-02, 3.8037416227136096702e-02, -1.7875753189628084979e-02};
+  static constexpr double sinc[] = {9.9999999999999999957e-01, -1.6666666666666664501e-01, 8.3333333333331434832e-03, -1.9841269841200594432e-04, 2.7557319210530224524e-06, -2.5052106862090310338e-08, 1.6058940476876638034e-10, -7.6430312302004505001e-13, 2.7217069079905161291e-15};
+  static constexpr double cos[] = {9.9999999999999999604e-01, -4.9999999999999973516e-01, 4.1666666666663839983e-02, -1.3888888888772122109e-03, 2.4801587277329333591e-05, -2.7557316386510558560e-07, 2.0876561709960274599e-09, -1.1462899952768789528e-11, 4.6089643962727173722e-14};
+};
+template <>
+struct SlerpPolys<float> {
+  static constexpr float atan[] = {9.9999999937122815562e-01f, -3.3333306893048511948e-01f, 1.9998183041083138054e-01f, -1.4239532669647758837e-01f, 1.0569828806406349698e-01f, -6.0263052276402893748e-02f};
+  static constexpr float sinc[] = {9.9999999569880901985e-01f, -1.6666657947846012027e-01f, 8.3330501706717830807e-03f, -1.9809017408678554540e-04f, 2.6051076353357842526e-06f};
+  static constexpr float cos[] = {9.9999999977915403197e-01f, -4.9999999355437856484e-01f, 4.1666636159723188839e-02f, -1.3888360284402972168e-03f, 2.4760109673158089582e-05f, -2.6050657493696640274e-07f};
+};
+
+// Estrin's scheme: pairs (c[i] + c[i+1] u) combined with u^2, u^4, ...: the same
+// polynomial as Horner's rule with a dependency chain of log2(N) steps instead of N, which
+// is what throughput needs here.
+template <class T, std::size_t N>
+constexpr T estrin(const T (&c)[N], T u) noexcept {
+  T level[N] = {};
+  std::size_t n = N;
+  for (std::size_t i = 0; i < N; ++i) level[i] = c[i];
+  T x = u;
+  while (n > 1) {
+    const std::size_t half = (n + 1) / 2;
+    for (std::size_t i = 0; i < half; ++i) {
+      const T lo = level[2 * i];
+      const T hi = 2 * i + 1 < n ? level[2 * i + 1] : T(0);
+      level[i] = lo + hi * x;
+    }
+    n = half;
+    x = x * x;
+  }
+  return level[0];
+}
+
+// The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls: the
+// same quantities as slerp_arc, with theta = 4 atan(d / (2 + e)) (tan(theta/4) by the
+// half-angle formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for t theta in
+// [0, pi/2] from the polynomials above; then renormalised. Pure arithmetic, so the same
+// at compile time and at run time.
+template <class T>
+constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
+  using P = SlerpPolys<T>;
+  const Quaternion<T> diff = b - a;
+  const T d2 = diff.squared_norm();
+  if (d2 == T(0)) return UnitQuaternion<T>::unchecked(a);
+  const T d = math::sqrt(d2);
+  const T e = math::sqrt((a + b).squared_norm());  // >= sqrt(2) on the shorter arc
+  // One division for both quotients: r = d / (2 + e) and 1 / sin(theta) = 2 / (d e).
+  const T de = d * e;
+  const T inv = T(1) / ((T(2) + e) * de);
+  const T r = d * de * inv;
+  const T inv_s = T(2) * (T(2) + e) * inv;
+  const T theta = T(4) * r * estrin(P::atan, r * r);
+  const T x = t * theta;
+  const T x2 = x * x;
+  const T k = x * estrin(P::sinc, x2) * inv_s;  // sin(t theta) / sin(theta)
+  const T cos_tx = estrin(P::cos, x2);
+  const Quaternion<T> q = a * cos_tx + (diff + a * (d2 / T(2))) * k;
+  // |q| = 1 + delta with delta of a few ulp: 1/sqrt(n2) = 3/2 - n2/2 + O(delta^2), so one
+  // Newton step from 1 renormalises to rounding without a square root or a division.
+  const T n2 = q.squared_norm();
+  return UnitQuaternion<T>::unchecked(q * (T(1.5) - T(0.5) * n2));
+}
+
+}  // namespace detail
+
+/// Spherical linear interpolation along the shorter arc: b is replaced by -b when
+/// a.b < 0 (the same rotation), so the motion is the shortest one from a to b, at
+/// constant angular velocity: q(t) = (b a^-1)^t a. t = 0 gives a and t = 1 gives b
+/// exactly (b as given, not -b); other t, also outside [0, 1], move along the same great
+/// circle. For b = -a (the same rotation as a) every t gives a. Unit to rounding.
+template <class T>
+constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
+  if (t == T(0)) return a;
+  if (t == T(1)) return b;
+  const Quaternion<T> qa = a.quaternion();
+  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    if (t > T(0) && t < T(1)) return detail::slerp_short_poly(qa, qb, t);
+  }
+  return detail::slerp_arc(qa, qb, t);
+}
+
+/// Spherical linear interpolation along the arc actually given, from a to b as 4-vectors
+/// (which for a.b < 0 is the longer way round as rotations). For b = -a the arc is the
+/// one through a * i (a turn about a's own x axis), documented because it is a choice.
+template <class T>
+constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
+                                       T t) noexcept {
+  if (t == T(0)) return a;
+  if (t == T(1)) return b;
+  return detail::slerp_arc(a.quaternion(), b.quaternion(), t);
+}
+
+/// Normalised linear interpolation along the shorter arc: ((1 - t) a + t b') / |...|,
+/// b' = +-b as in slerp. Cheaper than slerp and the same path, but not at constant angular
+/// velocity: for a half-turn between a and b the rotation angle lags slerp's by up to
+/// 0.142 rad (8.1 degrees), near t = 0.24.
+/// t = 0 and 1 give a and b exactly; b = -a gives a for every t.
+template <class T>
+constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
+  if (t == T(0)) return a;
+  if (t == T(1)) return b;
+  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
+  const Quaternion<T> m = a.quaternion() * (T(1) - t) + qb * t;
+  if (m == Quaternion<T>{}) return a;  // only for t = 1/2 between exact opposites
+  return m.normalized();
+}
+
+/// The rotation angle of a^-1 b, in [0, pi]: 4 atan2(|a - b'|, |a + b'|) with b' = +-b on
+/// a's side, accurate at 1e-8 rad and at pi, and unchanged when a or b is scaled.
+template <class T>
+constexpr T angular_distance(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
+  return T(4) * math::atan2((a.quaternion() - qb).norm(), (a.quaternion() + qb).norm());
+}
+
+namespace detail {
+
+// Eigenvector of the largest eigenvalue of a symmetric 4x4 matrix, by cyclic Jacobi
+// rotations (no trigonometry: t = sign(z) / (|z| + sqrt(z^2 + 1))), to convergence.
+// Deterministic and the same at compile time and at run time.
+template <class T>
+constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) noexcept {
+  T v[4][4] = {};
+  for (int i = 0; i < 4; ++i) v[i][i] = T(1);
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    T off = T(0);
+    for (int p = 0; p < 4; ++p) {
+      for (int q = p + 1; q < 4; ++q) off += m[p][q] * m[p][q];
+    }
+    if (off == T(0)) break;
+    for (int p = 0; p < 3; ++p) {
+      for (int q = p + 1; q < 4; ++q) {
+        if (m[p][q] == T(0)) continue;
+        // An off-diagonal entry below eps^2 of its diagonal no longer changes anything:
+        // drop it (which also bounds |z| by about 1/eps^2, so z^2 cannot overflow).
+        constexpr T eps = std::numeric_limits<T>::epsilon();
+        if (math::abs(m[p][q]) <= eps * eps * (math::abs(m[p][p]) + math::abs(m[q][q]))) {
+          m[p][q] = m[q][p] = T(0);
+          continue;
+        }
+        const T z = (m[q][q] - m[p][p]) / (T(2) * m[p][q]);
+        const T t = (z >= T(0) ? T(1) : T(-1)) / (math::abs(z) + math::sqrt(z * z + T(1)));
+        const T c = T(1) / math::sqrt(t * t + T(1));
+        const T s = t * c;
+        for (int k = 0; k < 4; ++k) {  // columns p, q of m
+          const T mkp = m[k][p], mkq = m[k][q];
+          m[k][p] = c * mkp - s * mkq;
+          m[k][q] = s * mkp + c * mkq;
+        }
+        for (int k = 0; k < 4; ++k) {  // rows p, q of m
+          const T mpk = m[p][k], mqk = m[q][k];
+          m[p][k] = c * mpk - s * mqk;
+          m[q][k] = s * mpk + c * mqk;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const T vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = c * vkp - s * vkq;
+          v[k][q] = s * vkp + c * vkq;
+        }
+      }
+    }
+  }
+  int best = 0;
+  for (int i = 1; i < 4; ++i) {
+    if (m[i][i] > m[best][best]) best = i;
+  }
+  // Rows of v are the components w, x, y, z.
+  return {v[0][best], v[1][best], v[2][best], v[3][best]};
+}
+
+}  // namespace detail
+
+/// The average rotation of Markley, Cheng, Crassidis and Oshman ("Averaging
+/// Quaternions", JGCD 30(4), 2007): the unit eigenvector of the largest eigenvalue of
+/// M = sum w_i q_i q_i^T, which minimises the weighted sum of squared chordal distances
+/// |R - R_i|_F^2. q and -q count as the same rotation (q q^T does not see the sign).
+/// Weights must be >= 0 and as many as the rotations; unweighted means all 1. Empty input,
+/// or all weights zero, gives the identity. The result is returned with w >= 0
+/// (canonical()); when the largest eigenvalue is not unique (rotations spread so evenly
+/// that no average is defined) one of its eigenvectors is returned.
+template <class T>
+constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
+                                    std::span<const T> weights) noexcept {
+  T m[4][4] = {};
+  T total = T(0);
+  for (std::size_t n = 0; n < qs.size(); ++n) {
+    const T wgt = n < weights.size() ? weights[n] : T(1);
+    if (wgt == T(0)) continue;
+    const T c[4] = {qs[n].w(), qs[n].x(), qs[n].y(), qs[n].z()};
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) m[i][j] += wgt * c[i] * c[j];
+    }
+    total += wgt;
+  }
+  if (!(total > T(0))) return {};
+  for (auto& row : m) {
+    for (T& e : row) e /= total;  // scale-free, and keeps the Jacobi sums in range
+  }
+  return detail::largest_eigenvector4(m).normalized().canonical();
+}
+
+/// The unweighted average (all weights 1).
+template <class T>
+constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs) noexcept {
+  return average(qs, std::span<const T>{});
+}
+
+/// Shoemake's squad control point for key q between its neighbours prev and next:
+/// s = q exp(-(log(q^-1 next) + log(q^-1 prev)) / 4), with the neighbours taken on q's
+/// side of the double cover.
+template <class T>
+constexpr UnitQuaternion<T> squad_control(const UnitQuaternion<T>& prev, const UnitQuaternion<T>& q,
+                                          const UnitQuaternion<T>& next) noexcept {
+  const UnitQuaternion<T> p = dot(prev, q) < T(0) ? -prev : prev;
+  const UnitQuaternion<T> n = dot(next, q) < T(0) ? -next : next;
+  const UnitQuaternion<T> qi = q.inverse();
+  const Quaternion<T> l = log((qi * n).quaternion()) + log((qi * p).quaternion());
+  const Quaternion<T> e = exp(l * T(-0.25));
+  return (q.quaternion() * e).normalized();
+}
+
+/// Shoemake's spherical quadrangle interpolation between keys q0 and q1 with control
+/// points s0 and s1 (from squad_control):
+/// slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 t (1 - t)). q0 at t = 0, q1 at t = 1.
+template <class T>
+constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1,
+                                  const UnitQuaternion<T>& s0, const UnitQuaternion<T>& s1, T t) noexcept {
+  const UnitQuaternion<T> outer = slerp_long(q0, q1, t);
+  const UnitQuaternion<T> inner = slerp_long(s0, s1, t);
+  return slerp_long(outer, inner, T(2) * t * (T(1) - t));
+}
+
+/// The squad spline through keys at u = 0, 1, ..., n - 1 (uniform spacing): segment
+/// floor(u) with t = u - floor(u); consecutive keys are taken on the same side of the
+/// double cover (each flipped if needed), so the curve takes the shorter way between
+/// them. Tangents are continuous at the keys (C^1); at the end keys the control point is
+/// the key itself. u is clamped to [0, n - 1]; one key gives that key; no keys the
+/// identity.
+template <class T>
+constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys, T u) noexcept {
+  const std::size_t n = keys.size();
+  if (n == 0) return {};
+  if (n == 1 || !(u > T(0))) return keys[0];
+  if (u >= static_cast<T>(n - 1)) {
+    // Same sign as the path arrives: flip along the chain from key 0.
+    UnitQuaternion<T> k = keys[0];
+    for (std::size_t i = 1; i < n; ++i) k = dot(k, keys[i]) < T(0) ? -keys[i] : keys[i];
+    return k;
+  }
+  std::size_t seg = 0;
+  T left = u;
+  while (left >= T(1) && seg + 2 < n) {
+    left -= T(1);
+    ++seg;
+  }
+  // Keys seg-1 .. seg+2 on a consistent sheet, walking the chain from key 0.
+  UnitQuaternion<T> chain = keys[0];
+  UnitQuaternion<T> k[4] = {};
+  for (std::size_t i = 0; i < n && i <= seg + 2; ++i) {
+    if (i > 0) chain = dot(chain, keys[i]) < T(0) ? -keys[i] : keys[i];
+    if (i + 1 >= seg && i <= seg + 2) k[i + 1 - seg] = chain;
+  }
+  const UnitQuaternion<T> before = seg == 0 ? k[1] : k[0];
+  const UnitQuaternion<T> after = seg + 2 >= n ? k[2] : k[3];
+  const UnitQuaternion<T> s0 = seg == 0 ? k[1] : squad_control(before, k[1], k[2]);
+  const UnitQuaternion<T> s1 = seg + 2 >= n ? k[2] : squad_control(k[1], k[2], after);
+  return squad(k[1], k[2], s0, s1, left);
+}
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_INTERPOLATION_HPP

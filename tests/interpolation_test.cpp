@@ -1,0 +1,316 @@
+// slerp, slerp_long, nlerp, angular_distance, average, squad and random rotations,
+// against long-double closed forms, the pow form (b a^-1)^t a, Eigen's eigensolver and a
+// statistical test of uniformity.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <hamilton/hamilton.hpp>
+#include <hamilton/io.hpp>
+
+#include "support.hpp"
+
+using hamilton::Quaternion;
+using hamilton::UnitQuaternion;
+using hamilton::Vector3;
+using test::rotation_diff;
+
+namespace {
+
+constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+
+template <class T>
+UnitQuaternion<T> random_rotation(std::mt19937_64& g) {
+  const auto r = test::random_ref_rotation(g);
+  return UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
+                                      static_cast<T>(r.y), static_cast<T>(r.z));
+}
+
+// slerp in long double from the textbook formula on the given 4-vectors:
+// sin((1-t) th)/sin th a + sin(t th)/sin th b, th the angle between them (from atan2).
+template <class T>
+test::RefQuat ref_slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, long double t, bool shorter) {
+  long double av[4] = {a.w(), a.x(), a.y(), a.z()};
+  long double bv[4] = {b.w(), b.x(), b.y(), b.z()};
+  long double dotab = 0, n = 0;
+  for (int i = 0; i < 4; ++i) dotab += av[i] * bv[i];
+  if (shorter && dotab < 0) {
+    for (long double& c : bv) c = -c;
+    dotab = -dotab;
+  }
+  long double perp[4];
+  for (int i = 0; i < 4; ++i) {
+    perp[i] = bv[i] - dotab * av[i];
+    n += perp[i] * perp[i];
+  }
+  const long double s = std::sqrt(n);
+  const long double th = std::atan2(s, dotab);
+  const long double ca = std::cos(t * th);
+  const long double cb = s == 0 ? t : std::sin(t * th) / s;
+  return {ca * av[0] + cb * perp[0], ca * av[1] + cb * perp[1], ca * av[2] + cb * perp[2],
+          ca * av[3] + cb * perp[3]};
+}
+
+template <class T>
+long double diff_ref(const UnitQuaternion<T>& q, const test::RefQuat& r) {
+  return std::fmax(std::fmax(std::fabs(q.w() - r.w), std::fabs(q.x() - r.x)),
+                   std::fmax(std::fabs(q.y() - r.y), std::fabs(q.z() - r.z)));
+}
+
+template <class T>
+long double norm_error_ulps(const UnitQuaternion<T>& q) {
+  const long double n = std::sqrt(static_cast<long double>(q.w()) * q.w() +
+                                  static_cast<long double>(q.x()) * q.x() +
+                                  static_cast<long double>(q.y()) * q.y() +
+                                  static_cast<long double>(q.z()) * q.z());
+  return std::fabs(n - 1) / test::eps<T>;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("slerp is the long-double textbook formula and (b a^-1)^t a, over the whole angle range",
+                   "[interpolation]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(60);
+  std::uniform_real_distribution<long double> tdist(0.0L, 1.0L);
+  long double worst = 0, worst_norm = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const auto a = random_rotation<T>(g);
+    // Angles between a and b spread over the whole range, not only the typical ones.
+    const auto b = n % 2 ? random_rotation<T>(g)
+                         : a * UnitQuaternion<T>::from_axis_angle(
+                                   Vector3<T>{1, -2, 3}, static_cast<T>(std::pow(10.0L, -12.0L * tdist(g))));
+    const long double t = tdist(g);
+    const auto q = hamilton::slerp(a, b, static_cast<T>(t));
+    const long double err = diff_ref(q, ref_slerp(a, b, static_cast<T>(t), true));
+    worst = std::fmax(worst, err);
+    worst_norm = std::fmax(worst_norm, norm_error_ulps(q));
+    CHECK(err <= 4 * test::eps<T>);
+    CHECK(norm_error_ulps(q) <= 2);
+    // The seed's form with hamilton's pow: (b a^-1)^t a, b on a's side.
+    const auto bb = hamilton::dot(a, b) < 0 ? -b : b;
+    CHECK(rotation_diff(hamilton::pow(bb * a.inverse(), static_cast<T>(t)) * a, q) <= 16 * test::eps<T>);
+  }
+  std::printf("slerp %-11s worst component error vs long double: %.3Lf eps, worst |q| - 1: %.3Lf ulp\n",
+              std::is_same_v<T, float> ? "float" : std::is_same_v<T, double> ? "double" : "long double",
+              worst / test::eps<T>, worst_norm);
+}
+
+TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -q, nearby inputs",
+                   "[interpolation]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(61);
+  for (int n = 0; n < 2000; ++n) {
+    const auto a = random_rotation<T>(g), b = random_rotation<T>(g);
+    CHECK(hamilton::slerp(a, b, T(0)) == a);
+    CHECK(hamilton::slerp(a, b, T(1)) == b);
+    for (const long double t : {-1.0L, -0.25L, 1.5L, 3.0L}) {
+      CHECK(diff_ref(hamilton::slerp(a, b, static_cast<T>(t)), ref_slerp(a, b, static_cast<T>(t), true)) <=
+            8 * test::eps<T> * std::fabs(t) + 4 * test::eps<T>);
+    }
+    // a and -a are the same rotation: slerp stays there.
+    for (const T t : {T(0.3), T(0.5), T(2)}) CHECK(rotation_diff(hamilton::slerp(a, -a, t), a) <= 2 * test::eps<T>);
+  }
+  // Nearly equal inputs: unit to 2 ulp and at the right fraction of the (tiny) angle.
+  for (const long double gap : {1e-6L, 1e-9L, 1e-12L, 1e-15L, 1e-20L}) {
+    const U a = random_rotation<T>(g);
+    const U b = a * U::from_axis_angle(Vector3<T>{0, 1, 0}, static_cast<T>(gap));
+    for (const long double t : {0.1L, 0.5L, 0.9L}) {
+      const U q = hamilton::slerp(a, b, static_cast<T>(t));
+      INFO("gap " << static_cast<double>(gap) << " t " << static_cast<double>(t));
+      CHECK(norm_error_ulps(q) <= 2);
+      // The position along the arc is right to the resolution of the components (a few
+      // eps absolute), whatever the gap: nothing divides by the vanishing sine.
+      const long double moved = hamilton::angular_distance(a, q);
+      CHECK(std::fabs(moved - t * hamilton::angular_distance(a, b)) <= 8 * test::eps<T>);
+      CHECK(rotation_diff(q, a) <= gap + 4 * test::eps<T>);
+    }
+  }
+  // Equal steps in t give equal angles: constant angular velocity.
+  const U a = random_rotation<T>(g), b = random_rotation<T>(g);
+  const T step = hamilton::angular_distance(hamilton::slerp(a, b, T(0)), hamilton::slerp(a, b, T(1) / T(10)));
+  for (int i = 1; i < 10; ++i) {
+    const T ai = hamilton::angular_distance(hamilton::slerp(a, b, T(i) / T(10)), hamilton::slerp(a, b, T(i + 1) / T(10)));
+    CHECK(std::fabs(ai - step) <= 32 * test::eps<T>);
+  }
+}
+
+TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at uneven speed",
+                   "[interpolation]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(62);
+  for (int n = 0; n < 5000; ++n) {
+    const auto a = random_rotation<T>(g), b = random_rotation<T>(g);
+    const T t = T(0.37);
+    CHECK(diff_ref(hamilton::slerp_long(a, b, t), ref_slerp(a, b, t, false)) <= 8 * test::eps<T>);
+    const U m = hamilton::nlerp(a, b, t);
+    CHECK(norm_error_ulps(m) <= 2);
+    // nlerp lies on slerp's great circle: in the span of a and b'.
+    const auto bb = hamilton::dot(a, b) < 0 ? -b : b;
+    const Quaternion<T> c = m.quaternion() - a.quaternion() * hamilton::dot(m, a);
+    const Quaternion<T> p = bb.quaternion() - a.quaternion() * hamilton::dot(bb, a);
+    const T pn = p.norm();
+    if (pn > T(1e-3)) CHECK((c - p * (hamilton::dot(c, p) / (pn * pn))).norm() <= 16 * test::eps<T>);
+    CHECK(hamilton::nlerp(a, b, T(0)) == a);
+    CHECK(hamilton::nlerp(a, b, T(1)) == b);
+  }
+  // Antipodal 4-vectors: the documented arc through a * i.
+  const U a = random_rotation<T>(g);
+  const U h = hamilton::slerp_long(a, -a, T(0.5));
+  CHECK(rotation_diff(h, U::unchecked(a.quaternion() * Quaternion<T>{0, 1, 0, 0})) <= 4 * test::eps<T>);
+  // The lag of nlerp for a half-turn: 0.142 rad of rotation angle near t = 0.24 (closed
+  // form: t pi - 2 atan(t / (1 - t))).
+  const U id{};
+  const U half = U::from_wxyz(0, 1, 0, 0);
+  const T t = T(0.2387);
+  const long double lag = hamilton::angular_distance(id, hamilton::slerp(id, half, t)) -
+                          hamilton::angular_distance(id, hamilton::nlerp(id, half, t));
+  CHECK(std::fabs(lag - (t * pi_l - 2 * std::atan(t / (1 - t)))) <= 16 * test::eps<T>);
+  CHECK(std::fabs(lag - 0.142L) <= 0.001L);
+}
+
+TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate from 1e-8 rad to pi",
+                   "[interpolation]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(63);
+  for (int n = 0; n < 10000; ++n) {
+    const auto a = random_rotation<T>(g), b = random_rotation<T>(g);
+    // Reference: 2 atan2(|v|, |w|) of a^-1 b, in long double from the components.
+    const test::RefQuat ra{a.w(), -a.x(), -a.y(), -a.z()}, rb{b.w(), b.x(), b.y(), b.z()};
+    const test::RefQuat r = test::ref_mul(ra, rb);
+    const long double want = 2 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::fabs(r.w));
+    CHECK(std::fabs(hamilton::angular_distance(a, b) - want) <= 16 * test::eps<T>);
+    CHECK(hamilton::angular_distance(a, b) == hamilton::angular_distance(a, -b));
+  }
+  for (const long double ang : {1e-8L, 1e-4L, 1.0L, pi_l - 1e-6L, pi_l}) {
+    const U a = random_rotation<T>(g);
+    const U b = a * U::from_axis_angle(Vector3<T>{2, -1, 1}, static_cast<T>(ang));
+    INFO("angle " << static_cast<double>(ang));
+    CHECK(std::fabs(hamilton::angular_distance(a, b) - ang) <= 8 * test::eps<T> * std::fmax(ang, 1.0L));
+    if (ang < 1e-3L) CHECK(std::fabs(hamilton::angular_distance(a, b) / ang - 1) <= 1e-4L + 64 * test::eps<T> / ang);
+  }
+  CHECK(hamilton::angular_distance(U{}, U{}) == 0);
+}
+
+TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[interpolation]", float, double,
+                   long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(64);
+  std::uniform_real_distribution<T> wdist(T(0.1), T(2));
+  for (int n = 0; n < 300; ++n) {
+    const U centre = random_rotation<T>(g);
+    std::vector<U> qs;
+    std::vector<T> ws;
+    const int count = 2 + n % 30;
+    for (int i = 0; i < count; ++i) {
+      U q = centre * U::from_rotation_vector(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
+      if (i % 3 == 0) q = -q;  // signs must not matter
+      qs.push_back(q);
+      ws.push_back(wdist(g));
+    }
+    const U avg = hamilton::average<T>(qs, ws);
+    // Reference: Eigen's self-adjoint eigensolver on M = sum w q q^T, in long double.
+    Eigen::Matrix<long double, 4, 4> m = Eigen::Matrix<long double, 4, 4>::Zero();
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Matrix<long double, 4, 1> v(qs[i].w(), qs[i].x(), qs[i].y(), qs[i].z());
+      m += static_cast<long double>(ws[i]) * v * v.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<long double, 4, 4>> es(m);
+    const Eigen::Matrix<long double, 4, 1> top = es.eigenvectors().col(3);
+    const U want = U::from_wxyz(static_cast<T>(top(0)), static_cast<T>(top(1)), static_cast<T>(top(2)),
+                                static_cast<T>(top(3)));
+    CHECK(rotation_diff(avg, want) <= 64 * test::eps<T>);
+    CHECK(avg.w() >= 0);
+    // Flipping every sign changes nothing.
+    std::vector<U> flipped;
+    for (const U& q : qs) flipped.push_back(-q);
+    CHECK(rotation_diff(hamilton::average<T>(flipped, ws), avg) <= 8 * test::eps<T>);
+  }
+  // Closed forms: one rotation; two rotations average to slerp's midpoint (the chordal
+  // mean of two is the normalised sum); equal weights == no weights.
+  const U a = random_rotation<T>(g), b = random_rotation<T>(g);
+  const std::array<U, 1> one{a};
+  CHECK(rotation_diff(hamilton::average<T>(one), a) <= 2 * test::eps<T>);
+  const std::array<U, 2> two{a, b};
+  CHECK(rotation_diff(hamilton::average<T>(two), hamilton::slerp(a, b, T(0.5))) <= 16 * test::eps<T>);
+  const std::array<T, 2> w2{T(3), T(3)};
+  CHECK(rotation_diff(hamilton::average<T>(two, w2), hamilton::average<T>(two)) <= 8 * test::eps<T>);
+  const std::array<T, 2> w10{T(1), T(0)};
+  CHECK(rotation_diff(hamilton::average<T>(two, w10), a) <= 4 * test::eps<T>);
+  CHECK(hamilton::average<T>(std::span<const U>{}) == U::identity());  // documented
+  const std::array<T, 2> w00{T(0), T(0)};
+  CHECK(hamilton::average<T>(two, w00) == U::identity());
+}
+
+TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi", "[interpolation]") {
+  // Kolmogorov-Smirnov against F(t) = (t - sin t) / pi with N = 100000 draws from a fixed
+  // seed; the 1% critical value of D is 1.628 / sqrt(N) = 0.00515.
+  std::mt19937_64 g(test::seed());
+  constexpr int n = 100000;
+  std::vector<double> angles;
+  angles.reserve(n);
+  double mean[4] = {};
+  for (int i = 0; i < n; ++i) {
+    const auto q = UnitQuaternion<double>::random(g);
+    angles.push_back(q.angle());
+    for (int k = 0; k < 4; ++k) mean[k] += q.data()[k] / n;
+    CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<double>);
+  }
+  std::sort(angles.begin(), angles.end());
+  double d = 0;
+  for (int i = 0; i < n; ++i) {
+    const double f = (angles[i] - std::sin(angles[i])) / 3.141592653589793;
+    d = std::max({d, std::fabs(f - static_cast<double>(i) / n), std::fabs(f - static_cast<double>(i + 1) / n)});
+  }
+  std::printf("random rotations: KS distance of the angle distribution %.5f (1%% critical 0.00515)\n", d);
+  CHECK(d < 1.628 / std::sqrt(static_cast<double>(n)));
+  // Components have mean 0 (standard error 1 / (2 sqrt(N)) = 0.0016; 5 sigma).
+  for (const double m : mean) CHECK(std::fabs(m) < 0.008);
+  // Reproducible: the same seed gives the same rotations.
+  std::mt19937_64 g1(7), g2(7);
+  for (int i = 0; i < 100; ++i) CHECK(UnitQuaternion<double>::random(g1) == UnitQuaternion<double>::random(g2));
+  std::minstd_rand small(3);  // any standard URBG, also one with an odd range
+  CHECK(std::fabs(UnitQuaternion<float>::random(small).quaternion().norm() - 1) <= 2 * test::eps<float>);
+}
+
+TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular velocity", "[interpolation]",
+                   float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(65);
+  std::vector<U> keys;
+  for (int i = 0; i < 6; ++i) {
+    U k = random_rotation<T>(g);
+    if (i > 0) k = keys.back() * U::from_rotation_vector(Vector3<T>{T(0.4) * T(i % 3), T(-0.3), T(0.5)});
+    if (i % 2) k = -k;  // the spline takes the shorter way regardless
+    keys.push_back(k);
+  }
+  const std::span<const U> ks(keys);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    CHECK(rotation_diff(hamilton::squad_spline(ks, static_cast<T>(i)), keys[i]) <= 8 * test::eps<T>);
+  }
+  // Angular velocity by central differences on each side of each inner key: the one-sided
+  // estimates agree to O(h) (a kink would show as an O(1) jump).
+  const T h = std::is_same_v<T, float> ? T(1e-3) : T(1e-5);
+  auto omega = [&](T u) {
+    const U q1 = hamilton::squad_spline(ks, u - h / 2), q2 = hamilton::squad_spline(ks, u + h / 2);
+    const U d = q2 * q1.inverse();
+    return (dot(q1, q2) < 0 ? (-d) : d).to_rotation_vector() / h;
+  };
+  for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
+    const Vector3<T> before = omega(static_cast<T>(i) - h), after = omega(static_cast<T>(i) + h);
+    INFO("key " << i << ": omega before " << before << " after " << after);
+    CHECK((before - after).norm() <= T(50) * h * std::fmax(T(1), before.norm()) + (std::is_same_v<T, float> ? T(0.02) : T(0)));
+  }
+  CHECK(hamilton::squad_spline(std::span<const U>{}, T(1)) == U::identity());
+  CHECK(hamilton::squad_spline(ks, T(-1)) == keys[0]);
+}
