@@ -220,7 +220,7 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
     const U avg = hamilton::average<T>(qs, ws);
     // Reference: Eigen's self-adjoint eigensolver on M = sum w q q^T, in long double.
     Eigen::Matrix<long double, 4, 4> m = Eigen::Matrix<long double, 4, 4>::Zero();
-    for (int i = 0; i < count; ++i) {
+    for (std::size_t i = 0; i < qs.size(); ++i) {
       const Eigen::Matrix<long double, 4, 1> v(qs[i].w(), qs[i].x(), qs[i].y(), qs[i].z());
       m += static_cast<long double>(ws[i]) * v * v.transpose();
     }
@@ -267,9 +267,10 @@ TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi"
   }
   std::sort(angles.begin(), angles.end());
   double d = 0;
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < angles.size(); ++i) {
     const double f = (angles[i] - std::sin(angles[i])) / 3.141592653589793;
-    d = std::max({d, std::fabs(f - static_cast<double>(i) / n), std::fabs(f - static_cast<double>(i + 1) / n)});
+    d = std::max({d, std::fabs(f - static_cast<double>(i) / n),
+                  std::fabs(f - static_cast<double>(i + 1) / n)});
   }
   std::printf("random rotations: KS distance of the angle distribution %.5f (1%% critical 0.00515)\n", d);
   CHECK(d < 1.628 / std::sqrt(static_cast<double>(n)));

@@ -66,26 +66,24 @@ struct SlerpPolys<float> {
   static constexpr float cos[] = {9.9999999977915403197e-01f, -4.9999999355437856484e-01f, 4.1666636159723188839e-02f, -1.3888360284402972168e-03f, 2.4760109673158089582e-05f, -2.6050657493696640274e-07f};
 };
 
-// Estrin's scheme: pairs (c[i] + c[i+1] u) combined with u^2, u^4, ...: the same
-// polynomial as Horner's rule with a dependency chain of log2(N) steps instead of N, which
-// is what throughput needs here.
-template <class T, std::size_t N>
-constexpr T estrin(const T (&c)[N], T u) noexcept {
-  T level[N] = {};
-  std::size_t n = N;
-  for (std::size_t i = 0; i < N; ++i) level[i] = c[i];
-  T x = u;
-  while (n > 1) {
-    const std::size_t half = (n + 1) / 2;
-    for (std::size_t i = 0; i < half; ++i) {
-      const T lo = level[2 * i];
-      const T hi = 2 * i + 1 < n ? level[2 * i + 1] : T(0);
-      level[i] = lo + hi * x;
-    }
-    n = half;
-    x = x * x;
+// Horner's rule on every second coefficient, from index I: c[I] + c[I+2] v + c[I+4] v^2
+// + ..., written as a compile-time recursion so that it is straight-line code.
+template <std::size_t I, class T, std::size_t N>
+constexpr T horner_step2(const T (&c)[N], T v) noexcept {
+  if constexpr (I + 2 >= N) {
+    return c[I];
+  } else {
+    return c[I] + v * horner_step2<I + 2>(c, v);
   }
-  return level[0];
+}
+
+// The polynomial sum c[i] u^i as even(u^2) + u odd(u^2): two independent Horner chains
+// of half the length, which is what throughput needs here.
+template <class T, std::size_t N>
+constexpr T poly(const T (&c)[N], T u) noexcept {
+  static_assert(N >= 2);
+  const T v = u * u;
+  return horner_step2<0>(c, v) + u * horner_step2<1>(c, v);
 }
 
 // The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls: the
@@ -106,11 +104,11 @@ constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quate
   const T inv = T(1) / ((T(2) + e) * de);
   const T r = d * de * inv;
   const T inv_s = T(2) * (T(2) + e) * inv;
-  const T theta = T(4) * r * estrin(P::atan, r * r);
+  const T theta = T(4) * r * poly(P::atan, r * r);
   const T x = t * theta;
   const T x2 = x * x;
-  const T k = x * estrin(P::sinc, x2) * inv_s;  // sin(t theta) / sin(theta)
-  const T cos_tx = estrin(P::cos, x2);
+  const T k = x * poly(P::sinc, x2) * inv_s;  // sin(t theta) / sin(theta)
+  const T cos_tx = poly(P::cos, x2);
   const Quaternion<T> q = a * cos_tx + (diff + a * (d2 / T(2))) * k;
   // |q| = 1 + delta with delta of a few ulp: 1/sqrt(n2) = 3/2 - n2/2 + O(delta^2), so one
   // Newton step from 1 renormalises to rounding without a square root or a division.
@@ -130,10 +128,15 @@ constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaterni
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   const Quaternion<T> qa = a.quaternion();
-  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (t > T(0) && t < T(1)) return detail::slerp_short_poly(qa, qb, t);
+    if (t > T(0) && t < T(1)) {
+      // The side of the double cover by a sign multiplication, not a branch: for random
+      // inputs the sign is unpredictable.
+      const T sign = math::copysign(T(1), dot(a, b));
+      return detail::slerp_short_poly(qa, b.quaternion() * sign, t);
+    }
   }
+  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
   return detail::slerp_arc(qa, qb, t);
 }
 
