@@ -26,9 +26,7 @@ constexpr long double pi_l = 3.141592653589793238462643383279502884L;
 
 template <class T>
 UnitQuaternion<T> random_rotation(std::mt19937_64& g) {
-  const auto r = test::random_ref_rotation(g);
-  return UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
-                                      static_cast<T>(r.y), static_cast<T>(r.z));
+  return test::random_unit_quaternion<UnitQuaternion<T>>(g);
 }
 
 // slerp in long double from the textbook formula on the given 4-vectors:

@@ -83,6 +83,16 @@ inline void ref_rotate(const RefQuat& q, const long double p[3], long double out
   out[2] = r.z / n2;
 }
 
+/// A uniformly distributed rotation of type U (hamilton's UnitQuaternion<T>), rounded
+/// from random_ref_rotation.
+template <class U>
+U random_unit_quaternion(std::mt19937_64& g) {
+  using T = typename U::Scalar;
+  const RefQuat r = random_ref_rotation(g);
+  return U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
+                      static_cast<T>(r.z));
+}
+
 /// The larger component difference of a and b as rotations (the smaller of |a - b| and
 /// |a + b| in the max norm, so q and -q count as equal). Works for any type with data()
 /// giving four scalars (hamilton's UnitQuaternion).

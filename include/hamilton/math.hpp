@@ -194,6 +194,34 @@ constexpr T pow2_any(int k) noexcept {
   return k >= 0 ? p * pow2_small<T>(k) : p / pow2_small<T>(-k);
 }
 
+// The exponent k with m in [2^(k-1), 2^k) for finite m > 0 (as std::frexp).
+template <class T>
+constexpr int binade_exponent(T m) noexcept {
+  if (!std::is_constant_evaluated()) {
+    int k = 0;
+    std::frexp(m, &k);
+    return k;
+  }
+  int k = 0;
+  while (m >= pow2_small<T>(30)) {
+    m /= pow2_small<T>(30);
+    k += 30;
+  }
+  while (m < T(1) / pow2_small<T>(30)) {
+    m *= pow2_small<T>(30);
+    k -= 30;
+  }
+  while (m >= T(1)) {
+    m /= T(2);
+    ++k;
+  }
+  while (m < T(0.5)) {
+    m *= T(2);
+    --k;
+  }
+  return k;
+}
+
 // x * 2^k for any k with a single rounding (as std::ldexp): exact power-of-two steps
 // while the value stays normal, then one multiplication by an exact power of two.
 template <class T>

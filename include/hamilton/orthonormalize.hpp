@@ -73,16 +73,7 @@ constexpr Matrix3<T> scaled_to_unit_binade(const Matrix3<T>& m) noexcept {
       for (std::size_t r = 0; r < 3; ++r) big = math::abs(m(r, c)) > big ? math::abs(m(r, c)) : big;
     }
     if (!(big > T(0)) || big == std::numeric_limits<T>::infinity()) return m;
-    int k = 0;
-    T p = big;
-    while (p >= T(1)) {
-      p /= T(2);
-      ++k;
-    }
-    while (p < T(0.5)) {
-      p *= T(2);
-      --k;
-    }
+    const int k = math::detail::binade_exponent(big);
     Matrix3<T> out;
     for (std::size_t c = 0; c < 3; ++c) {
       for (std::size_t r = 0; r < 3; ++r) out(r, c) = math::detail::scale2_any(m(r, c), -k);

@@ -83,21 +83,11 @@ constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
       return {nan, nan, nan};
     }
     if (m == T(0)) return {};
-    int k = 0;
+    const int k = math::detail::binade_exponent(m);
     if (std::is_constant_evaluated()) {
-      T p = m;
-      while (p >= T(1)) {
-        p /= T(2);
-        ++k;
-      }
-      while (p < T(0.5)) {
-        p *= T(2);
-        --k;
-      }
       return {math::detail::scale2_any(v[0], -k), math::detail::scale2_any(v[1], -k),
               math::detail::scale2_any(v[2], -k)};
     }
-    std::frexp(m, &k);
     return {std::ldexp(v[0], -k), std::ldexp(v[1], -k), std::ldexp(v[2], -k)};
   } else {
     return v / v.norm();
