@@ -4,5 +4,9 @@
 find_package(benchmark REQUIRED)
 add_executable(hamilton_bench bench.cpp)
 target_link_libraries(hamilton_bench PRIVATE hamilton::hamilton benchmark::benchmark)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _hamilton_bt)
+if(NOT _hamilton_bt STREQUAL "RELEASE")
+  message(WARNING "hamilton_bench is built as '${CMAKE_BUILD_TYPE}': use Release for numbers")
+endif()
 target_compile_definitions(hamilton_bench PRIVATE
-  "HAMILTON_BENCH_FLAGS=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}\"")
+  "HAMILTON_BENCH_FLAGS=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_hamilton_bt}}\"")

@@ -29,27 +29,37 @@ UnitQuaternion<T> random_rotation(std::mt19937_64& g) {
   return test::random_unit_quaternion<UnitQuaternion<T>>(g);
 }
 
-// slerp in long double from the textbook formula on the given 4-vectors:
-// sin((1-t) th)/sin th a + sin(t th)/sin th b, th the angle between them (from atan2).
+// slerp in long double from the textbook formula on the given 4-vectors: cos(t th) a^ +
+// sin(t th) p^, th the angle between a and b (from atan2) and p^ the unit direction of
+// the part of b orthogonal to a. The inputs are used exactly as given (exact in long
+// double): near b == -a the arc is fixed by a + b, which must not be perturbed.
 template <class T>
 test::RefQuat ref_slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, long double t, bool shorter) {
   long double av[4] = {a.w(), a.x(), a.y(), a.z()};
   long double bv[4] = {b.w(), b.x(), b.y(), b.z()};
-  long double dotab = 0, n = 0;
-  for (int i = 0; i < 4; ++i) dotab += av[i] * bv[i];
+  long double dotab = 0, aa = 0;
+  for (int i = 0; i < 4; ++i) {
+    dotab += av[i] * bv[i];
+    aa += av[i] * av[i];
+  }
   if (shorter && dotab < 0) {
     for (long double& c : bv) c = -c;
     dotab = -dotab;
   }
-  long double perp[4];
+  // The projection v - a (a.v) / (a.a) of v = a + b near b == -a, of v = b otherwise.
+  long double v[4], perp[4], av_v = 0, n = 0;
   for (int i = 0; i < 4; ++i) {
-    perp[i] = bv[i] - dotab * av[i];
+    v[i] = dotab < 0 ? av[i] + bv[i] : bv[i];
+    av_v += av[i] * v[i];
+  }
+  for (int i = 0; i < 4; ++i) {
+    perp[i] = v[i] - av[i] * (av_v / aa);
     n += perp[i] * perp[i];
   }
-  const long double s = std::sqrt(n);
-  const long double th = std::atan2(s, dotab);
-  const long double ca = std::cos(t * th);
-  const long double cb = s == 0 ? t : std::sin(t * th) / s;
+  const long double s = std::sqrt(n), na = std::sqrt(aa);
+  const long double th = std::atan2(s * na, dotab);
+  const long double ca = std::cos(t * th) / na;
+  const long double cb = s == 0 ? 0 : std::sin(t * th) / s;
   return {ca * av[0] + cb * perp[0], ca * av[1] + cb * perp[1], ca * av[2] + cb * perp[2],
           ca * av[3] + cb * perp[3]};
 }
@@ -60,13 +70,15 @@ long double diff_ref(const UnitQuaternion<T>& q, const test::RefQuat& r) {
                    std::fmax(std::fabs(q.y() - r.y), std::fabs(q.z() - r.z)));
 }
 
+// | |q| - 1 | in ulps of T next to 1: eps/2 below 1, eps above.
 template <class T>
 long double norm_error_ulps(const UnitQuaternion<T>& q) {
   const long double n = std::sqrt(static_cast<long double>(q.w()) * q.w() +
                                   static_cast<long double>(q.x()) * q.x() +
                                   static_cast<long double>(q.y()) * q.y() +
                                   static_cast<long double>(q.z()) * q.z());
-  return std::fabs(n - 1) / test::eps<T>;
+  const long double ulp = n < 1 ? test::eps<T> / 2 : test::eps<T>;
+  return std::fabs(n - 1) / ulp;
 }
 
 }  // namespace
@@ -130,6 +142,19 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
       CHECK(rotation_diff(q, a) <= gap + 4 * test::eps<T>);
     }
   }
+  // From the identity (components near 0 and 1, the case where tiny differences survive
+  // rounding in every type): relative accuracy of the position down to 1e-30 rad.
+  for (const long double gap : {1e-6L, 1e-9L, 1e-12L, 1e-20L, 1e-30L}) {
+    const U id{};
+    const U b = U::from_axis_angle(Vector3<T>{1, 2, 2}, static_cast<T>(gap));
+    for (const long double t : {0.1L, 0.5L, 0.9L}) {
+      const U q = hamilton::slerp(id, b, static_cast<T>(t));
+      INFO("from identity, gap " << static_cast<double>(gap) << " t " << static_cast<double>(t));
+      CHECK(norm_error_ulps(q) <= 2);
+      const long double want = t * static_cast<long double>(hamilton::angular_distance(id, b));
+      CHECK(std::fabs(hamilton::angular_distance(id, q) - want) <= 8 * test::eps<T> * want);
+    }
+  }
   // Equal steps in t give equal angles: constant angular velocity.
   const U a = random_rotation<T>(g), b = random_rotation<T>(g);
   const T step = hamilton::angular_distance(hamilton::slerp(a, b, T(0)), hamilton::slerp(a, b, T(1) / T(10)));
@@ -149,7 +174,7 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
     const T t = T(0.37);
     CHECK(diff_ref(hamilton::slerp_long(a, b, t), ref_slerp(a, b, t, false)) <= 8 * test::eps<T>);
     const U m = hamilton::nlerp(a, b, t);
-    CHECK(norm_error_ulps(m) <= 2);
+    CHECK(norm_error_ulps(m) <= 3);  // normalized(): divisions, not slerp's Newton step
     // nlerp lies on slerp's great circle: in the span of a and b'.
     const auto bb = hamilton::dot(a, b) < 0 ? -b : b;
     const Quaternion<T> c = m.quaternion() - a.quaternion() * hamilton::dot(m, a);
@@ -158,6 +183,21 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
     if (pn > T(1e-3)) CHECK((c - p * (hamilton::dot(c, p) / (pn * pn))).norm() <= 16 * test::eps<T>);
     CHECK(hamilton::nlerp(a, b, T(0)) == a);
     CHECK(hamilton::nlerp(a, b, T(1)) == b);
+  }
+  // Nearly antipodal 4-vectors: slerp_long goes the long way at constant speed, with
+  // nothing cancelling in the part of b orthogonal to a.
+  for (const long double gap : {1e-4L, 1e-8L}) {
+    const U a0 = random_rotation<T>(g);
+    const U b0 = U::unchecked(-(a0 * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(gap))).quaternion());
+    const long double total = 2 * pi_l - gap;  // rotation angle swept by the long arc
+    if (b0.quaternion() == -a0.quaternion()) continue;  // the gap rounded away (float, 1e-8)
+    for (const long double t : {0.25L, 0.5L}) {
+      const U q = hamilton::slerp_long(a0, b0, static_cast<T>(t));
+      CHECK(diff_ref(q, ref_slerp(a0, b0, static_cast<T>(t), false)) <= 8 * test::eps<T>);
+      const long double swept = t * total;  // as a rotation: angle of a0^-1 q, folded into [0, pi]
+      const long double folded = swept > pi_l ? 2 * pi_l - swept : swept;
+      CHECK(std::fabs(hamilton::angular_distance(a0, q) - folded) <= 32 * test::eps<T>);
+    }
   }
   // Antipodal 4-vectors: the documented arc through a * i.
   const U a = random_rotation<T>(g);
@@ -194,6 +234,10 @@ TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate f
     INFO("angle " << static_cast<double>(ang));
     CHECK(std::fabs(hamilton::angular_distance(a, b) - ang) <= 8 * test::eps<T> * std::fmax(ang, 1.0L));
     if (ang < 1e-3L) CHECK(std::fabs(hamilton::angular_distance(a, b) / ang - 1) <= 1e-4L + 64 * test::eps<T> / ang);
+  }
+  for (const long double ang : {1e-8L, 1e-20L, 1e-35L}) {  // from the identity: relative accuracy
+    const U b = U::from_axis_angle(Vector3<T>{0, 3, 4}, static_cast<T>(ang));
+    CHECK(std::fabs(hamilton::angular_distance(U{}, b) / static_cast<T>(ang) - 1) <= 4 * test::eps<T>);
   }
   CHECK(hamilton::angular_distance(U{}, U{}) == 0);
 }
@@ -277,8 +321,19 @@ TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi"
   // Reproducible: the same seed gives the same rotations.
   std::mt19937_64 g1(7), g2(7);
   for (int i = 0; i < 100; ++i) CHECK(UnitQuaternion<double>::random(g1) == UnitQuaternion<double>::random(g2));
-  std::minstd_rand small(3);  // any standard URBG, also one with an odd range
-  CHECK(std::fabs(UnitQuaternion<float>::random(small).quaternion().norm() - 1) <= 2 * test::eps<float>);
+  // float, and a generator with an odd range (minstd_rand: [1, 2^31 - 2]), pass the same
+  // Kolmogorov-Smirnov test.
+  std::minstd_rand small(test::seed() % 2147483647u);
+  std::vector<float> fa;
+  for (int i = 0; i < n; ++i) fa.push_back(UnitQuaternion<float>::random(small).angle());
+  std::sort(fa.begin(), fa.end());
+  double df = 0;
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    const double f = (fa[i] - std::sin(static_cast<double>(fa[i]))) / 3.141592653589793;
+    df = std::max({df, std::fabs(f - static_cast<double>(i) / n), std::fabs(f - static_cast<double>(i + 1) / n)});
+  }
+  std::printf("random rotations (float, minstd_rand): KS distance %.5f\n", df);
+  CHECK(df < 1.628 / std::sqrt(static_cast<double>(n)));
 }
 
 TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular velocity", "[interpolation]",

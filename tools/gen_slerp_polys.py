@@ -6,8 +6,9 @@ of three functions on the ranges slerp needs, converted to monomials in u:
   atan(r) / r   as P(u), u = r^2, r in [0, tan(pi/8)]
   sin(x) / x    as S(u), u = x^2, x in [0, pi/2]
   cos(x)        as C(u), u = x^2, x in [0, pi/2]
-Prints the coefficients (lowest degree first) and the largest relative error of each
-polynomial on a dense grid, for the float and the double degree.
+Prints the C++ arrays of interpolation.hpp (lowest degree first; the degrees used there)
+and the largest error of each polynomial as shipped: coefficients rounded to the target
+type and evaluated in it, on a dense grid.
 Run: /usr/bin/python3 tools/gen_slerp_polys.py
 """
 import numpy as np
@@ -79,19 +80,25 @@ def cos_of_sqrt(u):
 
 def main():
     tan_pi8 = np.tan(PI / 8)
-    jobs = [("atan_r", atan_over_r, tan_pi8 * tan_pi8, (7, 13)),
-            ("sinc", sin_over_x, (PI / 2) ** 2, (5, 10)),
-            ("cos", cos_of_sqrt, (PI / 2) ** 2, (5, 10))]
-    for name, f, umax, degrees in jobs:
-        grid = np.linspace(LD(0), umax, 20001, dtype=LD)
-        exact = f(grid)
-        for deg in degrees:
-            coef = cheb_interp(f, umax, deg)
-            err = np.max(np.abs(horner(coef, grid) / exact - 1))
-            print("%s degree %d: max relative error %.3g" % (name, deg, float(err)))
-            print("  {" + ", ".join("%.21LeL" % c if False else repr(float(c)) if False else
-                                    np.format_float_scientific(c, precision=20, unique=False)
-                                    for c in coef) + "}")
+    # name, function, u range, degree for double, degree for float, error kind
+    jobs = [("atan", atan_over_r, tan_pi8 * tan_pi8, 11, 5, "relative"),
+            ("sinc", sin_over_x, (PI / 2) ** 2, 8, 4, "relative"),
+            ("cos", cos_of_sqrt, (PI / 2) ** 2, 8, 5, "absolute")]
+    for ctype, dtype, pick, suffix in (("double", np.float64, 3, ""), ("float", np.float32, 4, "f")):
+        print("struct SlerpPolys<%s>:" % ctype)
+        for job in jobs:
+            name, f, umax, degree, kind = job[0], job[1], job[2], job[pick], job[5]
+            coef = cheb_interp(f, umax, degree)
+            rounded = coef.astype(dtype)
+            # Score the coefficients as shipped, evaluated in the target type.
+            grid = np.linspace(LD(0), umax, 20001, dtype=LD)
+            exact = f(grid)
+            value = horner(rounded, grid.astype(dtype)).astype(LD)
+            err = np.abs(value - exact) if kind == "absolute" else np.abs(value / exact - 1)
+            print("  %s (degree %d, max %s error %.2g in %s):" % (name, degree, kind,
+                                                                  float(np.max(err)), ctype))
+            print("    {" + ", ".join(np.format_float_scientific(c, precision=19, unique=False)
+                                      + suffix for c in coef) + "}")
 
 
 if __name__ == "__main__":

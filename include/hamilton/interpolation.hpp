@@ -18,39 +18,45 @@ namespace hamilton {
 namespace detail {
 
 // The great-circle arc from a to b (unit 4-vectors, any angle between them), at t.
-// With d = |a - b| and e = |a + b| (d^2 + e^2 = 4), the angle is theta = 2 atan2(d, e),
-// sin(theta) = d e / 2, and the part of b orthogonal to a is
-// p = (b - a) + (d^2 / 2) a, because 1 - a.b = d^2 / 2 exactly for unit vectors. Then
-// slerp = cos(t theta) a + sin(t theta) p / sin(theta): nothing cancels for nearby
-// inputs, nothing divides by a vanishing sine (for sin(theta) = 0 and a == b the limit
-// is a; for b == -a there is no arc and a perpendicular one is used), and the result is
-// renormalised so that it is unit to rounding.
+// With p the part of b orthogonal to a and theta = atan2(|p|, a.b), slerp = cos(t theta) a + sin(t theta) p / |p|: nothing cancels for
+// nearby or nearly opposite inputs, nothing divides by a vanishing sine (for a == b the
+// result is a; for b == -a there is no arc and a perpendicular one is used), and the
+// result is renormalised so that it is unit to rounding.
 template <class T>
 constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
   const Quaternion<T> diff = b - a;
-  const T d2 = diff.squared_norm();
-  const T e2 = (a + b).squared_norm();
-  const T d = math::sqrt(d2);
-  const T e = math::sqrt(e2);
-  const T theta = T(2) * math::atan2(d, e);
-  Quaternion<T> p = diff + a * (d2 / T(2));
-  T s = d * e / T(2);
-  if (s == T(0) && d2 > e2) {
+  const Quaternion<T> sum = a + b;
+  const T d = diff.norm();  // scaled: no underflow for tiny angles
+  const T e = sum.norm();
+  // The direction of b orthogonal to a: the projection of whichever of b - a and b + a
+  // is the smaller, v - a (a.v) / (a.a). Its products are small, so nothing cancels near
+  // a == b nor near a == -b, and it is orthogonal to a even where |a| and |b| differ from
+  // 1 in the last bit (which the identity a.b = 1 - d^2/2 would not forgive there).
+  const Quaternion<T>& v = d <= e ? diff : sum;
+  Quaternion<T> p = v - a * (dot(a, v) / a.squared_norm());
+  T s = p.norm();
+  // theta = atan2(|p|, a.b): well conditioned at both ends, also when |a| and |b| are 1
+  // only to rounding (2 atan2(d, e) is not, next to b == -a).
+  T theta = math::atan2(s, dot(a, b));
+  if (s == T(0) && d > e) {
     // b == -a: every great circle through a and -a is an arc; take the one through
     // a * i, which is perpendicular to a, so the motion is about a's own x axis.
     p = a * Quaternion<T>{T(0), T(1), T(0), T(0)};
     s = T(1);
+    theta = math::pi<T>;
   }
   const auto sc = math::sin_cos(t * theta);
+  // For s == 0 with a == b the limit sin(t theta) / sin(theta) is t, and p is 0 anyway.
   const T k = s == T(0) ? t : sc.sin / s;
   return (a * sc.cos + p * k).normalized();
 }
 
 // Coefficients of the trigonometry-free slerp (tools/gen_slerp_polys.py: Chebyshev
 // interpolants computed in long double, lowest degree first). atan(r)/r in u = r^2 on
-// [0, tan^2(pi/8)]; sin(x)/x and cos(x) in u = x^2 on [0, (pi/2)^2]. Largest errors of the
-// polynomials themselves (relative for atan and sin, absolute for cos): double 2e-18,
-// 8e-19, 4e-18; float 6e-10, 7e-9, 2e-10.
+// [0, tan^2(pi/8)]; sin(x)/x and cos(x) in u = x^2 on [0, (pi/2)^2]. Largest errors as
+// shipped (coefficients rounded to T and evaluated in T; relative for atan and sin,
+// absolute for cos), printed by the script: double 7e-17, 2.4e-16, 2.2e-16; float 3.7e-8,
+// 1.2e-7, 1.3e-7, i.e. about one rounding each.
 template <class T>
 struct SlerpPolys;
 template <>
@@ -90,19 +96,20 @@ constexpr T poly(const T (&c)[N], T u) noexcept {
 // same quantities as slerp_arc, with theta = 4 atan(d / (2 + e)) (tan(theta/4) by the
 // half-angle formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for t theta in
 // [0, pi/2] from the polynomials above; then renormalised. Pure arithmetic, so the same
-// at compile time and at run time.
+// at compile time and at run time when the compiler does not fuse multiply-adds
+// (-ffp-contract=off; with contraction the two differ by a few ulp).
 template <class T>
 constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
   using P = SlerpPolys<T>;
   const Quaternion<T> diff = b - a;
-  const T d2 = diff.squared_norm();
-  if (d2 == T(0)) return UnitQuaternion<T>::unchecked(a);
-  const T d = math::sqrt(d2);
+  const T d = diff.norm();  // scaled when tiny: no underflow for angles down to denormals
+  if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
+  const T d2 = d * d;  // only for the correction term a d^2 / 2, where underflow is harmless
   const T e = math::sqrt((a + b).squared_norm());  // >= sqrt(2) on the shorter arc
   // One division for both quotients: r = d / (2 + e) and 1 / sin(theta) = 2 / (d e).
   const T de = d * e;
   const T inv = T(1) / ((T(2) + e) * de);
-  const T r = d * de * inv;
+  const T r = d * (de * inv);  // de * inv = 1 / (2 + e), about 1/4: no underflow
   const T inv_s = T(2) * (T(2) + e) * inv;
   const T theta = T(4) * r * poly(P::atan, r * r);
   const T x = t * theta;
@@ -122,7 +129,8 @@ constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quate
 /// a.b < 0 (the same rotation), so the motion is the shortest one from a to b, at
 /// constant angular velocity: q(t) = (b a^-1)^t a. t = 0 gives a and t = 1 gives b
 /// exactly (b as given, not -b); other t, also outside [0, 1], move along the same great
-/// circle. For b = -a (the same rotation as a) every t gives a. Unit to rounding.
+/// circle. For b = -a (the same rotation as a) every t gives that rotation (a itself
+/// for t < 1, b = -a at t = 1). Unit to rounding.
 template <class T>
 constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
   if (t == T(0)) return a;
@@ -130,9 +138,9 @@ constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaterni
   const Quaternion<T> qa = a.quaternion();
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     if (t > T(0) && t < T(1)) {
-      // The side of the double cover by a sign multiplication, not a branch: for random
-      // inputs the sign is unpredictable.
-      const T sign = math::copysign(T(1), dot(a, b));
+      // The side of the double cover by a sign multiplication (a select, not a branch:
+      // for random inputs the sign is unpredictable); the same predicate as everywhere.
+      const T sign = dot(a, b) < T(0) ? T(-1) : T(1);
       return detail::slerp_short_poly(qa, b.quaternion() * sign, t);
     }
   }
@@ -167,7 +175,7 @@ constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaterni
 }
 
 /// The rotation angle of a^-1 b, in [0, pi]: 4 atan2(|a - b'|, |a + b'|) with b' = +-b on
-/// a's side, accurate at 1e-8 rad and at pi, and unchanged when a or b is scaled.
+/// a's side, accurate at 1e-8 rad and at pi, the same for b and -b.
 template <class T>
 constexpr T angular_distance(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
   const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
@@ -213,6 +221,7 @@ constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) noexcept {
           m[p][k] = c * mpk - s * mqk;
           m[q][k] = s * mpk + c * mqk;
         }
+        m[p][q] = m[q][p] = T(0);  // what the rotation was chosen to achieve
         for (int k = 0; k < 4; ++k) {
           const T vkp = v[k][p], vkq = v[k][q];
           v[k][p] = c * vkp - s * vkq;
@@ -244,8 +253,14 @@ constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
                                     std::span<const T> weights) noexcept {
   T m[4][4] = {};
   T total = T(0);
+  T wmax = T(0);  // weights are divided by the largest, so no sum can overflow
   for (std::size_t n = 0; n < qs.size(); ++n) {
     const T wgt = n < weights.size() ? weights[n] : T(1);
+    wmax = wgt > wmax ? wgt : wmax;
+  }
+  if (!(wmax > T(0))) return {};
+  for (std::size_t n = 0; n < qs.size(); ++n) {
+    const T wgt = (n < weights.size() ? weights[n] : T(1)) / wmax;
     if (wgt == T(0)) continue;
     const T c[4] = {qs[n].w(), qs[n].x(), qs[n].y(), qs[n].z()};
     for (int i = 0; i < 4; ++i) {
@@ -296,7 +311,7 @@ constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0, const UnitQuatern
 /// double cover (each flipped if needed), so the curve takes the shorter way between
 /// them. Tangents are continuous at the keys (C^1); at the end keys the control point is
 /// the key itself. u is clamped to [0, n - 1]; one key gives that key; no keys the
-/// identity.
+/// identity. Cost: the sign chain is walked from key 0, O(floor(u)) per call.
 template <class T>
 constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys, T u) noexcept {
   const std::size_t n = keys.size();
@@ -308,12 +323,9 @@ constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys
     for (std::size_t i = 1; i < n; ++i) k = dot(k, keys[i]) < T(0) ? -keys[i] : keys[i];
     return k;
   }
-  std::size_t seg = 0;
-  T left = u;
-  while (left >= T(1) && seg + 2 < n) {
-    left -= T(1);
-    ++seg;
-  }
+  std::size_t seg = static_cast<std::size_t>(u);  // u in (0, n - 1): floor
+  if (seg + 2 > n) seg = n - 2;
+  const T left = u - static_cast<T>(seg);
   // Keys seg-1 .. seg+2 on a consistent sheet, walking the chain from key 0.
   UnitQuaternion<T> chain = keys[0];
   UnitQuaternion<T> k[4] = {};
