@@ -26,9 +26,15 @@ template class hamilton::Rotation2D<long double>;
 template class hamilton::Transform<float>;
 template class hamilton::Transform<double>;
 template class hamilton::Transform<long double>;
+template class hamilton::Vector2<float>;
 template class hamilton::Vector2<double>;
+template class hamilton::Vector2<long double>;
+template class hamilton::Matrix2<float>;
 template class hamilton::Matrix2<double>;
+template class hamilton::Matrix2<long double>;
+template class hamilton::Matrix4<float>;
 template class hamilton::Matrix4<double>;
+template class hamilton::Matrix4<long double>;
 
 namespace {
 constexpr long double pi_l = 3.141592653589793238462643383279502884L;
