@@ -89,29 +89,10 @@ TEST_CASE("Eigen::Map reads hamilton's storage without a copy", "[eigen]") {
   CHECK(v == Vector3<double>{2, 4, 6});
 }
 
-namespace {
-template <class T>
-constexpr bool layout_is_plain() {
-  using Q = Quaternion<T>;
-  using U = UnitQuaternion<T>;
-  return std::is_trivially_copyable_v<Q> && std::is_trivially_copyable_v<U> &&
-         std::is_trivially_copyable_v<Vector3<T>> && std::is_trivially_copyable_v<Matrix3<T>> &&
-         std::is_standard_layout_v<Q> && std::is_standard_layout_v<U> &&
-         std::is_standard_layout_v<Vector3<T>> && std::is_standard_layout_v<Matrix3<T>> &&
-         sizeof(Q) == 4 * sizeof(T) && sizeof(U) == 4 * sizeof(T) &&
-         sizeof(Vector3<T>) == 3 * sizeof(T) && sizeof(Matrix3<T>) == 9 * sizeof(T) &&
-         alignof(Q) == alignof(T) && alignof(U) == alignof(T) &&
-         alignof(Vector3<T>) == alignof(T) && alignof(Matrix3<T>) == alignof(T);
-}
-}  // namespace
 
 TEST_CASE("the value types are plain arrays of scalars whatever the flags", "[eigen]") {
-  static_assert(layout_is_plain<float>());
-  static_assert(layout_is_plain<double>());
-  static_assert(layout_is_plain<long double>());
-  static_assert(sizeof(Quaternion<float>) == 16);
-  static_assert(sizeof(UnitQuaternion<double>) == 32);
-  // memcpy round trip, which trivially copyable allows.
+  // The layout static_asserts are in tests/static/constexpr_test.cpp (compiled twice, the
+  // second time with -mavx2 -mfma); here what they allow: a memcpy round trip.
   const auto q = UnitQuaternion<double>::from_axis_angle(Vector3<double>{1, 0, 0}, 0.5);
   unsigned char bytes[sizeof q];
   std::memcpy(bytes, &q, sizeof q);

@@ -133,9 +133,7 @@ TEMPLATE_TEST_CASE("to_euler round-trips 10000 random rotations in every convent
     for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
       long double worst = 0;
       for (int n = 0; n < 10000; ++n) {
-        const auto r = test::random_ref_rotation(g);
-        const auto q = UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
-                                                    static_cast<T>(r.y), static_cast<T>(r.z));
+        const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
         const Vector3<T> e = q.to_euler(axes, frame);
         INFO(axes_name[static_cast<int>(axes)] << " q " << q << " angles " << e);
         CHECK(in_canonical_range(e, axes));

@@ -81,6 +81,22 @@ long double norm_error_ulps(const UnitQuaternion<T>& q) {
   return std::fabs(n - 1) / ulp;
 }
 
+// Kolmogorov-Smirnov distance of rotation angles from the distribution of uniform
+// rotations, F(t) = (t - sin t) / pi on [0, pi].
+template <class T>
+double ks_distance_from_uniform_rotation_angles(std::vector<T> angles) {
+  std::sort(angles.begin(), angles.end());
+  const double n = static_cast<double>(angles.size());
+  double d = 0;
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double a = static_cast<double>(angles[i]);
+    const double f = (a - std::sin(a)) / 3.141592653589793;
+    d = std::max({d, std::fabs(f - static_cast<double>(i) / n),
+                  std::fabs(f - static_cast<double>(i + 1) / n)});
+  }
+  return d;
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("slerp is the long-double textbook formula and (b a^-1)^t a, over the whole angle range",
@@ -307,13 +323,7 @@ TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi"
     for (int k = 0; k < 4; ++k) mean[k] += q.data()[k] / n;
     CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<double>);
   }
-  std::sort(angles.begin(), angles.end());
-  double d = 0;
-  for (std::size_t i = 0; i < angles.size(); ++i) {
-    const double f = (angles[i] - std::sin(angles[i])) / 3.141592653589793;
-    d = std::max({d, std::fabs(f - static_cast<double>(i) / n),
-                  std::fabs(f - static_cast<double>(i + 1) / n)});
-  }
+  const double d = ks_distance_from_uniform_rotation_angles(angles);
   std::printf("random rotations: KS distance of the angle distribution %.5f (1%% critical 0.00515)\n", d);
   CHECK(d < 1.628 / std::sqrt(static_cast<double>(n)));
   // Components have mean 0 (standard error 1 / (2 sqrt(N)) = 0.0016; 5 sigma).
@@ -326,12 +336,7 @@ TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi"
   std::minstd_rand small(test::seed() % 2147483647u);
   std::vector<float> fa;
   for (int i = 0; i < n; ++i) fa.push_back(UnitQuaternion<float>::random(small).angle());
-  std::sort(fa.begin(), fa.end());
-  double df = 0;
-  for (std::size_t i = 0; i < fa.size(); ++i) {
-    const double f = (fa[i] - std::sin(static_cast<double>(fa[i]))) / 3.141592653589793;
-    df = std::max({df, std::fabs(f - static_cast<double>(i) / n), std::fabs(f - static_cast<double>(i + 1) / n)});
-  }
+  const double df = ks_distance_from_uniform_rotation_angles(fa);
   std::printf("random rotations (float, minstd_rand): KS distance %.5f\n", df);
   CHECK(df < 1.628 / std::sqrt(static_cast<double>(n)));
 }

@@ -130,9 +130,7 @@ TEMPLATE_TEST_CASE("pow follows q^t = cos(t theta) + u sin(t theta) and pow(q, 1
   auto g = test::rng(32);
   std::uniform_real_distribution<long double> tdist(-3.0L, 3.0L);
   for (int n = 0; n < 10000; ++n) {
-    const auto r = test::random_ref_rotation(g);  // w of both signs
-    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
-                             static_cast<T>(r.z));
+    const U q = test::random_unit_quaternion<UnitQuaternion<T>>(g);  // w of both signs
     const U half = hamilton::pow(q, T(0.5));
     CHECK(component_diff(half * half, q) <= 8 * test::eps<T>);  // q itself, not -q
     const long double t = tdist(g);
@@ -234,9 +232,7 @@ TEMPLATE_TEST_CASE("pow(q, t) equals exp(t log q)", "[representation]", float, d
   auto g = test::rng(34);
   std::uniform_real_distribution<long double> tdist(-3.0L, 3.0L);
   for (int n = 0; n < 2000; ++n) {
-    const auto r = test::random_ref_rotation(g);
-    const auto q = UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
-                                                static_cast<T>(r.y), static_cast<T>(r.z));
+    const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const T t = static_cast<T>(tdist(g));
     const Quaternion<T> via_exp = hamilton::exp(t * hamilton::log(q.quaternion()));
     CHECK(qdiff(hamilton::pow(q, t).quaternion(), via_exp) <= 16 * test::eps<T>);
@@ -254,9 +250,7 @@ TEMPLATE_TEST_CASE("from_matrix is exact for scaled rotations and unit for every
   const T big = std::numeric_limits<T>::max() / T(8);
   const T small = std::numeric_limits<T>::min() * T(8);
   for (int n = 0; n < 2000; ++n) {
-    const auto r = test::random_ref_rotation(g);
-    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
-                             static_cast<T>(r.z));
+    const U q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const Matrix3<T> m = q.to_matrix();
     for (const T s : {T(1), T(1e-3), T(3), T(1e20), big, small}) {
       INFO("scale " << s);
@@ -340,9 +334,7 @@ TEMPLATE_TEST_CASE("q and -q are the same rotation: is_same_rotation and canonic
   using U = UnitQuaternion<T>;
   auto g = test::rng(37);
   for (int n = 0; n < 1000; ++n) {
-    const auto r = test::random_ref_rotation(g);
-    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
-                             static_cast<T>(r.z));
+    const U q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     CHECK(hamilton::is_same_rotation(q, -q));
     CHECK(q.canonical() == (-q).canonical());
     CHECK(q.canonical().w() >= 0);
@@ -361,9 +353,7 @@ TEMPLATE_TEST_CASE("swing_twist splits q = swing * twist about the given axis", 
   using U = UnitQuaternion<T>;
   auto g = test::rng(38);
   for (int n = 0; n < 10000; ++n) {
-    const auto r = test::random_ref_rotation(g);
-    const U q = U::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x), static_cast<T>(r.y),
-                             static_cast<T>(r.z));
+    const U q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const Vector3<T> axis = random_unit<T>(g) * T(3);
     const auto st = hamilton::swing_twist(q, axis);
     CHECK(component_diff(st.swing * st.twist, q) <= 8 * test::eps<T>);

@@ -31,12 +31,6 @@ template class hamilton::Matrix3<long double>;
 namespace {
 
 template <class T>
-UnitQuaternion<T> to_unit(const test::RefQuat& r) {
-  return UnitQuaternion<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
-                                      static_cast<T>(r.y), static_cast<T>(r.z));
-}
-
-template <class T>
 test::RefQuat to_ref(const UnitQuaternion<T>& q) {
   return {q.w(), q.x(), q.y(), q.z()};
 }
@@ -75,7 +69,7 @@ TEMPLATE_TEST_CASE("rotate equals q (0,p) conj(q) computed from the definition i
   using T = TestType;
   auto g = test::rng(20);
   for (int n = 0; n < 10000; ++n) {
-    const auto q = to_unit<T>(test::random_ref_rotation(g));
+    const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const auto p = random_point<T>(g);
     const long double pl[3] = {p[0], p[1], p[2]};
     long double want[3];
@@ -90,7 +84,7 @@ TEMPLATE_TEST_CASE("to_matrix matches the seed's unit-form and homogeneous-form 
   using T = TestType;
   auto g = test::rng(21);
   for (int n = 0; n < 10000; ++n) {
-    const auto q = to_unit<T>(test::random_ref_rotation(g));
+    const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     // q = a + bi + cj + dk, formulas evaluated in long double on q's own components.
     const long double a = q.w(), b = q.x(), c = q.y(), d = q.z();
     const long double unit[3][3] = {
@@ -120,8 +114,8 @@ TEMPLATE_TEST_CASE("to_matrix(q2 * q1) == to_matrix(q2) * to_matrix(q1): q1 is a
   using T = TestType;
   auto g = test::rng(22);
   for (int n = 0; n < 10000; ++n) {
-    const auto q1 = to_unit<T>(test::random_ref_rotation(g));
-    const auto q2 = to_unit<T>(test::random_ref_rotation(g));
+    const auto q1 = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    const auto q2 = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     CHECK(max_abs_diff((q2 * q1).to_matrix(), q2.to_matrix() * q1.to_matrix()) <=
           12 * test::eps<T>);
     const auto p = random_point<T>(g);
@@ -141,8 +135,8 @@ TEMPLATE_TEST_CASE("rotation, composition and matrices agree with Eigen::Quatern
   using T = TestType;
   auto g = test::rng(23);
   for (int n = 0; n < 10000; ++n) {
-    const auto q1 = to_unit<T>(test::random_ref_rotation(g));
-    const auto q2 = to_unit<T>(test::random_ref_rotation(g));
+    const auto q1 = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    const auto q2 = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const Eigen::Quaternion<T> e1 = q1.to_eigen(), e2 = q2.to_eigen();
     const Eigen::Matrix<T, 3, 1> p = random_point<T>(g);
     const Eigen::Matrix<T, 3, 1> mine = q1 * p;
@@ -163,7 +157,7 @@ TEMPLATE_TEST_CASE("from_matrix inverts to_matrix, also at and near pi about eac
   using T = TestType;
   auto g = test::rng(24);
   for (int n = 0; n < 10000; ++n) {
-    const auto q = to_unit<T>(test::random_ref_rotation(g));
+    const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const auto back = UnitQuaternion<T>::from_matrix(q.to_matrix());
     CHECK(rotation_diff(back, q) <= 8 * test::eps<T>);
     CHECK(std::fabs(back.quaternion().norm() - 1) <= 2 * test::eps<T>);
@@ -200,7 +194,7 @@ TEMPLATE_TEST_CASE("from_matrix gives a unit result for matrices that are not ro
   auto g = test::rng(25);
   std::uniform_real_distribution<T> noise(T(-1e-3), T(1e-3));
   for (int n = 0; n < 1000; ++n) {
-    const auto q = to_unit<T>(test::random_ref_rotation(g));
+    const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     Matrix3<T> m = q.to_matrix();
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) m(i, j) += noise(g);
@@ -300,7 +294,7 @@ TEMPLATE_TEST_CASE("the inverse undoes the rotation, and -q is the same rotation
   using T = TestType;
   auto g = test::rng(27);
   for (int n = 0; n < 1000; ++n) {
-    const auto q = to_unit<T>(test::random_ref_rotation(g));
+    const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     CHECK(q.inverse() == q.conjugate());
     CHECK(rotation_diff(q * q.inverse(), UnitQuaternion<T>{}) <= 2 * test::eps<T>);
     const auto p = random_point<T>(g);

@@ -58,20 +58,19 @@ def horner(coef, u):
     return acc
 
 
-def atan_over_r(u):
-    r = np.sqrt(u)
-    out = np.ones_like(u)
-    nz = r > 0
-    out[nz] = np.arctan(r[nz]) / r[nz]
-    return out
+def over_root(fn):
+    """u -> fn(sqrt(u)) / sqrt(u), with its limit 1 at u = 0 (fn(0) = 0, fn'(0) = 1)."""
+    def f(u):
+        r = np.sqrt(u)
+        out = np.ones_like(u)
+        nz = r > 0
+        out[nz] = fn(r[nz]) / r[nz]
+        return out
+    return f
 
 
-def sin_over_x(u):
-    x = np.sqrt(u)
-    out = np.ones_like(u)
-    nz = x > 0
-    out[nz] = np.sin(x[nz]) / x[nz]
-    return out
+atan_over_r = over_root(np.arctan)
+sin_over_x = over_root(np.sin)
 
 
 def cos_of_sqrt(u):

@@ -82,17 +82,6 @@ constexpr T hypot2(T a, T b) noexcept {
   return Vector3<T>{a, b, T(0)}.norm();
 }
 
-// p q - r t with exact products (Dekker), accurate to a few ulp of the result.
-template <class T>
-constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
-  if constexpr (math::StandardFloat<T>) {
-    const auto x = math::detail::two_prod(p, q);
-    const auto y = math::detail::two_prod(r, t);
-    return (x.hi - y.hi) + (x.lo - y.lo);
-  } else {
-    return p * q - r * t;
-  }
-}
 
 template <class T>
 constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerAxes seq,

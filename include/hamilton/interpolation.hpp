@@ -123,6 +123,12 @@ constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quate
   return UnitQuaternion<T>::unchecked(q * (T(1.5) - T(0.5) * n2));
 }
 
+// q or -q, whichever is on ref's side of the double cover (ref.q >= 0).
+template <class T>
+constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion<T>& ref, const UnitQuaternion<T>& q) noexcept {
+  return dot(ref, q) < T(0) ? -q : q;
+}
+
 }  // namespace detail
 
 /// Spherical linear interpolation along the shorter arc: b is replaced by -b when
@@ -144,7 +150,7 @@ constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaterni
       return detail::slerp_short_poly(qa, b.quaternion() * sign, t);
     }
   }
-  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
+  const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   return detail::slerp_arc(qa, qb, t);
 }
 
@@ -168,7 +174,7 @@ template <class T>
 constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
-  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
+  const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   const Quaternion<T> m = a.quaternion() * (T(1) - t) + qb * t;
   if (m == Quaternion<T>{}) return a;  // only for t = 1/2 between exact opposites
   return m.normalized();
@@ -178,7 +184,7 @@ constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaterni
 /// a's side, accurate at 1e-8 rad and at pi, the same for b and -b.
 template <class T>
 constexpr T angular_distance(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
-  const Quaternion<T> qb = dot(a, b) < T(0) ? -b.quaternion() : b.quaternion();
+  const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   return T(4) * math::atan2((a.quaternion() - qb).norm(), (a.quaternion() + qb).norm());
 }
 
@@ -287,8 +293,8 @@ constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs) noexc
 template <class T>
 constexpr UnitQuaternion<T> squad_control(const UnitQuaternion<T>& prev, const UnitQuaternion<T>& q,
                                           const UnitQuaternion<T>& next) noexcept {
-  const UnitQuaternion<T> p = dot(prev, q) < T(0) ? -prev : prev;
-  const UnitQuaternion<T> n = dot(next, q) < T(0) ? -next : next;
+  const UnitQuaternion<T> p = detail::on_side_of(q, prev);
+  const UnitQuaternion<T> n = detail::on_side_of(q, next);
   const UnitQuaternion<T> qi = q.inverse();
   const Quaternion<T> l = log((qi * n).quaternion()) + log((qi * p).quaternion());
   const Quaternion<T> e = exp(l * T(-0.25));
@@ -320,7 +326,7 @@ constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys
   if (u >= static_cast<T>(n - 1)) {
     // Same sign as the path arrives: flip along the chain from key 0.
     UnitQuaternion<T> k = keys[0];
-    for (std::size_t i = 1; i < n; ++i) k = dot(k, keys[i]) < T(0) ? -keys[i] : keys[i];
+    for (std::size_t i = 1; i < n; ++i) k = detail::on_side_of(k, keys[i]);
     return k;
   }
   std::size_t seg = static_cast<std::size_t>(u);  // u in (0, n - 1): floor
@@ -330,7 +336,7 @@ constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys
   UnitQuaternion<T> chain = keys[0];
   UnitQuaternion<T> k[4] = {};
   for (std::size_t i = 0; i < n && i <= seg + 2; ++i) {
-    if (i > 0) chain = dot(chain, keys[i]) < T(0) ? -keys[i] : keys[i];
+    if (i > 0) chain = detail::on_side_of(chain, keys[i]);
     if (i + 1 >= seg && i <= seg + 2) k[i + 1 - seg] = chain;
   }
   const UnitQuaternion<T> before = seg == 0 ? k[1] : k[0];

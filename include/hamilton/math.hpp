@@ -161,23 +161,18 @@ constexpr dd<T> operator/(dd<T> a, dd<T> b) noexcept {
   return q + dd<T>{q3, T(0)};
 }
 
+// p q - r t with exact products (Kahan's determinant trick with Dekker's product in place
+// of fma): accurate to a few ulp of the result even when the two products nearly cancel.
+template <class T>
+constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
+  const dd<T> x = two_prod(p, q);
+  const dd<T> y = two_prod(r, t);
+  return (x.hi - y.hi) + (x.lo - y.lo);
+}
+
 // ---------------------------------------------------------------------------------------
 // sqrt: Newton's iteration in long double on the significand, then the correctly rounded
 // neighbour chosen by exact residuals in T.
-
-// x * 2^k for a power-of-two scaling that stays in the normal range.
-template <class T>
-constexpr T scale2(T x, int k) noexcept {
-  while (k > 32) {
-    x *= pow2_small<T>(32);
-    k -= 32;
-  }
-  while (k < -32) {
-    x /= pow2_small<T>(32);
-    k += 32;
-  }
-  return k >= 0 ? x * pow2_small<T>(k) : x / pow2_small<T>(-k);
-}
 
 // 2^k exactly, for any k from min_exponent - digits to max_exponent - 1.
 template <class T>
@@ -248,6 +243,10 @@ constexpr T scale2_any(T x, int k) noexcept {
   return x * pow2_any<T>(k);
 }
 
+// Where the dd series stop: a term below 2^-130 of the sum (or of 1) no longer changes
+// a dd result (about 2^-128 relative).
+inline constexpr L series_tolerance = pow2_any<L>(-130);
+
 template <class T>
 constexpr T sqrt_ce(T x) noexcept {
   if (is_nan(x)) return x;
@@ -299,7 +298,7 @@ constexpr T sqrt_ce(T x) noexcept {
     best_res = res;
   }
   if (const T res = residual(down); res < best_res) best = down;
-  return scale2(best, k);
+  return scale2_any(best, k);
 }
 
 template <class T>
@@ -360,8 +359,8 @@ constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
   static_assert(std::numeric_limits<L>::is_iec559 && std::numeric_limits<L>::radix == 2,
                 "the constexpr math needs an IEEE binary long double (not IBM double-double)");
   // ax = m 2^E with m an integer in [2^(digits-1), 2^digits).
-  const L top = scale2(L(1), digits);
-  const L bottom = scale2(L(1), digits - 1);
+  const L top = pow2_any<L>(digits);
+  const L bottom = pow2_any<L>(digits - 1);
   L m = ax;
   int e = 0;
   while (m >= top * pow2_small<L>(32)) {
@@ -443,7 +442,7 @@ constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
   }
   dd<L> f{L(0), L(0)};
   for (int j = 7; j >= 0; --j) {
-    const L part = scale2(static_cast<L>(chunk[j]), -32 * (j + 1));
+    const L part = scale2_any(static_cast<L>(chunk[j]), -32 * (j + 1));
     f = f + dd<L>{part, L(0)};
   }
   dd<L> r = f * half_pi_dd;
@@ -482,7 +481,7 @@ constexpr dd<L> sin_series(dd<L> r) noexcept {
     sum = (k % 2 != 0) ? sum - term : sum + term;
     const L t = term.hi < 0 ? -term.hi : term.hi;
     const L s = sum.hi < 0 ? -sum.hi : sum.hi;
-    if (t <= s * scale2(L(1), -130)) break;
+    if (t <= s * series_tolerance) break;
   }
   return sum;
 }
@@ -495,7 +494,7 @@ constexpr dd<L> cos_series(dd<L> r) noexcept {
     term = div_scalar(term * r2, static_cast<L>((2 * k - 1) * (2 * k)));
     sum = (k % 2 != 0) ? sum - term : sum + term;
     const L t = term.hi < 0 ? -term.hi : term.hi;
-    if (t <= scale2(L(1), -130)) break;
+    if (t <= series_tolerance) break;
   }
   return sum;
 }
@@ -575,7 +574,7 @@ constexpr dd<L> atan_unit(dd<L> t) noexcept {
     power = power * t2;
     const dd<L> term = power / dd<L>{static_cast<L>(2 * k + 1), L(0)};
     sum = (k % 2 != 0) ? sum - term : sum + term;
-    if (term.hi <= sum.hi * scale2(L(1), -130)) break;
+    if (term.hi <= sum.hi * series_tolerance) break;
   }
   const L scale = pow2_small<L>(halvings);
   return {sum.hi * scale, sum.lo * scale};
@@ -661,7 +660,7 @@ constexpr T exp_ce(T x) noexcept {
     term = div_scalar(term * r, static_cast<L>(n));
     sum = sum + term;
     const L t = term.hi < 0 ? -term.hi : term.hi;
-    if (t <= scale2(L(1), -130)) break;
+    if (t <= series_tolerance) break;
   }
   for (int i = 0; i < 8; ++i) sum = sum * sum;
   // sum.hi is in [0.7, 1.5): one rounding into L's subnormal range at most (scale2_any),
@@ -723,7 +722,7 @@ constexpr T log_ce(T x) noexcept {
     sum = sum + term;
     const L t = term.hi < 0 ? -term.hi : term.hi;
     const L sabs = sum.hi < 0 ? -sum.hi : sum.hi;
-    if (t <= sabs * scale2(L(1), -130)) break;
+    if (t <= sabs * series_tolerance) break;
   }
   sum = {sum.hi * 2, sum.lo * 2};
   const L el = static_cast<L>(e);

@@ -8,6 +8,7 @@
 #define HAMILTON_MATRIX3_HPP
 
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -143,6 +144,33 @@ class Matrix3 {
  private:
   T m_[9]{};
 };
+
+namespace detail {
+
+// The largest |m(i, j)|; NaN if any entry is NaN.
+template <class T>
+constexpr T max_abs_entry(const Matrix3<T>& m) noexcept {
+  T big = T(0);
+  bool nan = false;
+  for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t r = 0; r < 3; ++r) {
+      const T e = math::abs(m(r, c));
+      nan = nan || !(e == e);
+      big = e > big ? e : big;
+    }
+  }
+  return nan ? std::numeric_limits<T>::quiet_NaN() : big;
+}
+
+// |M|_F^2, column by column.
+template <class T>
+constexpr T squared_frobenius(const Matrix3<T>& m) noexcept {
+  T s = T(0);
+  for (std::size_t c = 0; c < 3; ++c) s += m.col(c).squared_norm();
+  return s;
+}
+
+}  // namespace detail
 
 using Matrix3f = Matrix3<float>;
 using Matrix3d = Matrix3<double>;

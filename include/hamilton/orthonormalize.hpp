@@ -44,9 +44,7 @@ namespace detail {
 
 template <class T>
 constexpr T frobenius(const Matrix3<T>& m) noexcept {
-  T s = T(0);
-  for (std::size_t c = 0; c < 3; ++c) s += m.col(c).squared_norm();
-  return math::sqrt(s);
+  return math::sqrt(squared_frobenius(m));
 }
 
 // M^-1 = adj(M) / det(M); singular M gives NaN entries.
@@ -68,10 +66,7 @@ constexpr Matrix3<T> inverse3(const Matrix3<T>& m) noexcept {
 template <class T>
 constexpr Matrix3<T> scaled_to_unit_binade(const Matrix3<T>& m) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    T big = T(0);
-    for (std::size_t c = 0; c < 3; ++c) {
-      for (std::size_t r = 0; r < 3; ++r) big = math::abs(m(r, c)) > big ? math::abs(m(r, c)) : big;
-    }
+    const T big = max_abs_entry(m);
     if (!(big > T(0)) || big == std::numeric_limits<T>::infinity()) return m;
     const int k = math::detail::binade_exponent(big);
     Matrix3<T> out;

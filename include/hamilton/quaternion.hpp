@@ -90,20 +90,15 @@ class Quaternion {
   /// sqrt(w^2 + x^2 + y^2 + z^2), scaled internally so that no finite input overflows or
   /// underflows. NaN propagates; an infinite component gives +inf.
   [[nodiscard]] constexpr T norm() const noexcept {
-    if (std::is_constant_evaluated() && !detail::squares_in_range(c_)) {
-      return detail::scaled_norm(c_);
-    }
-    const T n2 = squared_norm();
-    if (detail::squared_norm_is_safe(n2)) return math::sqrt(n2);
+    T n2{};
+    if (detail::plain_squared_norm(c_, n2)) return math::sqrt(n2);
     return detail::scaled_norm(c_);
   }
   /// The multiplicative inverse conj(q) / |q|^2, so q * q.inverse() == 1 to rounding.
   /// The zero quaternion has none: its result is all NaN. NaN propagates.
   [[nodiscard]] constexpr Quaternion inverse() const noexcept {
-    bool plain = true;  // in constant evaluation only: GCC refuses overflowing squares
-    if (std::is_constant_evaluated()) plain = detail::squares_in_range(c_);
-    const T n2 = plain ? squared_norm() : T(0);
-    if (plain && detail::squared_norm_is_safe(n2)) return conjugate() / n2;
+    T n2{};
+    if (detail::plain_squared_norm(c_, n2)) return conjugate() / n2;
     const T m = detail::max_abs(c_);
     if (m == T(0)) {
       const T nan = std::numeric_limits<T>::quiet_NaN();

@@ -48,22 +48,24 @@ enum class EulerFrame : int;
 
 namespace detail {
 
+// p q - r t: exact products for the standard types, the plain expression for others
+// (autodiff scalars), which keeps their derivatives.
+template <class T>
+constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    return math::detail::diff_of_products(p, q, r, t);
+  } else {
+    return p * q - r * t;
+  }
+}
+
 // a x b with each component a difference of exact products (Kahan's determinant trick
 // with Dekker's product instead of fma), so that it is accurate to a few ulp of its own
 // size even when a and b are nearly parallel or antiparallel. Inputs of magnitude <= 1.
 template <class T>
 constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
-  if constexpr (math::StandardFloat<T>) {
-    auto diff = [](T p, T q, T r, T t) {  // p q - r t
-      const auto x = math::detail::two_prod(p, q);
-      const auto y = math::detail::two_prod(r, t);
-      return (x.hi - y.hi) + (x.lo - y.lo);
-    };
-    return {diff(a[1], b[2], a[2], b[1]), diff(a[2], b[0], a[0], b[2]),
-            diff(a[0], b[1], a[1], b[0])};
-  } else {
-    return a.cross(b);
-  }
+  return {diff_of_products(a[1], b[2], a[2], b[1]), diff_of_products(a[2], b[0], a[0], b[2]),
+          diff_of_products(a[0], b[1], a[1], b[0])};
 }
 
 // v * 2^-k with its largest component in [1/2, 1): an exact scaling (components far
@@ -216,29 +218,15 @@ class UnitQuaternion {
   /// The sign is that of the pivot (q or -q: the same rotation; see canonical()).
   static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m_in) noexcept {
     Matrix3<T> r = m_in;
-    T n2 = T(0);
     bool plain = true;
     if (std::is_constant_evaluated()) {  // GCC: no overflow allowed, not even on the way
-      T m = T(0);
-      for (std::size_t c = 0; c < 3; ++c) {
-        for (std::size_t i = 0; i < 3; ++i) m = math::abs(r(i, c)) > m ? math::abs(r(i, c)) : m;
-      }
+      const T m = detail::max_abs_entry(r);
       plain = m == T(0) || detail::matrix_scale_is_safe(m * m);
     }
-    if (plain) {
-      for (std::size_t c = 0; c < 3; ++c) n2 += r.col(c).squared_norm();
-    }
+    T n2 = plain ? detail::squared_frobenius(r) : T(0);
     if (!plain || !detail::matrix_scale_is_safe(n2)) {
-      T m = T(0);
-      bool bad = false;
-      for (std::size_t c = 0; c < 3; ++c) {
-        for (std::size_t i = 0; i < 3; ++i) {
-          const T e = r(i, c);
-          bad = bad || !(e == e) || math::abs(e) == std::numeric_limits<T>::infinity();
-          if (math::abs(e) > m) m = math::abs(e);
-        }
-      }
-      if (bad) {
+      const T m = detail::max_abs_entry(r);
+      if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
         const T nan = std::numeric_limits<T>::quiet_NaN();
         return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
       }
@@ -246,8 +234,7 @@ class UnitQuaternion {
       for (std::size_t c = 0; c < 3; ++c) {
         for (std::size_t i = 0; i < 3; ++i) r(i, c) /= m;
       }
-      n2 = T(0);
-      for (std::size_t c = 0; c < 3; ++c) n2 += r.col(c).squared_norm();
+      n2 = detail::squared_frobenius(r);
     }
     if (r.determinant() < T(0)) r = -r;
     const T s = math::sqrt(n2 / T(3));
@@ -475,12 +462,8 @@ constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept
 
 template <class T>
 constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
-  bool plain = true;  // in constant evaluation only: GCC refuses overflowing squares
-  if (std::is_constant_evaluated()) plain = detail::squares_in_range(c_);
-  const T n2 = plain ? squared_norm() : T(0);
-  if (plain && detail::squared_norm_is_safe(n2)) {
-    return UnitQuaternion<T>(*this / math::sqrt(n2));
-  }
+  T n2{};
+  if (detail::plain_squared_norm(c_, n2)) return UnitQuaternion<T>(*this / math::sqrt(n2));
   const T m = detail::max_abs(c_);
   if (m == T(0)) return UnitQuaternion<T>{};
   if (!(m == m) || m == std::numeric_limits<T>::infinity()) {

@@ -88,11 +88,8 @@ class Vector3 {
   /// Euclidean length, without overflow or underflow for any finite components (scaled
   /// by the largest one when the plain sum of squares is out of range). NaN propagates.
   [[nodiscard]] constexpr T norm() const noexcept {
-    if (std::is_constant_evaluated() && !detail::squares_in_range(v_)) {
-      return detail::scaled_norm(v_);
-    }
-    const T n2 = squared_norm();
-    if (detail::squared_norm_is_safe(n2)) return math::sqrt(n2);
+    T n2{};
+    if (detail::plain_squared_norm(v_, n2)) return math::sqrt(n2);
     return detail::scaled_norm(v_);
   }
 
@@ -101,10 +98,8 @@ class Vector3 {
   /// lose precision to underflow). The zero vector gives the zero vector; a NaN or an
   /// infinite component gives all NaN.
   [[nodiscard]] constexpr Vector3 normalized() const noexcept {
-    bool plain = true;  // in constant evaluation only: GCC refuses overflowing squares
-    if (std::is_constant_evaluated()) plain = detail::squares_in_range(v_);
-    const T n2 = plain ? squared_norm() : T(0);
-    if (plain && detail::squared_norm_is_safe(n2)) return *this / math::sqrt(n2);
+    T n2{};
+    if (detail::plain_squared_norm(v_, n2)) return *this / math::sqrt(n2);
     const T m = detail::max_abs(v_);
     if (m == T(0)) return {};
     if (!(m == m) || m == std::numeric_limits<T>::infinity()) {

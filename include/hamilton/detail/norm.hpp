@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "hamilton/math.hpp"
 
@@ -52,6 +53,18 @@ constexpr bool squares_in_range(const T (&c)[N]) noexcept {
   } else {
     return true;
   }
+}
+
+// The fast path shared by every norm and normalisation: true, with n2 = sum c[i]^2, when
+// that plain sum is exact enough to use (in constant evaluation checked on the
+// components first, since GCC refuses even forming an overflowing square); false when the
+// caller must scale by the largest component instead (huge, tiny, zero, NaN or inf).
+template <class T, std::size_t N>
+constexpr bool plain_squared_norm(const T (&c)[N], T& n2) noexcept {
+  if (std::is_constant_evaluated() && !squares_in_range(c)) return false;
+  n2 = T(0);
+  for (std::size_t i = 0; i < N; ++i) n2 += c[i] * c[i];
+  return squared_norm_is_safe(n2);
 }
 
 template <class T, std::size_t N>
