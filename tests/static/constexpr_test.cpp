@@ -215,6 +215,10 @@ constexpr bool interpolation() {
   static_assert(near(slerp(a, b, T(0.5)).angle(), T(4) / T(5)));
   static_assert(near(slerp(a, b, T(2)).angle(), T(13) / T(5)));            // extrapolation
   static_assert(near(slerp(a, -b, T(0.25)).angle(), T(1) / T(2)));         // shorter arc
+  // The arc given: the 4-vectors at half-angles 0.1 and 0.7 + pi meet halfway at 0.8 - pi,
+  // the rotation by pi - 0.8 about -z (derived by hand).
+  static_assert(near(slerp_long(a, -b, T(0.5)).angle(), pi - T(4) / T(5)));
+  static_assert(near(slerp_long(a, -b, T(0.5)).axis().z(), T(-1)));
   static_assert(near(nlerp(a, b, T(0.5)).angle(), T(4) / T(5)));           // the midpoint
   static_assert(near(angular_distance(a, b), T(6) / T(5)));
   static_assert(near(angular_distance(a, -b), T(6) / T(5)));
