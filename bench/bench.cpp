@@ -1,8 +1,11 @@
 // hamilton_bench: hamilton against its peers, measured in the same run.
 //
-// So far (issue 4): Slerp. Each iteration interpolates one of N = 1024 prepared pairs of
-// random rotations at a random t in [0, 1] (the data fits L1), so the numbers are
-// throughput per slerp; items_per_second is the figure to compare.
+// So far (issue 4): Slerp. Each iteration interpolates all N = 1024 prepared pairs of
+// random rotations, each at its own random t in [0, 1] (the data fits L1), into an output
+// array, so the numbers are throughput per slerp; items_per_second is the figure to
+// compare. The same seeded data for every contender. DoNotOptimize on the output's address
+// and ClobberMemory after the loop keep the stores (and so the work) alive: without them
+// Clang deletes the whole Eigen loop, whose output is never read.
 #include <cstddef>
 #include <random>
 #include <vector>
@@ -42,28 +45,44 @@ const SlerpData<T>& slerp_data() {
 template <class T>
 void Slerp_Hamilton(benchmark::State& state) {
   const auto& d = slerp_data<T>();
-  std::size_t i = 0;
+  std::vector<hamilton::UnitQuaternion<T>> out(n_pairs);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(hamilton::slerp(d.a[i], d.b[i], d.t[i]));
-    i = (i + 1) % n_pairs;
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < n_pairs; ++i) out[i] = hamilton::slerp(d.a[i], d.b[i], d.t[i]);
+    benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n_pairs));
+}
+
+template <class T>
+void Slerp_HamiltonBatch(benchmark::State& state) {
+  const auto& d = slerp_data<T>();
+  std::vector<hamilton::UnitQuaternion<T>> out(n_pairs);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(out.data());
+    hamilton::batch::slerp<T>(d.a, d.b, d.t, out);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n_pairs));
 }
 
 template <class T>
 void Slerp_Eigen(benchmark::State& state) {
   const auto& d = slerp_data<T>();
-  std::size_t i = 0;
+  std::vector<Eigen::Quaternion<T>> out(n_pairs);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(d.ea[i].slerp(d.t[i], d.eb[i]));
-    i = (i + 1) % n_pairs;
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < n_pairs; ++i) out[i] = d.ea[i].slerp(d.t[i], d.eb[i]);
+    benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n_pairs));
 }
 
 BENCHMARK_TEMPLATE(Slerp_Hamilton, float);
+BENCHMARK_TEMPLATE(Slerp_HamiltonBatch, float);
 BENCHMARK_TEMPLATE(Slerp_Eigen, float);
 BENCHMARK_TEMPLATE(Slerp_Hamilton, double);
+BENCHMARK_TEMPLATE(Slerp_HamiltonBatch, double);
 BENCHMARK_TEMPLATE(Slerp_Eigen, double);
 
 }  // namespace

@@ -51,11 +51,21 @@ def cheb_interp(f, umax, degree):
     return out
 
 
-def horner(coef, u):
-    acc = np.zeros_like(u) + coef[-1]
-    for c in coef[-2::-1]:
-        acc = acc * u + c
-    return acc
+def estrin(coef, u):
+    """Estrin's scheme in the order of hamilton::detail::estrin: the lower half plus
+    u^m times the upper half, m the largest power of two below the length."""
+    n = len(coef)
+    if n == 1:
+        return np.zeros_like(u) + coef[0]
+    m = 1
+    while 2 * m < n:
+        m *= 2
+    power = u
+    k = m
+    while k > 1:
+        power = power * power
+        k //= 2
+    return estrin(coef[:m], u) + power * estrin(coef[m:], u)
 
 
 def over_root(fn):
@@ -92,7 +102,7 @@ def main():
             # Score the coefficients as shipped, evaluated in the target type.
             grid = np.linspace(LD(0), umax, 20001, dtype=LD)
             exact = f(grid)
-            value = horner(rounded, grid.astype(dtype)).astype(LD)
+            value = estrin(rounded, grid.astype(dtype)).astype(LD)
             err = np.abs(value - exact) if kind == "absolute" else np.abs(value / exact - 1)
             print("  %s (degree %d, max %s error %.2g in %s):" % (name, degree, kind,
                                                                   float(np.max(err)), ctype))

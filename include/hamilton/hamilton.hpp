@@ -8,6 +8,7 @@
 //   unit_quaternion.hpp  UnitQuaternion<T> (rotations, rotation vectors, pow, two-vector
 //                        alignment, swing-twist)
 //   interpolation.hpp    slerp, slerp_long, nlerp, squad, angular_distance, average
+//   batch.hpp            batch::slerp over arrays, vectorised across elements
 //   euler.hpp            Euler and fixed angles (all 12 sequences, both frames)
 //   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
 //   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
@@ -16,6 +17,7 @@
 #ifndef HAMILTON_HAMILTON_HPP
 #define HAMILTON_HAMILTON_HPP
 
+#include "hamilton/batch.hpp"
 #include "hamilton/euler.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/math.hpp"

@@ -3,6 +3,8 @@
 #ifndef HAMILTON_INTERPOLATION_HPP
 #define HAMILTON_INTERPOLATION_HPP
 
+#include <array>
+#include <bit>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -54,9 +56,9 @@ constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T
 // Coefficients of the trigonometry-free slerp (tools/gen_slerp_polys.py: Chebyshev
 // interpolants computed in long double, lowest degree first). atan(r)/r in u = r^2 on
 // [0, tan^2(pi/8)]; sin(x)/x and cos(x) in u = x^2 on [0, (pi/2)^2]. Largest errors as
-// shipped (coefficients rounded to T and evaluated in T; relative for atan and sin,
-// absolute for cos), printed by the script: double 7e-17, 2.4e-16, 2.2e-16; float 3.7e-8,
-// 1.2e-7, 1.3e-7, i.e. about one rounding each.
+// shipped (coefficients rounded to T and evaluated in T by Estrin's scheme, as below;
+// relative for atan and sin, absolute for cos), printed by the script: double 2.1e-16,
+// 3.2e-16, 2.4e-16; float 9.3e-8, 1.8e-7, 1e-7, i.e. one or two roundings each.
 template <class T>
 struct SlerpPolys;
 template <>
@@ -72,24 +74,43 @@ struct SlerpPolys<float> {
   static constexpr float cos[] = {9.9999999977915403197e-01f, -4.9999999355437856484e-01f, 4.1666636159723188839e-02f, -1.3888360284402972168e-03f, 2.4760109673158089582e-05f, -2.6050657493696640274e-07f};
 };
 
-// Horner's rule on every second coefficient, from index I: c[I] + c[I+2] v + c[I+4] v^2
-// + ..., written as a compile-time recursion so that it is straight-line code.
-template <std::size_t I, class T, std::size_t N>
-constexpr T horner_step2(const T (&c)[N], T v) noexcept {
-  if constexpr (I + 2 >= N) {
-    return c[I];
+// u^(2^K) by squaring (the same expressions wherever used, so compilers share them).
+template <std::size_t K, class U>
+constexpr U pow2k(U u) noexcept {
+  if constexpr (K == 0) {
+    return u;
   } else {
-    return c[I] + v * horner_step2<I + 2>(c, v);
+    const U p = pow2k<K - 1>(u);
+    return p * p;
   }
 }
 
-// The polynomial sum c[i] u^i as even(u^2) + u odd(u^2): two independent Horner chains
-// of half the length, which is what throughput needs here.
-template <class T, std::size_t N>
-constexpr T poly(const T (&c)[N], T u) noexcept {
+// Estrin's scheme for c[Lo] + c[Lo+1] u + ... + c[Lo+Len-1] u^(Len-1): the lower half
+// plus u^m times the upper half (m the largest power of two below Len), recursively, so
+// the dependency chain is about log2(Len) multiply-adds deep instead of Len. Latency is
+// what limits slerp, in the per-element and in the batch form.
+template <std::size_t Lo, std::size_t Len, class C, class U>
+constexpr U estrin(const C& c, U u) noexcept {
+  if constexpr (Len == 1) {
+    return U{} + c[Lo];  // U{} + : a scalar or a broadcast register
+  } else {
+    constexpr std::size_t m = std::bit_floor(Len - 1);
+    constexpr std::size_t k = static_cast<std::size_t>(std::countr_zero(m));
+    return estrin<Lo, m>(c, u) + pow2k<k>(u) * estrin<Lo + m, Len - m>(c, u);
+  }
+}
+
+// The polynomial sum c[i] u^i. U is T, or a SIMD register of T (batch.hpp, which passes
+// coefficients already broadcast to registers, as a std::array).
+template <class T, std::size_t N, class U>
+constexpr U poly(const T (&c)[N], U u) noexcept {
   static_assert(N >= 2);
-  const T v = u * u;
-  return horner_step2<0>(c, v) + u * horner_step2<1>(c, v);
+  return estrin<0, N>(c, u);
+}
+template <class V, std::size_t N>
+constexpr V poly(const std::array<V, N>& c, V u) noexcept {
+  static_assert(N >= 2);
+  return estrin<0, N>(c, u);
 }
 
 // The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls: the
@@ -105,7 +126,9 @@ constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quate
   const T d = diff.norm();  // scaled when tiny: no underflow for angles down to denormals
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
   const T d2 = d * d;  // only for the correction term a d^2 / 2, where underflow is harmless
-  const T e = math::sqrt((a + b).squared_norm());  // >= sqrt(2) on the shorter arc
+  // |a + b| from |a + b|^2 + |b - a|^2 = 2 |a|^2 + 2 |b|^2 = 4: at least sqrt(2) on the
+  // shorter arc, so the subtraction loses nothing; independent of d's square root.
+  const T e = math::sqrt(T(4) - diff.squared_norm());
   // One division for both quotients: r = d / (2 + e) and 1 / sin(theta) = 2 / (d e).
   const T de = d * e;
   const T inv = T(1) / ((T(2) + e) * de);

@@ -229,6 +229,17 @@ constexpr bool interpolation() {
   constexpr UnitQuaternion<T> three[] = {a, b, UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, pi / 2)};
   static_assert(near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(1)).angle(), T(7) / T(5)));
   static_assert(near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0)).angle(), T(1) / T(5)));
+  // batch::slerp in constant evaluation: the per-element slerp, element for element.
+  static_assert([=] {
+    const UnitQuaternion<T> as[] = {a, a, b}, bs[] = {b, -b, a};
+    const T ts[] = {T(0.5), T(0.25), T(1)};
+    UnitQuaternion<T> out[3];
+    batch::slerp<T>(as, bs, ts, out);
+    for (int i = 0; i < 3; ++i) {
+      if (!(out[i] == slerp(as[i], bs[i], ts[i]))) return false;
+    }
+    return true;
+  }());
   return true;
 }
 
