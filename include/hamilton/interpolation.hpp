@@ -113,37 +113,55 @@ constexpr V poly(const std::array<V, N>& c, V u) noexcept {
   return estrin<0, N>(c, u);
 }
 
-// The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls: the
-// same quantities as slerp_arc, with theta = 4 atan(d / (2 + e)) (tan(theta/4) by the
-// half-angle formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for t theta in
-// [0, pi/2] from the polynomials above; then renormalised. Pure arithmetic, so the same
-// at compile time and at run time when the compiler does not fuse multiply-adds
-// (-ffp-contract=off; with contraction the two differ by a few ulp).
+// The arithmetic of the shorter-arc slerp without trigonometric calls, on components in
+// storage order (x, y, z, w), for U = T or a SIMD register of T (the scalar type) (batch.hpp, one element
+// per lane, so that both give the same bits). Given a, diff = b' - a (b' on a's side),
+// d = |diff| > 0, n2 = the plain sum of squares of diff, t in (0, 1), the polynomial
+// tables and a square root: theta = 4 atan(d / (2 + e)) with e = |a + b'| (tan(theta/4)
+// by the half-angle formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for
+// t theta in [0, pi/2] from the polynomials; q receives the renormalised result.
+template <class T, class U, class Polys, class Sqrt>
+constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2, U t, const Polys& p, Sqrt sqrt,
+                               U (&q)[4]) noexcept {
+  // |a + b'| from |a + b'|^2 + |b' - a|^2 = 2 |a|^2 + 2 |b'|^2 = 4: at least sqrt(2) on
+  // the shorter arc, so the subtraction loses nothing; independent of d's square root.
+  const U e = sqrt(T(4) - n2);
+  // One division for both quotients: r = d / (2 + e) and 1 / sin(theta) = 2 / (d e).
+  const U de = d * e;
+  const U inv = T(1) / ((T(2) + e) * de);
+  const U r = d * (de * inv);  // de * inv = 1 / (2 + e), about 1/4: no underflow
+  const U inv_s = T(2) * (T(2) + e) * inv;
+  const U theta = T(4) * r * poly(p.atan, r * r);
+  const U x = t * theta;
+  const U x2 = x * x;
+  const U k = x * poly(p.sinc, x2) * inv_s;  // sin(t theta) / sin(theta)
+  const U c = poly(p.cos, x2);
+  // The unit direction of b' orthogonal to a, times sin(theta), is diff + a d^2 / 2; d^2
+  // from the rounded d (underflow is harmless in this correction term).
+  const U h = (d * d) / T(2);
+  for (int i = 0; i < 4; ++i) q[i] = a[i] * c + (diff[i] + a[i] * h) * k;
+  // |q| = 1 + delta with delta of a few ulp: 1/sqrt(|q|^2) = 3/2 - |q|^2/2 + O(delta^2),
+  // so one Newton step from 1 renormalises to rounding without a square root or a
+  // division. The sum in storage order, as squared_norm().
+  const U f = T(1.5) - T(0.5) * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (int i = 0; i < 4; ++i) q[i] = q[i] * f;
+}
+
+// The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls:
+// slerp_poly_core, with d scaled when tiny (no underflow for angles down to denormals).
+// Pure arithmetic, so the same at compile time and at run time when the compiler does
+// not fuse multiply-adds (-ffp-contract=off; with contraction the two differ by a few
+// ulp).
 template <class T>
 constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
-  using P = SlerpPolys<T>;
   const Quaternion<T> diff = b - a;
-  const T d = diff.norm();  // scaled when tiny: no underflow for angles down to denormals
+  const T d = diff.norm();
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
-  const T d2 = d * d;  // only for the correction term a d^2 / 2, where underflow is harmless
-  // |a + b| from |a + b|^2 + |b - a|^2 = 2 |a|^2 + 2 |b|^2 = 4: at least sqrt(2) on the
-  // shorter arc, so the subtraction loses nothing; independent of d's square root.
-  const T e = math::sqrt(T(4) - diff.squared_norm());
-  // One division for both quotients: r = d / (2 + e) and 1 / sin(theta) = 2 / (d e).
-  const T de = d * e;
-  const T inv = T(1) / ((T(2) + e) * de);
-  const T r = d * (de * inv);  // de * inv = 1 / (2 + e), about 1/4: no underflow
-  const T inv_s = T(2) * (T(2) + e) * inv;
-  const T theta = T(4) * r * poly(P::atan, r * r);
-  const T x = t * theta;
-  const T x2 = x * x;
-  const T k = x * poly(P::sinc, x2) * inv_s;  // sin(t theta) / sin(theta)
-  const T cos_tx = poly(P::cos, x2);
-  const Quaternion<T> q = a * cos_tx + (diff + a * (d2 / T(2))) * k;
-  // |q| = 1 + delta with delta of a few ulp: 1/sqrt(n2) = 3/2 - n2/2 + O(delta^2), so one
-  // Newton step from 1 renormalises to rounding without a square root or a division.
-  const T n2 = q.squared_norm();
-  return UnitQuaternion<T>::unchecked(q * (T(1.5) - T(0.5) * n2));
+  const T av[4] = {a.x(), a.y(), a.z(), a.w()};
+  const T dv[4] = {diff.x(), diff.y(), diff.z(), diff.w()};
+  T q[4];
+  slerp_poly_core<T>(av, dv, d, diff.squared_norm(), t, SlerpPolys<T>{}, [](T v) { return math::sqrt(v); }, q);
+  return UnitQuaternion<T>::unchecked(Quaternion<T>{q[3], q[0], q[1], q[2]});
 }
 
 // q or -q, whichever is on ref's side of the double cover (ref.q >= 0).

@@ -10,15 +10,18 @@
 
 namespace hamilton::detail {
 
+// Below this a sum of squares may have lost relative precision to underflow: squares
+// below min/eps can only be wrong by less than denorm_min = eps * min, which is then
+// below eps^2 relative to the sum.
+template <class T>
+inline constexpr T lowest_safe_squared_norm = std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+
 // True when a sum of squares n2 was computed without overflow and without losing
-// relative precision to underflow: squares below min/eps can only be wrong by less than
-// denorm_min = eps * min, which is then below eps^2 relative to n2. NaN gives false.
+// relative precision to underflow (see above). NaN gives false.
 template <class T>
 constexpr bool squared_norm_is_safe(T n2) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    constexpr T lowest_safe =
-        std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
-    return n2 >= lowest_safe && n2 <= std::numeric_limits<T>::max();
+    return n2 >= lowest_safe_squared_norm<T> && n2 <= std::numeric_limits<T>::max();
   } else {
     return true;  // non-standard scalars (autodiff): the plain formula, keeps derivatives
   }
