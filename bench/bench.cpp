@@ -222,13 +222,7 @@ HAMILTON_BENCH_BOTH(Normalize_Eigen);
 template <class T>
 void Slerp_Hamilton(benchmark::State& state) {
   const auto& d = slerp_data<T>();
-  std::vector<hamilton::UnitQuaternion<T>> out(n_pairs);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(out.data());
-    for (std::size_t i = 0; i < n_pairs; ++i) out[i] = hamilton::slerp(d.a[i], d.b[i], d.t[i]);
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n_pairs));
+  over_array<hamilton::UnitQuaternion<T>>(state, [&](std::size_t i) { return hamilton::slerp(d.a[i], d.b[i], d.t[i]); });
 }
 
 template <class T>
@@ -246,13 +240,7 @@ void Slerp_HamiltonBatch(benchmark::State& state) {
 template <class T>
 void Slerp_Eigen(benchmark::State& state) {
   const auto& d = slerp_data<T>();
-  std::vector<Eigen::Quaternion<T>> out(n_pairs);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(out.data());
-    for (std::size_t i = 0; i < n_pairs; ++i) out[i] = d.ea[i].slerp(d.t[i], d.eb[i]);
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n_pairs));
+  over_array<Eigen::Quaternion<T>>(state, [&](std::size_t i) { return d.ea[i].slerp(d.t[i], d.eb[i]); });
 }
 
 BENCHMARK_TEMPLATE(Slerp_Hamilton, float);

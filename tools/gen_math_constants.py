@@ -4,8 +4,7 @@
 Computes pi with Machin's formula and ln 2 as 2 atanh(1/3), in exact integer arithmetic,
 and prints
  * the bits of 2/pi as 32-bit words (most significant first),
- * pi/2 and ln 2 as eleven 24-bit pieces (hexadecimal literals), and
- * pi/2 as a pair of 64-bit-mantissa hexadecimal literals (hi + lo), for reference.
+ * pi/2 and ln 2 as eleven 24-bit pieces (hexadecimal literals).
 Run: python3 tools/gen_math_constants.py > /tmp/constants.txt
 """
 import sys
@@ -45,21 +44,6 @@ def main():
     out.write("// %d words of 2/pi\n" % len(words))
     for i in range(0, len(words), 6):
         out.write("    " + ", ".join("0x%08X" % w for w in words[i:i + 6]) + ",\n")
-    # pi/2 = hi + lo with 64-bit mantissas, round to nearest
-    half_pi = pi >> 1                         # (pi/2) * 2**PREC, in [1, 2)
-    def round_mant(v, top_exp):
-        # v * 2**-PREC, take 64 bits starting from bit position top_exp
-        shift = PREC + top_exp - 63
-        m = (v + (1 << (shift - 1))) >> shift
-        return m, shift - PREC
-    m_hi, e_hi = round_mant(half_pi, 0)
-    rest = half_pi - (m_hi << (e_hi + PREC))
-    sign = "-" if rest < 0 else ""
-    rest = abs(rest)
-    top = rest.bit_length() - 1 - PREC
-    m_lo, e_lo = round_mant(rest, top)
-    out.write("half_pi hi = 0x%xp%dL\n" % (m_hi, e_hi))
-    out.write("half_pi lo = %s0x%xp%dL\n" % (sign, m_lo, e_lo))
 
 
 def atanh_inv(n, prec):

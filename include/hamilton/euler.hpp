@@ -14,9 +14,9 @@
 // to_euler is the direct quaternion method of Bernardes and Viollet (PLoS ONE 17(11),
 // 2022): the middle angle is 2 atan2(hypot(c, d), hypot(a, b)) and the outer angles are the
 // half-sum and half-difference atan2(b, a), atan2(d, c), so no acos or asin appears and,
-// unlike SciPy (which treats anything within 1e-7 rad of the lock as locked), nothing but
-// the exact lock is special: from_euler(to_euler(q)) == q to a few ulp arbitrarily close
-// to it.
+// unlike SciPy (which treats anything within 1e-7 rad of the lock as locked), only the
+// lock to rounding (one component pair within eps, relative, of zero) is treated as
+// locked: from_euler(to_euler(q)) == q to a few ulp arbitrarily close to it.
 #ifndef HAMILTON_EULER_HPP
 #define HAMILTON_EULER_HPP
 

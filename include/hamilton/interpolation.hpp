@@ -1,5 +1,5 @@
-// hamilton/interpolation.hpp - slerp, nlerp, squad, angular distance, averaging and
-// uniform random rotations.
+// hamilton/interpolation.hpp - slerp, nlerp, squad, angular distance and averaging
+// (uniform random rotations: UnitQuaternion::random in unit_quaternion.hpp).
 #ifndef HAMILTON_INTERPOLATION_HPP
 #define HAMILTON_INTERPOLATION_HPP
 
@@ -380,10 +380,8 @@ constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys
     if (i > 0) chain = detail::on_side_of(chain, keys[i]);
     if (i + 1 >= seg && i <= seg + 2) k[i + 1 - seg] = chain;
   }
-  const UnitQuaternion<T> before = seg == 0 ? k[1] : k[0];
-  const UnitQuaternion<T> after = seg + 2 >= n ? k[2] : k[3];
-  const UnitQuaternion<T> s0 = seg == 0 ? k[1] : squad_control(before, k[1], k[2]);
-  const UnitQuaternion<T> s1 = seg + 2 >= n ? k[2] : squad_control(k[1], k[2], after);
+  const UnitQuaternion<T> s0 = seg == 0 ? k[1] : squad_control(k[0], k[1], k[2]);
+  const UnitQuaternion<T> s1 = seg + 2 >= n ? k[2] : squad_control(k[1], k[2], k[3]);
   return squad(k[1], k[2], s0, s1, left);
 }
 

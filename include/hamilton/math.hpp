@@ -28,6 +28,13 @@ template <class T>
 concept StandardFloat =
     std::is_same_v<T, float> || std::is_same_v<T, double> || std::is_same_v<T, long double>;
 
+/// The result of sin_cos: sin(x) and cos(x).
+template <class T>
+struct SinCos {
+  T sin;
+  T cos;
+};
+
 namespace detail {
 
 using L = long double;
@@ -533,15 +540,9 @@ constexpr T cos_ce(T x) noexcept {
   return static_cast<T>(sin_of_reduced(red).hi);
 }
 
-template <class T>
-struct sin_cos_result {
-  T sin;
-  T cos;
-};
-
 // Both at once: one reduction, and each series once.
 template <class T>
-constexpr sin_cos_result<T> sin_cos_ce(T x) noexcept {
+constexpr SinCos<T> sin_cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return {quiet_nan<T>(), quiet_nan<T>()};
   if (x == T(0)) return {x, T(1)};
   const bool neg = x < T(0);
@@ -790,17 +791,9 @@ constexpr T cos(T x) noexcept {
 
 /// sin(x) and cos(x) together ({sin, cos}); in constant evaluation one argument reduction.
 template <class T>
-struct SinCos {
-  T sin;
-  T cos;
-};
-template <class T>
 constexpr SinCos<T> sin_cos(T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) {
-      const auto r = detail::sin_cos_ce(x);
-      return {r.sin, r.cos};
-    }
+    if (std::is_constant_evaluated()) return detail::sin_cos_ce(x);
     return {std::sin(x), std::cos(x)};
   } else {
     using std::cos;

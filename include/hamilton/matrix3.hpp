@@ -19,9 +19,7 @@ namespace hamilton {
 
 /// Eigen expressions that are 3x3 matrices of scalar T.
 template <class Derived, class T>
-concept EigenMatrix3 = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
-                       Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 3 &&
-                       std::is_same_v<typename Derived::Scalar, T>;
+concept EigenMatrix3 = EigenShape<Derived, T, 3, 3>;
 
 /// A 3x3 matrix of T. Invariant: none (a rotation matrix is a Matrix3 that happens to be
 /// orthonormal with determinant +1). A default-constructed matrix is zero.

@@ -169,17 +169,23 @@ constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) noexcept {
 }
 
 namespace detail {
-// sin(n)/n: Taylor series 1 - n^2/6 (1 - n^2/20) below n = eps^(1/4) (the dropped term
-// n^4/120 relative is below eps/120 there), so that it is exact at 0 and keeps derivatives.
+// Where the sin(n)/n-type series take over: n < eps^(1/4), so that terms of order n^4
+// relative are below eps (1e-4 for non-standard scalars).
+template <class T>
+constexpr T series_threshold() noexcept {
+  if constexpr (math::StandardFloat<T>) {
+    return math::sqrt(math::sqrt(std::numeric_limits<T>::epsilon()));
+  } else {
+    return T(1e-4);
+  }
+}
+
+// sin(n)/n: Taylor series 1 - n^2/6 (1 - n^2/20) below series_threshold() (the dropped
+// term n^4/120 relative is below eps/120 there), so that it is exact at 0 and keeps
+// derivatives.
 template <class T>
 constexpr T sinc(T n) noexcept {
-  T threshold;
-  if constexpr (math::StandardFloat<T>) {
-    threshold = math::sqrt(math::sqrt(std::numeric_limits<T>::epsilon()));
-  } else {
-    threshold = T(1e-4);
-  }
-  if (math::abs(n) < threshold) {
+  if (math::abs(n) < series_threshold<T>()) {
     const T n2 = n * n;
     return T(1) - n2 / T(6) * (T(1) - n2 / T(20));
   }

@@ -25,9 +25,7 @@ class Matrix4 {
     return m;
   }
   template <class Derived>
-    requires std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
-             (Derived::RowsAtCompileTime == 4) && (Derived::ColsAtCompileTime == 4) &&
-             std::is_same_v<typename Derived::Scalar, T>
+    requires EigenShape<Derived, T, 4, 4>
   Matrix4(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
     const auto& m = e.eval();

@@ -183,7 +183,7 @@ class UnitQuaternion {
     const T h2 = half * half;
     T factor;  // sin(theta/2) / theta
     T c;       // cos(theta/2)
-    if (half < series_threshold()) {
+    if (half < detail::series_threshold<T>()) {
       factor = T(0.5) * (T(1) - h2 / T(6) * (T(1) - h2 / T(20)));
       c = T(1) - h2 / T(2) * (T(1) - h2 / T(12));
     } else {
@@ -443,14 +443,6 @@ class UnitQuaternion {
  private:
   constexpr explicit UnitQuaternion(const Quaternion<T>& q) noexcept : q_(q) {}
   friend class Quaternion<T>;
-
-  static constexpr T series_threshold() noexcept {
-    if constexpr (math::StandardFloat<T>) {
-      return math::sqrt(math::sqrt(std::numeric_limits<T>::epsilon()));
-    } else {
-      return T(1e-4);
-    }
-  }
 
   Quaternion<T> q_{T(1), T(0), T(0), T(0)};
 };

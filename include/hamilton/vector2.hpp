@@ -8,15 +8,10 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/math.hpp"
 
 namespace hamilton {
-
-/// Eigen expressions of shape R x C and scalar T.
-template <class Derived, class T, int R, int C>
-concept EigenShape = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
-                     Derived::RowsAtCompileTime == R && Derived::ColsAtCompileTime == C &&
-                     std::is_same_v<typename Derived::Scalar, T>;
 
 /// A 2-vector of T; zero by default; exactly two T, aligned as T.
 template <class T>

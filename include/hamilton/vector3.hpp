@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/detail/norm.hpp"
 #include "hamilton/math.hpp"
 
@@ -21,9 +22,7 @@ namespace hamilton {
 /// Eigen expressions that are 3x1 column vectors of scalar T (matrices, Maps, blocks,
 /// products, ...).
 template <class Derived, class T>
-concept EigenVector3 = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
-                       Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1 &&
-                       std::is_same_v<typename Derived::Scalar, T>;
+concept EigenVector3 = EigenShape<Derived, T, 3, 1>;
 
 /// A 3-vector of T. Invariant: none. A default-constructed vector is zero.
 /// Layout: exactly three T, contiguous, aligned as T (trivially copyable, standard

@@ -40,9 +40,6 @@ constexpr T max_abs(const T (&c)[N]) noexcept {
   return nan ? std::numeric_limits<T>::quiet_NaN() : m;
 }
 
-// sqrt(sum c[i]^2) by scaling with the largest component: exact to rounding for every
-// finite input (1e300 and denormal components included); NaN in, NaN out; an infinite
-// component gives +inf.
 // In constant evaluation GCC refuses any operation that overflows, so the plain sum of
 // squares may only be formed when no square can overflow: this says whether every |c[i]|
 // is small enough for that (and large enough that nothing is lost to underflow).
@@ -51,7 +48,7 @@ constexpr bool squares_in_range(const T (&c)[N]) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs(c);
     constexpr T hi = math::sqrt(std::numeric_limits<T>::max()) / T(4);
-    constexpr T lo = math::sqrt(std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon());
+    constexpr T lo = math::sqrt(lowest_safe_squared_norm<T>);
     return m <= hi && m >= lo;
   } else {
     return true;
@@ -70,6 +67,9 @@ constexpr bool plain_squared_norm(const T (&c)[N], T& n2) noexcept {
   return squared_norm_is_safe(n2);
 }
 
+// sqrt(sum c[i]^2) by scaling with the largest component: exact to rounding for every
+// finite input (1e300 and denormal components included); NaN in, NaN out; an infinite
+// component gives +inf.
 template <class T, std::size_t N>
 constexpr T scaled_norm(const T (&c)[N]) noexcept {
   const T m = max_abs(c);
