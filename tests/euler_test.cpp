@@ -20,7 +20,7 @@ using hamilton::Vector3;
 
 namespace {
 
-constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+using test::pi_l;
 
 constexpr EulerAxes all_axes[] = {EulerAxes::XYZ, EulerAxes::XZY, EulerAxes::YXZ, EulerAxes::YZX,
                                   EulerAxes::ZXY, EulerAxes::ZYX, EulerAxes::XYX, EulerAxes::XZX,

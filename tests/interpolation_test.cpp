@@ -23,12 +23,7 @@ using test::rotation_diff;
 
 namespace {
 
-constexpr long double pi_l = 3.141592653589793238462643383279502884L;
-
-template <class T>
-UnitQuaternion<T> random_rotation(std::mt19937_64& g) {
-  return test::random_unit_quaternion<UnitQuaternion<T>>(g);
-}
+using test::pi_l;
 
 // slerp in long double from the textbook formula on the given 4-vectors: cos(t th) a^ +
 // sin(t th) p^, th the angle between a and b (from atan2) and p^ the unit direction of
@@ -107,9 +102,9 @@ TEMPLATE_TEST_CASE("slerp is the long-double textbook formula and (b a^-1)^t a, 
   std::uniform_real_distribution<long double> tdist(0.0L, 1.0L);
   long double worst = 0, worst_norm = 0;
   for (int n = 0; n < 20000; ++n) {
-    const auto a = random_rotation<T>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     // Angles between a and b spread over the whole range, not only the typical ones.
-    const auto b = n % 2 ? random_rotation<T>(g)
+    const auto b = n % 2 ? test::random_unit_quaternion<UnitQuaternion<T>>(g)
                          : a * UnitQuaternion<T>::from_axis_angle(
                                    Vector3<T>{1, -2, 3}, static_cast<T>(std::pow(10.0L, -12.0L * tdist(g))));
     const long double t = tdist(g);
@@ -134,7 +129,7 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
   using U = UnitQuaternion<T>;
   auto g = test::rng(61);
   for (int n = 0; n < 2000; ++n) {
-    const auto a = random_rotation<T>(g), b = random_rotation<T>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     CHECK(hamilton::slerp(a, b, T(0)) == a);
     CHECK(hamilton::slerp(a, b, T(1)) == b);
     for (const long double t : {-1.0L, -0.25L, 1.5L, 3.0L}) {
@@ -146,7 +141,7 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
   }
   // Nearly equal inputs: unit to 2 ulp and at the right fraction of the (tiny) angle.
   for (const long double gap : {1e-6L, 1e-9L, 1e-12L, 1e-15L, 1e-20L}) {
-    const U a = random_rotation<T>(g);
+    const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const U b = a * U::from_axis_angle(Vector3<T>{0, 1, 0}, static_cast<T>(gap));
     for (const long double t : {0.1L, 0.5L, 0.9L}) {
       const U q = hamilton::slerp(a, b, static_cast<T>(t));
@@ -173,7 +168,7 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
     }
   }
   // Equal steps in t give equal angles: constant angular velocity.
-  const U a = random_rotation<T>(g), b = random_rotation<T>(g);
+  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
   const T step = hamilton::angular_distance(hamilton::slerp(a, b, T(0)), hamilton::slerp(a, b, T(1) / T(10)));
   for (int i = 1; i < 10; ++i) {
     const T ai = hamilton::angular_distance(hamilton::slerp(a, b, T(i) / T(10)), hamilton::slerp(a, b, T(i + 1) / T(10)));
@@ -187,7 +182,7 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
   using U = UnitQuaternion<T>;
   auto g = test::rng(62);
   for (int n = 0; n < 5000; ++n) {
-    const auto a = random_rotation<T>(g), b = random_rotation<T>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const T t = T(0.37);
     CHECK(diff_ref(hamilton::slerp_long(a, b, t), ref_slerp(a, b, t, false)) <= 8 * test::eps<T>);
     const U m = hamilton::nlerp(a, b, t);
@@ -204,7 +199,7 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
   // Nearly antipodal 4-vectors: slerp_long goes the long way at constant speed, with
   // nothing cancelling in the part of b orthogonal to a.
   for (const long double gap : {1e-4L, 1e-8L}) {
-    const U a0 = random_rotation<T>(g);
+    const U a0 = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const U b0 = U::unchecked(-(a0 * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(gap))).quaternion());
     const long double total = 2 * pi_l - gap;  // rotation angle swept by the long arc
     if (b0.quaternion() == -a0.quaternion()) continue;  // the gap rounded away (float, 1e-8)
@@ -217,7 +212,7 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
     }
   }
   // Antipodal 4-vectors: the documented arc through a * i.
-  const U a = random_rotation<T>(g);
+  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
   const U h = hamilton::slerp_long(a, -a, T(0.5));
   CHECK(rotation_diff(h, U::unchecked(a.quaternion() * Quaternion<T>{0, 1, 0, 0})) <= 4 * test::eps<T>);
   // The lag of nlerp for a half-turn: 0.142 rad of rotation angle near t = 0.24 (closed
@@ -237,7 +232,7 @@ TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate f
   using U = UnitQuaternion<T>;
   auto g = test::rng(63);
   for (int n = 0; n < 10000; ++n) {
-    const auto a = random_rotation<T>(g), b = random_rotation<T>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     // Reference: 2 atan2(|v|, |w|) of a^-1 b, in long double from the components.
     const test::RefQuat ra{a.w(), -a.x(), -a.y(), -a.z()}, rb{b.w(), b.x(), b.y(), b.z()};
     const test::RefQuat r = test::ref_mul(ra, rb);
@@ -246,7 +241,7 @@ TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate f
     CHECK(hamilton::angular_distance(a, b) == hamilton::angular_distance(a, -b));
   }
   for (const long double ang : {1e-8L, 1e-4L, 1.0L, pi_l - 1e-6L, pi_l}) {
-    const U a = random_rotation<T>(g);
+    const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const U b = a * U::from_axis_angle(Vector3<T>{2, -1, 1}, static_cast<T>(ang));
     INFO("angle " << static_cast<double>(ang));
     CHECK(std::fabs(hamilton::angular_distance(a, b) - ang) <= 8 * test::eps<T> * std::fmax(ang, 1.0L));
@@ -266,7 +261,7 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
   auto g = test::rng(64);
   std::uniform_real_distribution<T> wdist(T(0.1), T(2));
   for (int n = 0; n < 300; ++n) {
-    const U centre = random_rotation<T>(g);
+    const U centre = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     std::vector<U> qs;
     std::vector<T> ws;
     const int count = 2 + n % 30;
@@ -296,7 +291,7 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
   }
   // Closed forms: one rotation; two rotations average to slerp's midpoint (the chordal
   // mean of two is the normalised sum); equal weights == no weights.
-  const U a = random_rotation<T>(g), b = random_rotation<T>(g);
+  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
   const std::array<U, 1> one{a};
   CHECK(rotation_diff(hamilton::average<T>(one), a) <= 2 * test::eps<T>);
   const std::array<U, 2> two{a, b};
@@ -349,7 +344,7 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
   auto g = test::rng(65);
   std::vector<U> keys;
   for (int i = 0; i < 6; ++i) {
-    U k = random_rotation<T>(g);
+    U k = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     if (i > 0) k = keys.back() * U::from_rotation_vector(Vector3<T>{T(0.4) * T(i % 3), T(-0.3), T(0.5)});
     if (i % 2) k = -k;  // the spline takes the shorter way regardless
     keys.push_back(k);
@@ -392,8 +387,8 @@ TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs includ
   std::vector<T> t(n);
   int special = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    a[i] = random_rotation<T>(g);
-    b[i] = random_rotation<T>(g);
+    a[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    b[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     t[i] = static_cast<T>(tdist(g));
     switch (kind(g)) {
       case 0: t[i] = T(0); break;

@@ -19,7 +19,7 @@ using hamilton::Vector3;
 
 namespace {
 
-constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+using test::pi_l;
 
 
 template <class T>

@@ -37,13 +37,7 @@ test::RefQuat to_ref(const UnitQuaternion<T>& q) {
 
 template <class T>
 long double max_abs_diff(const Matrix3<T>& a, const Matrix3<T>& b) {
-  long double m = 0;
-  for (std::size_t r = 0; r < 3; ++r) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      m = std::fmax(m, std::fabs(static_cast<long double>(a(r, c)) - b(r, c)));
-    }
-  }
-  return m;
+  return test::max_abs_diff_3x3(a, b);
 }
 
 template <class T>
@@ -59,7 +53,7 @@ Vector3<T> random_point(std::mt19937_64& g) {
   return {d(g), d(g), d(g)};
 }
 
-constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+using test::pi_l;
 
 using test::rotation_diff;
 }  // namespace

@@ -4,6 +4,7 @@
 #define HAMILTON_TESTS_SUPPORT_HPP
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +34,9 @@ inline std::mt19937_64 rng(std::uint64_t salt) { return std::mt19937_64(seed() ^
 template <class T>
 constexpr T eps = std::numeric_limits<T>::epsilon();
 
+/// pi to long-double precision (and beyond), written out: independent of the library.
+constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+
 /// |a - b| in units in the last place of T at the larger magnitude of the two (0 when
 /// equal, including two NaNs; infinite when exactly one is NaN or infinite).
 template <class T>
@@ -48,6 +52,19 @@ long double ulp_distance(T a, T b) {
   if (e < min_e) e = min_e;  // subnormal range: the ulp is fixed
   const long double ulp = std::ldexp(1.0L, e - std::numeric_limits<T>::digits);
   return std::fabs(static_cast<long double>(a) - static_cast<long double>(b)) / ulp;
+}
+
+/// max |a(r, c) - b(r, c)| over 3 x 3 matrices (anything with operator()(r, c)), in long
+/// double.
+template <class A, class B>
+long double max_abs_diff_3x3(const A& a, const B& b) {
+  long double m = 0;
+  for (std::size_t r = 0; r < 3; ++r) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      m = std::fmax(m, std::fabs(static_cast<long double>(a(r, c)) - static_cast<long double>(b(r, c))));
+    }
+  }
+  return m;
 }
 
 /// A uniformly distributed unit quaternion in long double (normalised Gaussian 4-vector).

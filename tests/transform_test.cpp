@@ -37,21 +37,8 @@ template class hamilton::Matrix4<double>;
 template class hamilton::Matrix4<long double>;
 
 namespace {
-constexpr long double pi_l = 3.141592653589793238462643383279502884L;
-
-template <class T>
-UnitQuaternion<T> random_rotation(std::mt19937_64& g) {
-  return test::random_unit_quaternion<UnitQuaternion<T>>(g);
-}
-
-template <class T>
-long double max_diff(const Matrix3<T>& a, const Matrix3<T>& b) {
-  long double m = 0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) m = std::fmax(m, std::fabs(static_cast<long double>(a(i, j)) - b(i, j)));
-  }
-  return m;
-}
+using test::max_abs_diff_3x3;
+using test::pi_l;
 }  // namespace
 
 TEMPLATE_TEST_CASE("Rotation2D composes by the complex product and matches its matrix",
@@ -141,8 +128,8 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
   auto g = test::rng(51);
   std::uniform_real_distribution<T> d(T(-5), T(5));
   for (int n = 0; n < 10000; ++n) {
-    const X a{random_rotation<T>(g), Vector3<T>{d(g), d(g), d(g)}};
-    const X b{random_rotation<T>(g), Vector3<T>{d(g), d(g), d(g)}};
+    const X a{test::random_unit_quaternion<UnitQuaternion<T>>(g), Vector3<T>{d(g), d(g), d(g)}};
+    const X b{test::random_unit_quaternion<UnitQuaternion<T>>(g), Vector3<T>{d(g), d(g), d(g)}};
     const Vector3<T> p{d(g), d(g), d(g)};
     // (a * b)(p) == a(b(p)) and the 4x4 product agrees.
     const Vector3<T> seq = a * (b * p);
@@ -174,7 +161,7 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
 TEST_CASE("Transform converts to and from Eigen::Isometry3", "[transform]") {
   auto g = test::rng(52);
   for (int n = 0; n < 10000; ++n) {
-    const Transform<double> t{random_rotation<double>(g), Vector3<double>{1.0, -2.0, 0.5 * n}};
+    const Transform<double> t{test::random_unit_quaternion<UnitQuaternion<double>>(g), Vector3<double>{1.0, -2.0, 0.5 * n}};
     const Eigen::Isometry3d iso = t.to_isometry();
     const Eigen::Vector3d p(0.3, 0.2, -0.9);
     const double scale = 1 + 0.5 * n;
@@ -192,7 +179,7 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
   auto g = test::rng(53);
   std::uniform_real_distribution<T> noise(T(-1), T(1));
   for (int n = 0; n < 10000; ++n) {
-    const UnitQuaternion<T> q = random_rotation<T>(g);
+    const UnitQuaternion<T> q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const T e = T(1e-3);
     Matrix3<T> m = q.to_matrix();
     for (std::size_t i = 0; i < 3; ++i) {
@@ -204,7 +191,7 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
                         std::numeric_limits<T>::max() / T(64)}) {
         const Matrix3<T> ms = s * m;
         CHECK(hamilton::orthogonality_error(orthonormalize(ms, Orthonormalization::newton_higham)) <= 8 * test::eps<T>);
-        CHECK(max_diff(orthonormalize(ms, Orthonormalization::newton_higham),
+        CHECK(max_abs_diff_3x3(orthonormalize(ms, Orthonormalization::newton_higham),
                        orthonormalize(m, Orthonormalization::newton_higham)) <= 16 * test::eps<T>);
       }
     }
@@ -221,7 +208,7 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
     CHECK(std::fabs(gs.determinant() - 1) <= 8 * test::eps<T>);
     CHECK(std::fabs(nr.determinant() - 1) <= 8 * test::eps<T>);
     // Newton-Higham converges to the same polar factor as the SVD.
-    CHECK(max_diff(nh, nr) <= 16 * test::eps<T>);
+    CHECK(max_abs_diff_3x3(nh, nr) <= 16 * test::eps<T>);
     // The nearest rotation is nearer to m (Frobenius) than Gram-Schmidt's.
     const T dn = hamilton::detail::frobenius(nr - m), dg = hamilton::detail::frobenius(gs - m);
     CHECK(dn <= dg + 16 * test::eps<T>);  // distances are rounded to about eps absolute
@@ -242,7 +229,7 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
   // A generic improper matrix: the compile-time path finds the same rotation as the SVD.
   constexpr Matrix3<T> improper{T(-1), T(0.1), 0, T(0.05), 1, T(0.2), 0, 0, T(0.9)};
   constexpr Matrix3<T> ni_ce = orthonormalize(improper, Orthonormalization::nearest);
-  CHECK(max_diff(ni_ce, orthonormalize(improper, Orthonormalization::nearest)) <= 16 * test::eps<T>);
+  CHECK(max_abs_diff_3x3(ni_ce, orthonormalize(improper, Orthonormalization::nearest)) <= 16 * test::eps<T>);
   CHECK(std::isnan(orthonormalize(Matrix3<T>{}, Orthonormalization::newton_higham)(0, 0)));
   CHECK(hamilton::orthogonality_error(Matrix3<T>::identity()) == 0);
   CHECK(std::fabs(hamilton::orthogonality_error(T(2) * Matrix3<T>::identity()) - std::sqrt(T(27))) <= 8 * test::eps<T>);
