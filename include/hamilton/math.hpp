@@ -691,23 +691,11 @@ constexpr T log_ce(T x) noexcept {
   if (x < T(0)) return quiet_nan<T>();
   if (x == T(0)) return -infinity<T>();
   if (x == infinity<T>()) return x;
-  // x = m 2^e with m in [sqrt(1/2), sqrt(2)); every step an exact power-of-two scaling.
-  L m = x;
-  int e = 0;
-  while (m >= pow2_small<L>(32)) {
-    m /= pow2_small<L>(32);
-    e += 32;
-  }
-  while (m < L(1) / pow2_small<L>(32)) {
-    m *= pow2_small<L>(32);
-    e -= 32;
-  }
+  // x = m 2^e with m in [sqrt(1/2), sqrt(2)); exact power-of-two scalings.
+  int e = binade_exponent(static_cast<L>(x));
+  L m = scale2_any(static_cast<L>(x), -e);  // in [1/2, 1)
   constexpr L sqrt2 = 1.41421356237309504880168872420969808L;
-  while (m >= sqrt2) {
-    m /= L(2);
-    ++e;
-  }
-  while (m < sqrt2 / L(2)) {
+  if (m < sqrt2 / L(2)) {
     m *= L(2);
     --e;
   }

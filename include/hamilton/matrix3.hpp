@@ -148,16 +148,7 @@ namespace detail {
 // The largest |m(i, j)|; NaN if any entry is NaN.
 template <class T>
 constexpr T max_abs_entry(const Matrix3<T>& m) noexcept {
-  T big = T(0);
-  bool nan = false;
-  for (std::size_t c = 0; c < 3; ++c) {
-    for (std::size_t r = 0; r < 3; ++r) {
-      const T e = math::abs(m(r, c));
-      nan = nan || !(e == e);
-      big = e > big ? e : big;
-    }
-  }
-  return nan ? std::numeric_limits<T>::quiet_NaN() : big;
+  return max_abs<9>(m.data());
 }
 
 // |M|_F^2, column by column.

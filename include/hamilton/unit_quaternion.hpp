@@ -74,13 +74,8 @@ constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) no
 template <class T>
 constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    T m = T(0);
-    bool bad = false;
-    for (std::size_t i = 0; i < 3; ++i) {
-      bad = bad || !(v[i] == v[i]) || math::abs(v[i]) == std::numeric_limits<T>::infinity();
-      if (math::abs(v[i]) > m) m = math::abs(v[i]);
-    }
-    if (bad) {
+    const T m = max_abs<3>(v.data());  // NaN if any component is NaN
+    if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
       const T nan = std::numeric_limits<T>::quiet_NaN();
       return {nan, nan, nan};
     }

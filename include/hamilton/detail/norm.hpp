@@ -27,9 +27,9 @@ constexpr bool squared_norm_is_safe(T n2) noexcept {
   }
 }
 
-// Largest |c[i]|; NaN if any component is NaN.
-template <class T, std::size_t N>
-constexpr T max_abs(const T (&c)[N]) noexcept {
+// Largest |c[i]| of the N values from c; NaN if any is NaN.
+template <std::size_t N, class T>
+constexpr T max_abs(const T* c) noexcept {
   T m = math::abs(c[0]);
   bool nan = !(c[0] == c[0]);
   for (std::size_t i = 1; i < N; ++i) {
@@ -38,6 +38,10 @@ constexpr T max_abs(const T (&c)[N]) noexcept {
     if (a > m) m = a;
   }
   return nan ? std::numeric_limits<T>::quiet_NaN() : m;
+}
+template <class T, std::size_t N>
+constexpr T max_abs(const T (&c)[N]) noexcept {
+  return max_abs<N>(&c[0]);
 }
 
 // In constant evaluation GCC refuses any operation that overflows, so the plain sum of
