@@ -10,3 +10,16 @@ if(NOT _hamilton_bt STREQUAL "RELEASE")
 endif()
 target_compile_definitions(hamilton_bench PRIVATE
   "HAMILTON_BENCH_FLAGS=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_hamilton_bt}}\"")
+
+# The drift study (see the header of drift.cpp).
+add_executable(hamilton_drift drift.cpp)
+target_link_libraries(hamilton_drift PRIVATE hamilton::hamilton)
+target_compile_definitions(hamilton_drift PRIVATE
+  "HAMILTON_BENCH_FLAGS=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_hamilton_bt}}\"")
+if(HAMILTON_BUILD_TESTS)
+  # The reference arithmetic against independent truth, and a short run of the whole study.
+  add_test(NAME drift_self_check COMMAND hamilton_drift --self-check)
+  add_test(NAME drift_short_run COMMAND hamilton_drift --max-steps 1000)
+  set_tests_properties(drift_short_run PROPERTIES
+    PASS_REGULAR_EXPRESSION "double,constant_axis,quaternion_normalize,100,1000,")
+endif()
