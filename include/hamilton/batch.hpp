@@ -1,5 +1,8 @@
 // hamilton/batch.hpp - operations over many rotations at once, vectorised across
-// elements: hamilton::batch::slerp.
+// elements: hamilton::batch::slerp over arrays of quaternions; batch::compose and
+// batch::rotate over structure-of-arrays views (QuaternionArrays, Vector3Arrays); and
+// batch::rotate of many points by one rotation, which picks the quaternion or the matrix
+// form by the number of points.
 //
 // The per-element functions (hamilton::slerp, ...) work on one rotation at a time, and
 // their cost is the latency of one long chain of dependent operations. Over arrays the
@@ -178,9 +181,168 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
 }
 #endif
 
+// The SIMD width for structure-of-arrays loops: a whole register of T (8 floats or 4
+// doubles with AVX, 4 or 2 with SSE2); 1 without SIMD.
+template <class T>
+inline constexpr std::size_t soa_width =
+#if HAMILTON_BATCH_SIMD && defined(__AVX__)
+    (std::is_same_v<T, float> || std::is_same_v<T, double>) ? 32 / sizeof(T) : 1;
+#elif HAMILTON_BATCH_SIMD
+    (std::is_same_v<T, float> || std::is_same_v<T, double>) ? 16 / sizeof(T) : 1;
+#else
+    1;
+#endif
+
+// Calls f.template operator()<U>(i) for i = 0, W, 2W, ... with U a register of W lanes of T,
+// then for the remaining i one at a time with U = T (and for all i in constant evaluation).
+template <class T, class F>
+constexpr void soa_loop(std::size_t n, F&& f) {
+  std::size_t i = 0;
+#if HAMILTON_BATCH_SIMD
+  if constexpr (soa_width<T> > 1) {
+    if (!std::is_constant_evaluated()) {
+      constexpr std::size_t w = soa_width<T>;
+      for (; i + w <= n; i += w) f.template operator()<Vec<T, w>>(i);
+    }
+  }
+#endif
+  for (; i < n; ++i) f.template operator()<T>(i);
+}
+
+// U from p[i] (U = T: the element; U a register: the lanes from i, unaligned).
+template <class U, class T>
+constexpr U soa_load(const T* p, std::size_t i) noexcept {
+  if constexpr (std::is_same_v<U, std::remove_const_t<T>>) {
+    return p[i];
+  } else {
+    U u;
+    std::memcpy(&u, p + i, sizeof u);
+    return u;
+  }
+}
+template <class U, class T>
+constexpr void soa_store(T* p, std::size_t i, const U& u) noexcept {
+  if constexpr (std::is_same_v<U, T>) {
+    p[i] = u;
+  } else {
+    std::memcpy(p + i, &u, sizeof u);
+  }
+}
+
 }  // namespace detail
 
 namespace batch {
+
+/// A view of `size` quaternions held as four arrays of components (structure of arrays),
+/// the layout in which products run at the full width of the vector registers. It does
+/// not own the arrays; T may be const-qualified (a read-only view), and a view converts
+/// to its read-only form. The arrays may be anything contiguous: four std::vectors, the
+/// rows of an Eigen::Array<T, 4, Eigen::Dynamic, Eigen::RowMajor>, ...
+template <class T>
+struct QuaternionArrays {
+  T* w = nullptr;
+  T* x = nullptr;
+  T* y = nullptr;
+  T* z = nullptr;
+  std::size_t size = 0;
+  constexpr operator QuaternionArrays<const T>() const noexcept  // NOLINT(google-explicit-constructor)
+    requires(!std::is_const_v<T>)
+  {
+    return {w, x, y, z, size};
+  }
+};
+
+/// A view of `size` 3-vectors held as three arrays, as QuaternionArrays.
+template <class T>
+struct Vector3Arrays {
+  T* x = nullptr;
+  T* y = nullptr;
+  T* z = nullptr;
+  std::size_t size = 0;
+  constexpr operator Vector3Arrays<const T>() const noexcept  // NOLINT(google-explicit-constructor)
+    requires(!std::is_const_v<T>)
+  {
+    return {x, y, z, size};
+  }
+};
+
+/// Copies quaternions (array of structures) into a structure-of-arrays view, for the
+/// common length.
+template <class T>
+constexpr void to_arrays(std::span<const UnitQuaternion<T>> q, QuaternionArrays<T> out) noexcept {
+  const std::size_t n = std::min(q.size(), out.size);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.w[i] = q[i].w(), out.x[i] = q[i].x(), out.y[i] = q[i].y(), out.z[i] = q[i].z();
+  }
+}
+/// The other way: the structure-of-arrays components taken as unit quaternions as they
+/// are (not renormalised; UnitQuaternion::unchecked), for the common length.
+template <class T>
+constexpr void from_arrays(std::type_identity_t<QuaternionArrays<const T>> q,
+                           std::span<UnitQuaternion<T>> out) noexcept {
+  const std::size_t n = std::min(q.size, out.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = UnitQuaternion<T>::unchecked(Quaternion<T>(q.w[i], q.x[i], q.y[i], q.z[i]));
+  }
+}
+
+/// out[i] = a[i] * b[i] (the Hamilton product, the same operations in the same order as
+/// Quaternion's operator*, so the same results under -ffp-contract=off) for the common
+/// length, vectorised across i. out may be a or b (the same arrays), not overlap them
+/// with an offset. Nothing is renormalised.
+template <class T>
+constexpr void compose(std::type_identity_t<QuaternionArrays<const T>> a,
+                       std::type_identity_t<QuaternionArrays<const T>> b, QuaternionArrays<T> out) noexcept {
+  const std::size_t n = std::min({a.size, b.size, out.size});
+  detail::soa_loop<T>(n, [&]<class U>(std::size_t i) {
+    using detail::soa_load;
+    const U aw = soa_load<U>(a.w, i), ax = soa_load<U>(a.x, i), ay = soa_load<U>(a.y, i), az = soa_load<U>(a.z, i);
+    const U bw = soa_load<U>(b.w, i), bx = soa_load<U>(b.x, i), by = soa_load<U>(b.y, i), bz = soa_load<U>(b.z, i);
+    detail::soa_store(out.w, i, U(aw * bw - ax * bx - ay * by - az * bz));
+    detail::soa_store(out.x, i, U(aw * bx + ax * bw + ay * bz - az * by));
+    detail::soa_store(out.y, i, U(aw * by - ax * bz + ay * bw + az * bx));
+    detail::soa_store(out.z, i, U(aw * bz + ax * by - ay * bx + az * bw));
+  });
+}
+
+/// out[i] = q[i] rotating p[i] (the same operations as UnitQuaternion::rotate:
+/// t = 2 v x p, p + w t + v x t; 15 multiplications and 15 additions) for the common
+/// length, vectorised across i. The quaternions are taken as unit. out may be p.
+template <class T>
+constexpr void rotate(std::type_identity_t<QuaternionArrays<const T>> q,
+                      std::type_identity_t<Vector3Arrays<const T>> p, Vector3Arrays<T> out) noexcept {
+  const std::size_t n = std::min({q.size, p.size, out.size});
+  detail::soa_loop<T>(n, [&]<class U>(std::size_t i) {
+    using detail::soa_load;
+    const U w = soa_load<U>(q.w, i), x = soa_load<U>(q.x, i), y = soa_load<U>(q.y, i), z = soa_load<U>(q.z, i);
+    const U px = soa_load<U>(p.x, i), py = soa_load<U>(p.y, i), pz = soa_load<U>(p.z, i);
+    const U tx = T(2) * (y * pz - z * py), ty = T(2) * (z * px - x * pz), tz = T(2) * (x * py - y * px);
+    detail::soa_store(out.x, i, U(px + w * tx + (y * tz - z * ty)));
+    detail::soa_store(out.y, i, U(py + w * ty + (z * tx - x * tz)));
+    detail::soa_store(out.z, i, U(pz + w * tz + (x * ty - y * tx)));
+  });
+}
+
+/// From this many points on, batch::rotate of many points by one rotation converts the
+/// rotation to a matrix first (24 flops once, then 9 multiplications and 6 additions per
+/// point instead of 15 and 15). Measured by hamilton_bench's RotateMany family (see the
+/// README): the matrix form was as fast or faster from 2 points on, with GCC and Clang.
+inline constexpr std::size_t rotate_matrix_threshold = 2;
+
+/// out[i] = q rotating p[i] for the common length. Below rotate_matrix_threshold points
+/// the quaternion form (UnitQuaternion::rotate), from there on the matrix form
+/// (to_matrix() once, then Matrix3 * Vector3): the results differ between the two by
+/// rounding (a few ulp). out may be p.
+template <class T>
+constexpr void rotate(const UnitQuaternion<T>& q, std::span<const Vector3<T>> p, std::span<Vector3<T>> out) noexcept {
+  const std::size_t n = std::min(p.size(), out.size());
+  if (n < rotate_matrix_threshold) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = q.rotate(p[i]);
+    return;
+  }
+  const Matrix3<T> m = q.to_matrix();
+  for (std::size_t i = 0; i < n; ++i) out[i] = m * p[i];
+}
 
 /// out[i] = hamilton::slerp(a[i], b[i], t[i]) for every i, vectorised across i (see the
 /// top of this header). The four spans have the same length (checked: only the common

@@ -240,6 +240,33 @@ constexpr bool interpolation() {
     }
     return true;
   }());
+  // batch::compose and batch::rotate on structure-of-arrays views, and batch::rotate of
+  // many points (both forms), in constant evaluation: the per-element operations.
+  static_assert([=] {
+    const UnitQuaternion<T> qs[] = {a, b, a * b};
+    T w[3]{}, x[3]{}, y[3]{}, z[3]{};
+    const batch::QuaternionArrays<T> v{w, x, y, z, 3};
+    batch::to_arrays<T>(qs, v);
+    batch::compose<T>(v, v, v);  // in place: q * q
+    UnitQuaternion<T> back[3];
+    batch::from_arrays<T>(v, back);
+    T px[3] = {1, 2, 3}, py[3] = {0, -1, 4}, pz[3] = {2, 0, -1};
+    const batch::Vector3Arrays<T> p{px, py, pz, 3};
+    batch::rotate<T>(v, p, p);
+    const Vector3<T> pts[] = {Vector3<T>{1, 0, 2}, Vector3<T>{2, -1, 0}};
+    Vector3<T> one[1], many[2];
+    batch::rotate<T>(a, std::span<const Vector3<T>>(pts).first(1), one);
+    batch::rotate<T>(a, pts, many);
+    if (!(one[0] == a.rotate(pts[0])) || !(many[1] == a.to_matrix() * pts[1])) return false;
+    for (int i = 0; i < 3; ++i) {
+      const UnitQuaternion<T> sq = qs[i] * qs[i];
+      if (!(back[i] == sq)) return false;
+      const Vector3<T> r = sq.rotate(Vector3<T>{i == 0 ? T(1) : i == 1 ? T(2) : T(3), i == 0 ? T(0) : i == 1 ? T(-1) : T(4),
+                                                i == 0 ? T(2) : i == 1 ? T(0) : T(-1)});
+      if (!(px[i] == r[0] && py[i] == r[1] && pz[i] == r[2])) return false;
+    }
+    return true;
+  }());
   return true;
 }
 
