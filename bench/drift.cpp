@@ -109,8 +109,8 @@ DDQuat dd_mul(const DDQuat& a, const DDQuat& b) {
 }
 DDMat dd_mul(const DDMat& a, const DDMat& b) {
   DDMat c;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) c[3 * r + k] = a[3 * r] * b[k] + a[3 * r + 1] * b[3 + k] + a[3 * r + 2] * b[6 + k];
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t k = 0; k < 3; ++k) c[3 * r + k] = a[3 * r] * b[k] + a[3 * r + 1] * b[3 + k] + a[3 * r + 2] * b[6 + k];
   return c;
 }
 

@@ -31,26 +31,15 @@
 #include "hamilton/interpolation.hpp"
 #include "hamilton/unit_quaternion.hpp"
 
-#if !defined(HAMILTON_NO_SIMD) && (defined(__GNUC__) || defined(__clang__)) && \
-    (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
-#define HAMILTON_BATCH_SIMD 1
-#include <immintrin.h>
-#else
-#define HAMILTON_BATCH_SIMD 0
-#endif
+#include "hamilton/detail/simd.hpp"
+
+#define HAMILTON_BATCH_SIMD HAMILTON_SIMD
 
 namespace hamilton {
 
 namespace detail {
 
 #if HAMILTON_BATCH_SIMD
-// GCC/Clang vector extensions: element-wise operators, scalar operands broadcast.
-template <class T, std::size_t N>
-struct VecOf {
-  typedef T type __attribute__((vector_size(N * sizeof(T))));
-};
-template <class T, std::size_t N>
-using Vec = typename VecOf<T, N>::type;
 
 // One SIMD register of T and its integer mask type, the one operation the extensions do
 // not provide, the square root (sqrtps/sqrtpd: correctly rounded, as std::sqrt), and the
@@ -326,8 +315,9 @@ constexpr void rotate(std::type_identity_t<QuaternionArrays<const T>> q,
 /// From this many points on, batch::rotate of many points by one rotation converts the
 /// rotation to a matrix first (24 flops once, then 9 multiplications and 6 additions per
 /// point instead of 15 and 15). Measured by hamilton_bench's RotateMany family (see the
-/// README): the matrix form was as fast or faster from 2 points on, with GCC and Clang.
-inline constexpr std::size_t rotate_matrix_threshold = 2;
+/// README for the numbers): the quaternion form is faster for 1 and 2 points, the matrix
+/// form from 3 or 4 points on.
+inline constexpr std::size_t rotate_matrix_threshold = 4;
 
 /// out[i] = q rotating p[i] for the common length. Below rotate_matrix_threshold points
 /// the quaternion form (UnitQuaternion::rotate), from there on the matrix form

@@ -253,11 +253,12 @@ constexpr bool interpolation() {
     T px[3] = {1, 2, 3}, py[3] = {0, -1, 4}, pz[3] = {2, 0, -1};
     const batch::Vector3Arrays<T> p{px, py, pz, 3};
     batch::rotate<T>(v, p, p);
-    const Vector3<T> pts[] = {Vector3<T>{1, 0, 2}, Vector3<T>{2, -1, 0}};
-    Vector3<T> one[1], many[2];
+    static_assert(batch::rotate_matrix_threshold > 1 && batch::rotate_matrix_threshold <= 4);
+    const Vector3<T> pts[] = {Vector3<T>{1, 0, 2}, Vector3<T>{2, -1, 0}, Vector3<T>{0, 3, 1}, Vector3<T>{-1, 1, 1}};
+    Vector3<T> one[1], many[4];
     batch::rotate<T>(a, std::span<const Vector3<T>>(pts).first(1), one);
     batch::rotate<T>(a, pts, many);
-    if (!(one[0] == a.rotate(pts[0])) || !(many[1] == a.to_matrix() * pts[1])) return false;
+    if (!(one[0] == a.rotate(pts[0])) || !(many[3] == a.to_matrix() * pts[3])) return false;
     for (int i = 0; i < 3; ++i) {
       const UnitQuaternion<T> sq = qs[i] * qs[i];
       if (!(back[i] == sq)) return false;

@@ -1,0 +1,244 @@
+"""Turns hamilton_bench's JSON and hamilton_drift's CSV into markdown tables and a plot.
+
+Usage: /usr/bin/python3 bench/report.py DIR   (reads DIR/bench.json and DIR/drift.csv,
+writes DIR/bench.md, DIR/drift.md and DIR/drift.png). Every ratio is between two medians
+of the same run.
+"""
+import csv
+import json
+import re
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+NAME = re.compile(r"^(\w+?)_(\w+)<(float|double)>(?:/(\d+))?$")
+
+
+def load_bench(path):
+    doc = json.loads(path.read_text())
+    med = {}
+    for b in doc["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        peak = re.match(r"^FmaPeak<(float|double)>$", b["run_name"])
+        if peak:
+            med[("FmaPeak", None, peak.group(1), None)] = b
+            continue
+        m = NAME.match(b["run_name"])
+        if not m:
+            continue
+        op, impl, scalar, n = m.group(1), m.group(2), m.group(3), m.group(4)
+        med[(op, impl, scalar, int(n) if n else None)] = b
+    return doc["context"], med
+
+
+def rate(med, op, impl, scalar, n=None):
+    b = med.get((op, impl, scalar, n))
+    return b["items_per_second"] if b else None
+
+
+def fmt_rate(r):
+    return "—" if r is None else (f"{r / 1e9:.2f} G/s" if r >= 1e9 else f"{r / 1e6:.0f} M/s")
+
+
+def ratio(a, b):
+    return "—" if a is None or b is None else f"{a / b:.2f}×"
+
+
+def verdict(value, floor):
+    if value is None:
+        return "not measured"
+    return "met" if value >= floor else f"**missed** ({value:.2f}×)"
+
+
+def bench_report(ctx, med):
+    out = []
+    caches = ", ".join(f"L{c['level']} {c['type'][0].lower()} {c['size'] // 1024} KiB" for c in ctx.get("caches", []))
+    out.append(f"Run {ctx.get('date', '?')} on {ctx.get('host_name', '?')}: {ctx.get('num_cpus', '?')} CPUs at "
+               f"{ctx.get('mhz_per_cpu', '?')} MHz ({caches}); built with {ctx.get('hamilton_flags', '?')}; "
+               f"contenders: {ctx.get('contenders', '?')}. Medians of {med and next(iter(med.values())).get('repetitions', '?')} "
+               "repetitions with random interleaving; every ratio is between two medians of this run.\n")
+
+    peers = ["Eigen", "Glm", "Qvm"]
+    out.append("### Concatenation: quaternion product against 3×3 matrix product\n")
+    out.append("Predicted cost ratio matrix / quaternion: 27 mul + 18 add against 16 mul + 12 add, "
+               "1.61× in flops (1.69× counting multiplications, which is also the count with FMA).\n")
+    out.append("| operation | N | scalar | Hamilton | HamiltonBatch | Eigen | Glm | Qvm | Hamilton / fastest peer | "
+               "HamiltonMatrix | EigenMatrix | GlmMatrix | quaternion / matrix, hamilton (measured; predicted 1.61×) |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    floors = []
+    for op in ["Compose", "ComposeChain"]:
+        ns = sorted({k[3] for k in med if k[0] == op})
+        for n in ns:
+            for s in ["float", "double"]:
+                h = rate(med, op, "Hamilton", s, n)
+                hb = rate(med, op, "HamiltonBatch", s, n)
+                pr = {p: rate(med, op, p, s, n) for p in peers}
+                present = [v for v in pr.values() if v is not None]
+                fastest = max(present) if present else None
+                hm = rate(med, op, "HamiltonMatrix", s, n)
+                out.append(f"| {op} | {n} | {s} | {fmt_rate(h)} | {fmt_rate(hb)} | {fmt_rate(pr['Eigen'])} | "
+                           f"{fmt_rate(pr['Glm'])} | {fmt_rate(pr['Qvm'])} | {ratio(h, fastest)} | {fmt_rate(hm)} | "
+                           f"{fmt_rate(rate(med, op, 'EigenMatrix', s, n))} | {fmt_rate(rate(med, op, 'GlmMatrix', s, n))} | "
+                           f"{ratio(h, hm)} |")
+                if op == "Compose" and h and fastest:
+                    floors.append((f"Compose_Hamilton ≥ fastest of Eigen, glm, QVM ({s}, N = {n})", h / fastest, 1.0))
+                if op == "ComposeChain" and h and pr["Eigen"]:
+                    floors.append((f"ComposeChain_Hamilton ≥ Eigen ({s}, N = {n})", h / pr["Eigen"], 1.0))
+    out.append("")
+
+    out.append("### Batch paths against this machine's FMA-bound peak\n")
+    out.append("FmaPeak measures multiply-add slots per second in the batch paths' vector width (12 independent "
+               "chains of acc = acc·a + b; one FMA per slot when the build has FMA, else a multiplication and an "
+               "addition on separate pipes). Compose needs 16 slots per product (its 16 multiplications), the "
+               "per-element rotate 15, so peak = FmaPeak / 16 (or / 15).\n")
+    out.append("| operation | N | scalar | measured | FMA-bound peak | fraction of peak |")
+    out.append("|---|---|---|---|---|---|")
+    for op, slots in [("Compose", 16), ("Rotate", 15)]:
+        for n in sorted({k[3] for k in med if k[0] == op and k[1] == "HamiltonBatch"}, key=lambda x: x or 0):
+            for s in ["float", "double"]:
+                r = rate(med, op, "HamiltonBatch", s, n)
+                fb = med.get(("FmaPeak", None, s, None))
+                peak = fb["items_per_second"] / slots if fb else None
+                frac = None if r is None or peak is None else r / peak
+                out.append(f"| {op}_HamiltonBatch | {n or 1024} | {s} | {fmt_rate(r)} | {fmt_rate(peak)} | "
+                           f"{'—' if frac is None else f'{100 * frac:.0f} %'} |")
+                if op == "Compose" and n is not None and n <= 1024 and frac is not None:
+                    floors.append((f"Compose_HamiltonBatch ≥ 50 % of the FMA-bound peak ({s}, N = {n})", frac, 0.5))
+    out.append("")
+
+    out.append("### Single operations against Eigen (and glm, Boost.QVM), N = 1024\n")
+    out.append("| operation | scalar | Hamilton | HamiltonBatch | HamiltonEigenTyped | Eigen | Glm | Qvm | "
+               "Hamilton / Eigen | Batch / Eigen | EigenTyped / Hamilton |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    single_floor = {"Rotate": 1.0, "ToMatrix": 1.0, "Normalize": 1.0, "FromMatrix": 0.9, "Slerp": 2.0}
+    for op in ["Rotate", "ToMatrix", "FromMatrix", "Normalize", "Slerp"]:
+        for s in ["float", "double"]:
+            h, hb, he, e = (rate(med, op, i, s) for i in ["Hamilton", "HamiltonBatch", "HamiltonEigenTyped", "Eigen"])
+            out.append(f"| {op} | {s} | {fmt_rate(h)} | {fmt_rate(hb)} | {fmt_rate(he)} | {fmt_rate(e)} | "
+                       f"{fmt_rate(rate(med, op, 'Glm', s))} | {fmt_rate(rate(med, op, 'Qvm', s))} | {ratio(h, e)} | "
+                       f"{ratio(hb, e)} | {ratio(he, h)} |")
+            best = max(x for x in [h, hb] if x is not None) if (h or hb) else None
+            if op == "Slerp":
+                floors.append((f"Slerp ≥ 2× Eigen, best hamilton path ({s})", best / e if best and e else None, 2.0))
+            elif h and e:
+                floors.append((f"{op}_Hamilton ≥ {single_floor[op]}× Eigen ({s})", h / e, single_floor[op]))
+            if he and h:
+                floors.append((f"{op}: Eigen-typed call within 5 % of the literal-type call ({s})", he / h, 0.95))
+    out.append("")
+
+    out.append("### RotateMany: n points by one rotation (ns per call, conversion included)\n")
+    impls = ["Hamilton", "HamiltonMatrix", "HamiltonBatch", "Eigen", "EigenMatrix"]
+    out.append("| n | scalar | " + " | ".join(impls) + " |")
+    out.append("|---|---|" + "---|" * len(impls))
+    cross = {}
+    for s in ["float", "double"]:
+        ns = sorted({k[3] for k in med if k[0] == "RotateMany" and k[2] == s})
+        for n in ns:
+            cells = []
+            for i in impls:
+                b = med.get(("RotateMany", i, s, n))
+                cells.append("—" if b is None else f"{n / b['items_per_second'] * 1e9:.1f}")
+            out.append(f"| {n} | {s} | " + " | ".join(cells) + " |")
+        for lib, q, m in [("hamilton", "Hamilton", "HamiltonMatrix"), ("Eigen", "Eigen", "EigenMatrix")]:
+            first = None
+            for n in ns:
+                rq, rm = rate(med, "RotateMany", q, s, n), rate(med, "RotateMany", m, s, n)
+                if rq and rm and rm > rq and all(
+                        (rate(med, "RotateMany", m, s, k) or 0) > (rate(med, "RotateMany", q, s, k) or 0)
+                        for k in ns if k >= n):
+                    first = n
+                    break
+            cross[(lib, s)] = first
+    out.append("")
+    out.append("Crossover (the smallest n from which the matrix form is faster at every measured n): " + "; ".join(
+        f"{lib} {s}: n = {v if v is not None else 'none'}" for (lib, s), v in cross.items()) + ".\n")
+
+    out.append("### Floors\n")
+    out.append("| floor | measured | verdict |")
+    out.append("|---|---|---|")
+    for name, value, floor in floors:
+        shown = "—" if value is None else (f"{100 * value:.0f} %" if floor == 0.5 else f"{value:.2f}×")
+        out.append(f"| {name} | {shown} | {verdict(value, floor)} |")
+    out.append("")
+    return "\n".join(out)
+
+
+def load_drift(path):
+    rows = list(csv.DictReader(path.open()))
+    for r in rows:
+        for k in ["orthogonality_error", "det_error", "angle_error", "ns_per_step"]:
+            r[k] = float(r[k])
+        r["steps"] = int(r["steps"])
+        r["every"] = int(r["every"])
+    return rows
+
+
+def label(r):
+    return r["method"] + (f" /{r['every']}" if r["every"] else "")
+
+
+def drift_report(rows):
+    last = max(r["steps"] for r in rows)
+    out = [f"Drift after {last:,} steps (angle error against the double-double product of the same rounded steps; "
+           "orthogonality error |MᵀM − I|_F; ns per step of the method's own work).\n"]
+    out.append("| precision | step | method | every | angle error (rad) | orthogonality error | det − 1 | ns/step |")
+    out.append("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        if r["steps"] == last:
+            ns = "—" if r["method"].endswith("_exact") else f"{r['ns_per_step']:.1f}"
+            out.append(f"| {r['precision']} | {r['step']} | {r['method']} | {r['every'] or '—'} | {r['angle_error']:.2e} | "
+                       f"{r['orthogonality_error']:.2e} | {r['det_error']:+.2e} | {ns} |")
+    out.append("")
+    return "\n".join(out)
+
+
+def drift_plot(rows, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [(p, s) for s in ["random_small", "constant_axis"] for p in ["float", "double"]]
+    fig, axes = plt.subplots(2, 4, figsize=(20, 9), sharex=True)
+    series = defaultdict(list)
+    for r in rows:
+        series[(r["precision"], r["step"], label(r))].append(r)
+    labels = sorted({label(r) for r in rows})
+    cmap = plt.get_cmap("tab20")
+    colour = {l: cmap(i % 20) for i, l in enumerate(labels)}
+    for col, (p, s) in enumerate(panels):
+        for row, (key, title) in enumerate([("angle_error", "angle error (rad)"),
+                                            ("orthogonality_error", "orthogonality error")]):
+            ax = axes[row][col]
+            for l in labels:
+                pts = sorted(series.get((p, s, l), []), key=lambda r: r["steps"])
+                xs = [r["steps"] for r in pts if abs(r[key]) > 0]
+                ys = [abs(r[key]) for r in pts if abs(r[key]) > 0]
+                if xs:
+                    style = "--" if l.startswith("quaternion") else "-"
+                    ax.loglog(xs, ys, style, color=colour[l], marker="o", markersize=3, label=l)
+            ax.set_title(f"{p}, {s.replace('_', ' ')}: {title}", fontsize=10)
+            ax.grid(True, which="major", alpha=0.3)
+            if row == 1:
+                ax.set_xlabel("steps")
+    handles, names = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="lower center", ncol=7, fontsize=9)
+    fig.suptitle("hamilton_drift: repeated composition, raw and re-orthonormalised (solid: matrix, dashed: quaternion)")
+    fig.tight_layout(rect=(0, 0.07, 1, 0.96))
+    fig.savefig(png, dpi=90)
+
+
+def main():
+    d = Path(sys.argv[1] if len(sys.argv) > 1 else "bench/results")
+    if (d / "bench.json").exists():
+        ctx, med = load_bench(d / "bench.json")
+        (d / "bench.md").write_text(bench_report(ctx, med))
+        print(f"wrote {d / 'bench.md'}")
+    if (d / "drift.csv").exists():
+        rows = load_drift(d / "drift.csv")
+        (d / "drift.md").write_text(drift_report(rows))
+        drift_plot(rows, d / "drift.png")
+        print(f"wrote {d / 'drift.md'} and {d / 'drift.png'}")
+
+
+if __name__ == "__main__":
+    main()
