@@ -9,9 +9,9 @@
 //                                  nearest, newton_higham, first_order)
 //   quaternion_raw                 Hamilton products, nothing else
 //   quaternion_normalize, 1/100    the same, renormalised every step or every 100 steps
-// The steps are prepared once, in long double, and rounded to the precision under test
-// (a quaternion s_k, and its matrix S_k, each component correctly rounded): a pool of
-// 65536 random ones cycled, or one constant one. The reference is the exact product of those same rounded steps, carried in
+// The steps are made in long double and rounded to the precision under test (a
+// quaternion s_k, and its matrix S_k, each component correctly rounded): a fresh random
+// one for every step, or one constant one. The reference is the exact product of those same rounded steps, carried in
 // double-double (about 106 bits; a long double product, 64 bits, would itself be off by
 // about 1e-13 after 10^7 steps, as much as double's own error): the study measures
 // accumulated rounding, not the rounding of the steps.
@@ -31,6 +31,7 @@
 // itself: its orthogonality and det error come from the rounded steps alone.
 //
 // Usage: hamilton_drift [--max-steps N] [--csv PATH] [--seed S] [--self-check]
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -39,6 +40,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <string>
@@ -191,7 +193,7 @@ struct Row {
 template <class T>
 struct Steps {
   std::vector<Quaternion<T>> q;  // s_k, rounded to T
-  std::vector<Matrix3<T>> m;     // S_k = to_matrix(s_k), rounded to T
+  std::vector<Matrix3<T>> m;     // S_k, rounded to T
   std::size_t size() const { return q.size(); }
 };
 
@@ -209,123 +211,165 @@ void add_step(Steps<T>& s, const UnitQuaternion<LD>& u) {
   s.m.push_back(r);
 }
 
+// The steps, made in chunks of `chunk` as the study goes (a fresh random rotation for
+// every step: a cycled pool would add the pool's mean rounding error once per cycle, a
+// linear drift that real data does not have). Rotation vectors with independent normal
+// components, sigma 0.01 rad; or 1 mrad about a fixed, not axis-aligned axis.
 template <class T>
-Steps<T> make_steps(bool random_small, std::uint64_t seed) {
-  Steps<T> s;
-  if (random_small) {
-    // Rotation vectors with independent normal components, sigma 0.01 rad.
-    std::mt19937_64 g(seed);
-    std::normal_distribution<double> n(0.0, 0.01);
-    for (int i = 0; i < 65536; ++i) {
-      const double x = n(g), y = n(g), z = n(g);
-      add_step(s, UnitQuaternion<LD>::from_rotation_vector(Vector3<LD>{x, y, z}));
+class StepSource {
+ public:
+  static constexpr std::size_t chunk = 65536;
+  StepSource(bool random_small, std::uint64_t seed) : random_(random_small), g_(seed) {
+    if (!random_) {
+      for (std::size_t i = 0; i < chunk; ++i)
+        add_step(s_, UnitQuaternion<LD>::from_axis_angle(Vector3<LD>{1, 2, 3}.normalized(), 0.001L));
     }
-  } else {
-    // 1 mrad about a fixed, not axis-aligned axis.
-    add_step(s, UnitQuaternion<LD>::from_axis_angle(Vector3<LD>{1, 2, 3}.normalized(), 0.001L));
   }
-  return s;
-}
+  // The next `count` (<= chunk) steps.
+  const Steps<T>& next(std::size_t count) {
+    if (random_) {
+      s_.q.clear();
+      s_.m.clear();
+      for (std::size_t i = 0; i < count; ++i) {
+        const double x = n_(g_), y = n_(g_), z = n_(g_);
+        add_step(s_, UnitQuaternion<LD>::from_rotation_vector(Vector3<LD>{x, y, z}));
+      }
+    }
+    return s_;
+  }
+
+ private:
+  bool random_;
+  std::mt19937_64 g_;
+  std::normal_distribution<double> n_{0.0, 0.01};
+  Steps<T> s_;
+};
 
 using Clock = std::chrono::steady_clock;
 
-// Runs one method over all checkpoints. `advance(k)` performs step k (0-based) on the state;
-// `measure()` returns the errors of the current state against the reference at that checkpoint.
-template <class Advance, class Measure>
-void run_method(std::vector<Row>& rows, const Row& proto, const std::vector<std::uint64_t>& cps, Advance advance,
-                Measure measure) {
-  std::uint64_t k = 0;
+// One method: its state, advanced over a chunk of steps (`run(steps, k0, count)`, k0 the
+// global index of the chunk's first step), and measured at checkpoints.
+struct Method {
+  Row proto;
+  std::function<void(std::uint64_t k0, std::size_t count)> run;
+  std::function<Errors(std::size_t checkpoint)> measure;
   Clock::duration spent{};
-  for (std::size_t c = 0; c < cps.size(); ++c) {
-    const auto t0 = Clock::now();
-    for (; k < cps[c]; ++k) advance(k);
-    spent += Clock::now() - t0;
-    Row r = proto;
-    r.steps = cps[c];
-    r.e = measure(c);
-    r.ns_per_step = std::chrono::duration<double, std::nano>(spent).count() / double(cps[c]);
-    rows.push_back(r);
-  }
-}
+};
 
 template <class T>
 void study(std::vector<Row>& rows, const char* precision, bool random_small, std::uint64_t max_steps,
            std::uint64_t seed) {
-  const Steps<T> s = make_steps<T>(random_small, seed);
-  const std::size_t pool = s.size();
   const auto cps = checkpoints(max_steps);
   const std::string step = random_small ? "random_small" : "constant_axis";
-  std::fprintf(stderr, "  %s %s: reference ...\n", precision, step.c_str());
+  std::fprintf(stderr, "  %s %s ...\n", precision, step.c_str());
+  StepSource<T> source(random_small, seed);
+  const Steps<T>* s = nullptr;  // the current chunk
+  std::vector<Method> methods;
+  const auto proto = [&](const char* name, int every) { return Row{precision, step, name, every, 0, {}, 0}; };
 
-  // The references at every checkpoint, in double-double.
-  std::vector<Quaternion<LD>> ref_q;
-  std::vector<Matrix3<LD>> ref_m, ref_m_rot;
-  {
-    std::vector<DDQuat> sq;
-    std::vector<DDMat> sm;
-    for (std::size_t i = 0; i < pool; ++i) {
-      sq.push_back(to_dd(s.q[i]));
-      sm.push_back(to_dd(s.m[i]));
-    }
-    DDQuat q{DD{1}, DD{}, DD{}, DD{}};
-    DDMat m{DD{1}, DD{}, DD{}, DD{}, DD{1}, DD{}, DD{}, DD{}, DD{1}};
-    Row pq{precision, step, "quaternion_exact", 0, 0, {}, 0};
-    Row pm{precision, step, "matrix_exact", 0, 0, {}, 0};
-    run_method(rows, pq, cps, [&](std::uint64_t k) { q = dd_mul(q, sq[k % pool]); },
-               [&](std::size_t) {
-                 ref_q.push_back(to_ld(q));
-                 return errors(ref_q.back(), ref_q.back());
-               });
-    run_method(rows, pm, cps, [&](std::uint64_t k) { m = dd_mul(m, sm[k % pool]); },
-               [&](std::size_t) {
-                 ref_m.push_back(to_ld(m));
-                 ref_m_rot.push_back(project(ref_m.back()));
-                 return errors(ref_m.back(), ref_m_rot.back());
-               });
-  }
+  // The references, in double-double; their measurements also record the rotation the
+  // other methods are compared with at each checkpoint.
+  DDQuat ref_q{DD{1}, DD{}, DD{}, DD{}};
+  DDMat ref_m{DD{1}, DD{}, DD{}, DD{}, DD{1}, DD{}, DD{}, DD{}, DD{1}};
+  Quaternion<LD> ref_q_now;
+  Matrix3<LD> ref_m_rot_now;
+  methods.push_back({proto("quaternion_exact", 0),
+                     [&](std::uint64_t, std::size_t count) {
+                       for (std::size_t i = 0; i < count; ++i) ref_q = dd_mul(ref_q, to_dd(s->q[i]));
+                     },
+                     [&](std::size_t) {
+                       ref_q_now = to_ld(ref_q);
+                       return errors(ref_q_now, ref_q_now);
+                     }});
+  methods.push_back({proto("matrix_exact", 0),
+                     [&](std::uint64_t, std::size_t count) {
+                       for (std::size_t i = 0; i < count; ++i) ref_m = dd_mul(ref_m, to_dd(s->m[i]));
+                     },
+                     [&](std::size_t) {
+                       const Matrix3<LD> m = to_ld(ref_m);
+                       ref_m_rot_now = project(m);
+                       return errors(m, ref_m_rot_now);
+                     }});
 
-  const auto measure_m = [&ref_m_rot](const Matrix3<T>& m) {
-    return [&ref_m_rot, &m](std::size_t c) { return errors(to_ld(m), ref_m_rot[c]); };
+  // The methods under test. Their states live in these vectors (stable addresses).
+  std::vector<Matrix3<T>> mats(9, Matrix3<T>::identity());
+  std::vector<Quaternion<T>> quats(3, Quaternion<T>(T(1), T(0), T(0), T(0)));
+  const auto measure_m = [&](std::size_t j) {
+    return [&, j](std::size_t) { return errors(to_ld(mats[j]), ref_m_rot_now); };
   };
-  const auto measure_q = [&ref_q](const Quaternion<T>& q) {
-    return [&ref_q, &q](std::size_t c) { return errors(to_ld(q), ref_q[c]); };
+  const auto measure_q = [&](std::size_t j) {
+    return [&, j](std::size_t) { return errors(to_ld(quats[j]), ref_q_now); };
   };
-
-  std::fprintf(stderr, "  %s %s: methods ...\n", precision, step.c_str());
-  {
-    Matrix3<T> m = Matrix3<T>::identity();
-    run_method(rows, Row{precision, step, "matrix_raw", 0, 0, {}, 0}, cps,
-               [&](std::uint64_t k) { m = m * s.m[k % pool]; }, measure_m(m));
-  }
+  methods.push_back({proto("matrix_raw", 0),
+                     [&](std::uint64_t, std::size_t count) {
+                       Matrix3<T> m = mats[0];
+                       for (std::size_t i = 0; i < count; ++i) m = m * s->m[i];
+                       mats[0] = m;
+                     },
+                     measure_m(0)});
   using O = hamilton::Orthonormalization;
-  const std::pair<O, const char*> methods[] = {{O::gram_schmidt, "matrix_gram_schmidt"},
-                                               {O::nearest, "matrix_nearest"},
-                                               {O::newton_higham, "matrix_newton_higham"},
-                                               {O::first_order, "matrix_first_order"}};
-  for (const auto& [method, name] : methods) {
+  const std::pair<O, const char*> fixes[] = {{O::gram_schmidt, "matrix_gram_schmidt"},
+                                             {O::nearest, "matrix_nearest"},
+                                             {O::newton_higham, "matrix_newton_higham"},
+                                             {O::first_order, "matrix_first_order"}};
+  std::size_t j = 1;
+  for (const auto& [fix, name] : fixes) {
     for (const int every : {1, 100}) {
-      Matrix3<T> m = Matrix3<T>::identity();
-      run_method(rows, Row{precision, step, name, every, 0, {}, 0}, cps,
-                 [&](std::uint64_t k) {
-                   m = m * s.m[k % pool];
-                   if ((k + 1) % std::uint64_t(every) == 0) m = hamilton::orthonormalize(m, method);
-                 },
-                 measure_m(m));
+      methods.push_back({proto(name, every),
+                         [&, j, fix = fix, every](std::uint64_t k0, std::size_t count) {
+                           Matrix3<T> m = mats[j];
+                           for (std::size_t i = 0; i < count; ++i) {
+                             m = m * s->m[i];
+                             if ((k0 + i + 1) % std::uint64_t(every) == 0) m = hamilton::orthonormalize(m, fix);
+                           }
+                           mats[j] = m;
+                         },
+                         measure_m(j)});
+      ++j;
     }
   }
-  {
-    Quaternion<T> q(T(1), T(0), T(0), T(0));
-    run_method(rows, Row{precision, step, "quaternion_raw", 0, 0, {}, 0}, cps,
-               [&](std::uint64_t k) { q = q * s.q[k % pool]; }, measure_q(q));
-  }
+  methods.push_back({proto("quaternion_raw", 0),
+                     [&](std::uint64_t, std::size_t count) {
+                       Quaternion<T> q = quats[0];
+                       for (std::size_t i = 0; i < count; ++i) q = q * s->q[i];
+                       quats[0] = q;
+                     },
+                     measure_q(0)});
   for (const int every : {1, 100}) {
-    Quaternion<T> q(T(1), T(0), T(0), T(0));
-    run_method(rows, Row{precision, step, "quaternion_normalize", every, 0, {}, 0}, cps,
-               [&](std::uint64_t k) {
-                 q = q * s.q[k % pool];
-                 if ((k + 1) % std::uint64_t(every) == 0) q = q.normalized().quaternion();
-               },
-               measure_q(q));
+    const std::size_t jq = every == 1 ? 1 : 2;
+    methods.push_back({proto("quaternion_normalize", every),
+                       [&, jq, every](std::uint64_t k0, std::size_t count) {
+                         Quaternion<T> q = quats[jq];
+                         for (std::size_t i = 0; i < count; ++i) {
+                           q = q * s->q[i];
+                           if ((k0 + i + 1) % std::uint64_t(every) == 0) q = q.normalized().quaternion();
+                         }
+                         quats[jq] = q;
+                       },
+                       measure_q(jq)});
+  }
+
+  // All methods advance together, chunk by chunk, each timed on its own; at every
+  // checkpoint the references are measured first.
+  std::uint64_t k = 0;
+  for (std::size_t c = 0; c < cps.size(); ++c) {
+    while (k < cps[c]) {
+      const auto count = static_cast<std::size_t>(std::min<std::uint64_t>(StepSource<T>::chunk, cps[c] - k));
+      s = &source.next(count);
+      for (Method& m : methods) {
+        const auto t0 = Clock::now();
+        m.run(k, count);
+        m.spent += Clock::now() - t0;
+      }
+      k += count;
+    }
+    for (Method& m : methods) {
+      Row r = m.proto;
+      r.steps = cps[c];
+      r.e = m.measure(c);
+      r.ns_per_step = std::chrono::duration<double, std::nano>(m.spent).count() / double(cps[c]);
+      rows.push_back(r);
+    }
   }
 }
 
@@ -351,7 +395,8 @@ int self_check() {
   //    norm |s|^n, about the same axis. Compare the double-double product after 10^5 steps.
   {
     const std::uint64_t n = 100000;
-    const Steps<double> s = make_steps<double>(false, 0);
+    StepSource<double> source(false, 0);
+    const Steps<double>& s = source.next(1);
     DDQuat q{DD{1}, DD{}, DD{}, DD{}};
     const DDQuat step = to_dd(s.q[0]);
     for (std::uint64_t k = 0; k < n; ++k) q = dd_mul(q, step);
@@ -372,7 +417,8 @@ int self_check() {
   //    steps (long double is independent arithmetic; it carries about k * eps_ld error).
   {
     const std::uint64_t n = 100000;
-    const Steps<double> s = make_steps<double>(true, 7);
+    StepSource<double> source(true, 7);
+    const Steps<double>& s = source.next(StepSource<double>::chunk);
     DDMat m{DD{1}, DD{}, DD{}, DD{}, DD{1}, DD{}, DD{}, DD{}, DD{1}};
     Matrix3<LD> l = Matrix3<LD>::identity();
     for (std::uint64_t k = 0; k < n; ++k) {
