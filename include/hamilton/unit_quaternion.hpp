@@ -211,10 +211,21 @@ class UnitQuaternion {
   /// - a matrix with det < 0 (a reflection; -R for an improper orthogonal matrix) gives
   ///   the rotation of -M; the zero matrix gives the identity; NaN or inf entries give NaN.
   /// The sign is that of the pivot (q or -q: the same rotation; see canonical()).
-  static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m_in) noexcept {
+  static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m) noexcept {
+    if (!std::is_constant_evaluated()) {  // the common case, small enough to inline
+      const T n2 = detail::squared_frobenius(m);
+      if (detail::matrix_scale_is_safe(n2)) return from_safe_matrix(m, n2);
+    }
+    return from_any_matrix(m);
+  }
+
+ private:
+  // The rest of from_matrix: huge, tiny, zero, NaN and inf entries, and constant
+  // evaluation (where GCC allows no overflow, not even on the way).
+  static constexpr UnitQuaternion from_any_matrix(const Matrix3<T>& m_in) noexcept {
     Matrix3<T> r = m_in;
     bool plain = true;
-    if (std::is_constant_evaluated()) {  // GCC: no overflow allowed, not even on the way
+    if (std::is_constant_evaluated()) {
       const T m = detail::max_abs_entry(r);
       plain = m == T(0) || detail::matrix_scale_is_safe(m * m);
     }
@@ -231,25 +242,38 @@ class UnitQuaternion {
       }
       n2 = detail::squared_frobenius(r);
     }
+    return from_safe_matrix(r, n2);
+  }
+
+  // from_matrix for entries in the safe range, n2 = |M|_F^2.
+  static constexpr UnitQuaternion from_safe_matrix(const Matrix3<T>& m_in, T n2) noexcept {
+    Matrix3<T> r = m_in;
     if (r.determinant() < T(0)) r = -r;
-    const T s = math::sqrt(n2 / T(3));
+    const T s = math::sqrt(n2 * (T(1) / T(3)));
     const T m00 = r(0, 0), m11 = r(1, 1), m22 = r(2, 2);
     const T tw = s + m00 + m11 + m22;  // 4 s w^2
     const T tx = s + m00 - m11 - m22;  // 4 s x^2
     const T ty = s - m00 + m11 - m22;  // 4 s y^2
     const T tz = s - m00 - m11 + m22;  // 4 s z^2
-    Quaternion<T> q;
-    if (tw >= tx && tw >= ty && tw >= tz) {  // 4 s w (w, x, y, z)
-      q = {tw, r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)};
-    } else if (tx >= ty && tx >= tz) {  // 4 s x (w, x, y, z)
-      q = {r(2, 1) - r(1, 2), tx, r(0, 1) + r(1, 0), r(0, 2) + r(2, 0)};
-    } else if (ty >= tz) {  // 4 s y (w, x, y, z)
-      q = {r(0, 2) - r(2, 0), r(0, 1) + r(1, 0), ty, r(1, 2) + r(2, 1)};
+    T w, x, y, z;
+    // The largest t, compared on the diagonal alone (s cancels: tw >= tx is m11 + m22 >= 0,
+    // ...), so that the choice does not wait for the square root.
+    if (m11 + m22 >= T(0) && m00 + m22 >= T(0) && m00 + m11 >= T(0)) {  // 4 s w (w, x, y, z)
+      w = tw, x = r(2, 1) - r(1, 2), y = r(0, 2) - r(2, 0), z = r(1, 0) - r(0, 1);
+    } else if (m00 >= m11 && m00 >= m22) {  // 4 s x (w, x, y, z)
+      w = r(2, 1) - r(1, 2), x = tx, y = r(0, 1) + r(1, 0), z = r(0, 2) + r(2, 0);
+    } else if (m11 >= m22) {  // 4 s y (w, x, y, z)
+      w = r(0, 2) - r(2, 0), x = r(0, 1) + r(1, 0), y = ty, z = r(1, 2) + r(2, 1);
     } else {  // 4 s z (w, x, y, z)
-      q = {r(1, 0) - r(0, 1), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1), tz};
+      w = r(1, 0) - r(0, 1), x = r(0, 2) + r(2, 0), y = r(1, 2) + r(2, 1), z = tz;
     }
-    return q.normalized();
+    // The pivot is at least s > 0 (the four t sum to 4 s) and the entries are in the safe
+    // range, so the plain norm neither vanishes nor overflows: one division, then products.
+    const T inv = T(1) / math::sqrt(w * w + x * x + y * y + z * z);
+    return UnitQuaternion(Quaternion<T>{w * inv, x * inv, y * inv, z * inv});
   }
+
+ public:
 
   /// The smallest rotation taking the direction of a to the direction of b (any lengths):
   /// axis a x b, angle atan2(|a x b|, a.b). With a and b scaled by powers of two (exactly)
