@@ -88,6 +88,34 @@ TEMPLATE_TEST_CASE("from_rotation_vector is exp of v/2 for every length, on both
   CHECK(U::from_rotation_vector(Vector3<T>{}) == U::identity());
 }
 
+// |q| - 1 of from_rotation_vector has no bias: a product of n such steps (integrating an
+// angular velocity) then drifts in norm like a random walk, sqrt(n), not like n. An extra
+// normalisation of the already unit (cos, v sin/|v|), which this once had, left a mean of
+// +0.13 eps (measured over the same inputs), and this test fails on it.
+TEMPLATE_TEST_CASE("from_rotation_vector's norm error has no bias", "[representation]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(31);
+  for (const double sigma : {0.01, 1.0}) {
+    std::normal_distribution<double> n(0.0, sigma);
+    long double sum = 0, sum2 = 0;
+    constexpr int count = 40000;
+    for (int i = 0; i < count; ++i) {
+      const U q = U::from_rotation_vector(Vector3<T>{T(n(g)), T(n(g)), T(n(g))});
+      const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+      const long double e = (std::sqrt(w * w + x * x + y * y + z * z) - 1) / test::eps<T>;
+      sum += e;
+      sum2 += e * e;
+    }
+    const long double mean = sum / count, rms = std::sqrt(sum2 / count);
+    INFO("sigma " << sigma << ": mean " << mean << " eps, rms " << rms << " eps");
+    // Unbiased rounding of four components: rms about 0.15 to 0.25 eps, so the mean of
+    // 40000 has a standard error near 0.001 eps; 0.02 leaves room and catches 0.13.
+    CHECK(std::fabs(mean) <= 0.02L);
+    CHECK(rms <= 0.3L);
+  }
+}
+
 TEMPLATE_TEST_CASE("to_rotation_vector inverts from_rotation_vector and returns the short vector",
                    "[representation]", float, double, long double) {
   using T = TestType;

@@ -121,7 +121,7 @@ constexpr bool matrix_scale_is_safe(T n2) noexcept {
 }  // namespace detail
 
 /// A unit quaternion, used as a rotation. Invariant: |q| = 1 to rounding, established by
-/// every factory (which normalise) except unchecked(); NaN input yields NaN components,
+/// every factory (which normalise, or compute unit components directly) except unchecked(); NaN input yields NaN components,
 /// which is the one documented way to leave the invariant. The inverse is the conjugate.
 /// A default-constructed UnitQuaternion is the identity.
 /// Layout: exactly four T in the order x, y, z, w, like Quaternion<T>.
@@ -186,7 +186,13 @@ class UnitQuaternion {
       factor = sc.sin / theta;
       c = sc.cos;
     }
-    return Quaternion<T>{c, v * factor}.normalized();
+    // (c, v factor) is unit to rounding as it stands: normalising it again would add
+    // rounding with a bias (+0.13 eps in |q| - 1 on average, measured; it makes a product
+    // of many such rotations grow in norm linearly). Only beyond |v| = 1/eps, where the
+    // factor can become subnormal, and for NaN or inf is it normalised.
+    const Quaternion<T> q{c, v * factor};
+    if (!(theta <= T(1) / std::numeric_limits<T>::epsilon())) return q.normalized();
+    return UnitQuaternion(q);
   }
 
   /// The rotation vector axis * angle with angle in [0, pi]: for w < 0 the equivalent -q
@@ -471,18 +477,30 @@ constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept
   return dot(a.quaternion(), b.quaternion());
 }
 
+namespace detail {
+// Quaternion::normalized() for the inputs the plain sum of squares cannot take (huge,
+// tiny, zero, NaN, inf), out of the common path so that the common path inlines.
+template <class T>
+constexpr UnitQuaternion<T> normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept;
+}  // namespace detail
+
 template <class T>
 constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
   T n2{};
   if (detail::plain_squared_norm(c_, n2)) return UnitQuaternion<T>(*this / math::sqrt(n2));
-  const T m = detail::max_abs(c_);
+  return detail::normalized_by_scaling(*this, c_);
+}
+
+template <class T>
+constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept {
+  const T m = detail::max_abs(c);
   if (m == T(0)) return UnitQuaternion<T>{};
   if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
-    return UnitQuaternion<T>(Quaternion{nan, nan, nan, nan});
+    return UnitQuaternion<T>::unchecked(Quaternion<T>{nan, nan, nan, nan});
   }
-  const Quaternion s = *this / m;
-  return UnitQuaternion<T>(s / math::sqrt(s.squared_norm()));
+  const Quaternion<T> s = q / m;
+  return UnitQuaternion<T>::unchecked(s / math::sqrt(s.squared_norm()));
 }
 
 /// True when a and b are the same rotation to within `tolerance` radians: the angle of
