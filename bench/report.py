@@ -203,26 +203,31 @@ def drift_plot(rows, png):
     for r in rows:
         series[(r["precision"], r["step"], label(r))].append(r)
     labels = sorted({label(r) for r in rows})
-    cmap = plt.get_cmap("tab20")
-    colour = {l: cmap(i % 20) for i, l in enumerate(labels)}
+    colours = {"matrix_raw": "black", "matrix_gram_schmidt": "tab:blue", "matrix_nearest": "tab:green",
+               "matrix_newton_higham": "tab:red", "matrix_first_order": "tab:purple", "quaternion_raw": "tab:orange",
+               "quaternion_normalize": "tab:brown", "matrix_exact": "0.6", "quaternion_exact": "0.6"}
     for col, (p, s) in enumerate(panels):
         for row, (key, title) in enumerate([("angle_error", "angle error (rad)"),
                                             ("orthogonality_error", "orthogonality error")]):
             ax = axes[row][col]
             for l in labels:
                 pts = sorted(series.get((p, s, l), []), key=lambda r: r["steps"])
+                if not pts or (key == "angle_error" and pts[0]["method"].endswith("_exact")):
+                    continue  # the reference's angle to itself is zero
                 xs = [r["steps"] for r in pts if abs(r[key]) > 0]
                 ys = [abs(r[key]) for r in pts if abs(r[key]) > 0]
                 if xs:
-                    style = "--" if l.startswith("quaternion") else "-"
-                    ax.loglog(xs, ys, style, color=colour[l], marker="o", markersize=3, label=l)
+                    method, every = pts[0]["method"], pts[0]["every"]
+                    ax.loglog(xs, ys, "--" if every == 100 else "-", color=colours.get(method, "tab:gray"),
+                              marker="s" if method.startswith("quaternion") else "o", markersize=3,
+                              linewidth=2.2 if every == 0 else 1.2, label=l)
             ax.set_title(f"{p}, {s.replace('_', ' ')}: {title}", fontsize=10)
             ax.grid(True, which="major", alpha=0.3)
             if row == 1:
                 ax.set_xlabel("steps")
-    handles, names = axes[0][0].get_legend_handles_labels()
+    handles, names = axes[1][0].get_legend_handles_labels()
     fig.legend(handles, names, loc="lower center", ncol=7, fontsize=9)
-    fig.suptitle("hamilton_drift: repeated composition, raw and re-orthonormalised (solid: matrix, dashed: quaternion)")
+    fig.suptitle("hamilton_drift: error after n products (thick: raw; thin solid: corrected every step; dashed: every 100; squares: quaternion; grey: the double-double reference)")
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
     fig.savefig(png, dpi=90)
 
