@@ -40,3 +40,11 @@ add_test(NAME readme_snippets_compile
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.cmake")
 
 add_subdirectory(consumer)
+
+# In the sanitizer presets: a program with undefined behaviour that must be caught, so
+# that a clean sanitized run means something.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  add_executable(sanitizer_canary sanitizer/canary.cpp)
+  add_test(NAME sanitizer_canary COMMAND sanitizer_canary 4 2147483647)
+  set_tests_properties(sanitizer_canary PROPERTIES WILL_FAIL TRUE)
+endif()
