@@ -15,7 +15,7 @@ endif()
 # One executable per area. The math tests call the constexpr implementations at run time
 # and compare them bit for bit with compile-time results, which needs the compiler not to
 # fuse multiplications and additions (-ffp-contract=off; hamilton itself needs no flag).
-foreach(area math quaternion rotation eigen representation euler transform interpolation)
+foreach(area math quaternion rotation eigen representation euler transform interpolation preconditions)
   add_executable(${area}_test ${area}_test.cpp)
   target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -46,5 +46,8 @@ add_subdirectory(consumer)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   add_executable(sanitizer_canary sanitizer/canary.cpp)
   add_test(NAME sanitizer_canary COMMAND sanitizer_canary 4 2147483647)
-  set_tests_properties(sanitizer_canary PROPERTIES WILL_FAIL TRUE)
+  # Exit with an error code rather than abort (the presets' ASAN_OPTIONS say abort), so
+  # that WILL_FAIL can count the caught error as the expected outcome.
+  set_tests_properties(sanitizer_canary PROPERTIES WILL_FAIL TRUE
+    ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:exitcode=23;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endif()

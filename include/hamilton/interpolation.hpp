@@ -10,6 +10,7 @@
 #include <span>
 #include <type_traits>
 
+#include "hamilton/config.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/unit_quaternion.hpp"
@@ -291,16 +292,19 @@ constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) noexcept {
 /// Quaternions", JGCD 30(4), 2007): the unit eigenvector of the largest eigenvalue of
 /// M = sum w_i q_i q_i^T, which minimises the weighted sum of squared chordal distances
 /// |R - R_i|_F^2. q and -q count as the same rotation (q q^T does not see the sign).
-/// Weights must be >= 0 and as many as the rotations; unweighted means all 1. Empty input,
+/// Weights must be >= 0 and as many as the rotations (HAMILTON_ASSERT; past it, missing
+/// weights count as 1 and negative ones are used as given); unweighted means all 1. Empty input,
 /// or all weights zero, gives the identity. The result is returned with w >= 0
 /// (canonical()); when the largest eigenvalue is not unique (rotations spread so evenly
 /// that no average is defined) one of its eigenvectors is returned.
 template <class T>
 constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
                                     std::span<const T> weights) noexcept {
+  HAMILTON_ASSERT(weights.empty() || weights.size() == qs.size(), "average: as many weights as rotations");
   T m[4][4] = {};
   T total = T(0);
   T wmax = T(0);  // weights are divided by the largest, so no sum can overflow
+  for (std::size_t n = 0; n < weights.size(); ++n) HAMILTON_ASSERT(!(weights[n] < T(0)), "average: negative weight");
   for (std::size_t n = 0; n < qs.size(); ++n) {
     const T wgt = n < weights.size() ? weights[n] : T(1);
     wmax = wgt > wmax ? wgt : wmax;

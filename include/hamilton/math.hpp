@@ -19,6 +19,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "hamilton/config.hpp"
 #include "hamilton/detail/two_over_pi.hpp"
 
 namespace hamilton::math {

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/config.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
@@ -68,12 +69,15 @@ class Matrix3 {
     return {c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]};
   }
 
-  /// Entry (row, col); precondition row, col < 3.
+  /// Entry (row, col); precondition row, col < 3 (HAMILTON_ASSERT; past it, row or column
+  /// 2).
   constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
-    return m_[3 * col + row];
+    HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
+    return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
   }
   constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
-    return m_[3 * col + row];
+    HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
+    return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
   }
   [[nodiscard]] constexpr Vector3<T> row(std::size_t i) const noexcept {
     return {m_[i], m_[3 + i], m_[6 + i]};

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/config.hpp"
 #include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/math.hpp"
 
@@ -34,8 +35,15 @@ class Vector2 {
   [[nodiscard]] Eigen::Matrix<T, 2, 1> to_eigen() const {
     return Eigen::Matrix<T, 2, 1>(v_[0], v_[1]);
   }
-  constexpr T& operator[](std::size_t i) noexcept { return v_[i]; }
-  constexpr const T& operator[](std::size_t i) const noexcept { return v_[i]; }
+  /// Component i; precondition i < 2 (HAMILTON_ASSERT; past it, the last component).
+  constexpr T& operator[](std::size_t i) noexcept {
+    HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
+    return v_[i < 2 ? i : 1];
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
+    return v_[i < 2 ? i : 1];
+  }
   [[nodiscard]] constexpr const T& x() const noexcept { return v_[0]; }
   [[nodiscard]] constexpr const T& y() const noexcept { return v_[1]; }
   [[nodiscard]] constexpr const T* data() const noexcept { return v_; }

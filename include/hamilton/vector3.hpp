@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/config.hpp"
 #include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/detail/norm.hpp"
 #include "hamilton/math.hpp"
@@ -63,9 +64,15 @@ class Vector3 {
   static constexpr Vector3 unit_y() noexcept { return {T(0), T(1), T(0)}; }
   static constexpr Vector3 unit_z() noexcept { return {T(0), T(0), T(1)}; }
 
-  /// Component i; precondition i < 3.
-  constexpr T& operator[](std::size_t i) noexcept { return v_[i]; }
-  constexpr const T& operator[](std::size_t i) const noexcept { return v_[i]; }
+  /// Component i; precondition i < 3 (HAMILTON_ASSERT; past it, the last component).
+  constexpr T& operator[](std::size_t i) noexcept {
+    HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
+    return v_[i < 3 ? i : 2];
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
+    return v_[i < 3 ? i : 2];
+  }
   constexpr T& x() noexcept { return v_[0]; }
   constexpr T& y() noexcept { return v_[1]; }
   constexpr T& z() noexcept { return v_[2]; }

@@ -1,0 +1,25 @@
+// hamilton/config.hpp - HAMILTON_ASSERT, the one check of documented preconditions.
+//
+// HAMILTON_ASSERT(condition, message) checks a precondition that hamilton documents (an
+// index below the dimension, non-negative weights, ...). The default follows assert(): it
+// is active unless NDEBUG is defined, and a failed check in constant evaluation makes the
+// expression non-constant (a compile-time error). Define HAMILTON_ASSERT before including
+// any hamilton header to route failures elsewhere (your own handler, a log, or nothing:
+// `#define HAMILTON_ASSERT(c, m) ((void)0)`); the macro must be an expression of type void.
+//
+// Whether or not the check is active, every function continues with a defined result
+// after a failed precondition (documented with the function): release builds never have
+// undefined behaviour from hamilton's own code.
+#ifndef HAMILTON_CONFIG_HPP
+#define HAMILTON_CONFIG_HPP
+
+#ifndef HAMILTON_ASSERT
+#ifdef NDEBUG
+#define HAMILTON_ASSERT(condition, message) static_cast<void>(0)
+#else
+#include <cassert>
+#define HAMILTON_ASSERT(condition, message) assert((condition) && (message))
+#endif
+#endif
+
+#endif  // HAMILTON_CONFIG_HPP
