@@ -16,6 +16,7 @@ project(hamilton
 option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" OFF)
+option(HAMILTON_BUILD_FUZZERS "Build hamilton's libFuzzer targets (needs Clang)" OFF)
 option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
 
 # Eigen 3.4.0's version file rejects version ranges and Eigen 5's rejects a plain "3.4",
@@ -55,4 +56,7 @@ if(HAMILTON_BUILD_EXAMPLES)
 endif()
 if(HAMILTON_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(HAMILTON_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

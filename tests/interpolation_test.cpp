@@ -176,6 +176,38 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
   }
 }
 
+// Found by the fuzzer (fuzz/corpus/interpolation/regression-*): a gap of a subnormal
+// 1.9e-42 between a and b gave NaN in float (1/(d e) overflowed), and a finite t whose
+// t theta overflows gave NaN. Both now give unit results; the first the interpolant of
+// the chord to rounding.
+TEMPLATE_TEST_CASE("slerp of subnormal gaps and of t so large that t theta overflows is finite and unit",
+                   "[interpolation]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const T tiny = std::numeric_limits<T>::denorm_min() * T(1000);
+  const U a = U::unchecked(Quaternion<T>(0, 0, 1, 0));
+  const U b = U::unchecked(Quaternion<T>(0, tiny, 1, 0));
+  for (const T t : {T(0.009765625), T(0.5), T(0.999)}) {
+    const U q = hamilton::slerp(a, b, t);
+    INFO("t = " << t << ": " << q);
+    CHECK(q.y() == T(1));
+    CHECK(q.w() == T(0));
+    CHECK(std::fabs(q.x() - t * tiny) <= tiny * T(1e-3) + std::numeric_limits<T>::denorm_min());
+  }
+  const U c = U::unchecked(Quaternion<T>(0, 0, 0, -1));
+  const U d = U::unchecked(Quaternion<T>(0, 0, -1, 0));
+  for (const T t : {-std::numeric_limits<T>::max() / T(1.3), std::numeric_limits<T>::max()}) {
+    const U q = hamilton::slerp(c, d, t);
+    INFO("t = " << t << ": " << q);
+    const long double n = std::sqrt((long double)q.w() * q.w() + (long double)q.x() * q.x() +
+                                    (long double)q.y() * q.y() + (long double)q.z() * q.z());
+    CHECK(std::fabs(n - 1) <= 4 * test::eps<T>);
+    // The motion stays on the great circle through c and d.
+    CHECK(q.w() == T(0));
+    CHECK(q.x() == T(0));
+  }
+}
+
 TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at uneven speed",
                    "[interpolation]", float, double, long double) {
   using T = TestType;

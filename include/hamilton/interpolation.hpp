@@ -48,7 +48,18 @@ constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T
     s = T(1);
     theta = math::pi<T>;
   }
-  const auto sc = math::sin_cos(t * theta);
+  T x = t * theta;
+  if constexpr (math::StandardFloat<T>) {
+    if (!(math::abs(x) <= std::numeric_limits<T>::max()) && math::abs(t) <= std::numeric_limits<T>::max() &&
+        theta > T(0)) {
+      // A finite t so large that t theta overflows (found by fuzzing: NaN for t = -2.6e38
+      // in float): the motion is periodic in t with period 2 pi / theta, and fmod is
+      // exact. (At that size the ulp of t already spans many periods: any phase is as
+      // good as the input.)
+      x = std::fmod(t, T(2) * math::pi<T> / theta) * theta;
+    }
+  }
+  const auto sc = math::sin_cos(x);
   // For s == 0 with a == b the limit sin(t theta) / sin(theta) is t, and p is 0 anyway.
   const T k = s == T(0) ? t : sc.sin / s;
   return (a * sc.cos + p * k).normalized();
@@ -149,7 +160,10 @@ constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2, U
 }
 
 // The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls:
-// slerp_poly_core, with d scaled when tiny (no underflow for angles down to denormals).
+// slerp_poly_core. Below |b' - a|^2 = min/eps (|b' - a| < 3e-16 for float, 1.5e-146 for
+// double) the chord itself, a + t (b' - a), normalised: sin(t theta)/sin(theta) differs
+// from t by a relative theta^2/6 < 1e-31 there, far below rounding, and the kernel's
+// 1/(d e) would overflow for subnormal d (found by fuzzing: NaN for a 1e-42 gap in float).
 // Pure arithmetic, so the same at compile time and at run time when the compiler does
 // not fuse multiply-adds (-ffp-contract=off; with contraction the two differ by a few
 // ulp).
@@ -158,6 +172,7 @@ constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quate
   const Quaternion<T> diff = b - a;
   const T d = diff.norm();
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
+  if (!(diff.squared_norm() >= lowest_safe_squared_norm<T>)) return (a + diff * t).normalized();
   const T av[4] = {a.x(), a.y(), a.z(), a.w()};
   const T dv[4] = {diff.x(), diff.y(), diff.z(), diff.w()};
   T q[4];

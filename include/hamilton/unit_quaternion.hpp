@@ -188,11 +188,16 @@ class UnitQuaternion {
     }
     // (c, v factor) is unit to rounding as it stands: normalising it again would add
     // rounding with a bias (+0.13 eps in |q| - 1 on average, measured; it makes a product
-    // of many such rotations grow in norm linearly). Only beyond |v| = 1/eps, where the
-    // factor can become subnormal, and for NaN or inf is it normalised.
-    const Quaternion<T> q{c, v * factor};
-    if (!(theta <= T(1) / std::numeric_limits<T>::epsilon())) return q.normalized();
-    return UnitQuaternion(q);
+    // of many such rotations grow in norm linearly).
+    if (!(theta <= T(1) / std::numeric_limits<T>::epsilon())) {
+      // Beyond 1/eps (where the factor can become subnormal, and |v| itself can overflow
+      // for finite components: found by fuzzing), and for NaN: the unit axis times the
+      // sine of the half angle |v / 2|, which is finite for every finite v.
+      const T h = (v * T(0.5)).norm();
+      const auto sc = math::sin_cos(h);
+      return Quaternion<T>{sc.cos, v.normalized() * sc.sin}.normalized();
+    }
+    return UnitQuaternion(Quaternion<T>{c, v * factor});
   }
 
   /// The rotation vector axis * angle with angle in [0, pi]: for w < 0 the equivalent -q
