@@ -376,6 +376,20 @@ TEMPLATE_TEST_CASE("from_two_vectors rotates a onto b to a few ulp, antiparallel
 // ---------------------------------------------------------------------------------------
 // Equality of rotations, swing-twist, Eigen's AngleAxis.
 
+// Found by the fuzzer (fuzz/corpus/two_vectors/regression-*): b = -14.75 a plus a
+// subnormal perpendicular part. The cross product lived in the subnormals and lost its
+// direction, giving a half-turn about an axis not perpendicular to a. It is now treated
+// as antiparallel (the perpendicular part is 1e-44 of |b|): a goes onto -a.
+TEST_CASE("from_two_vectors with a subnormal cross product is a half-turn perpendicular to a", "[representation]") {
+  const Vector3<float> a{2.0f, 0.0078125f, 0.0f};
+  const Vector3<float> b{-29.5f, -0.115234375f, 3.57331108e-43f};
+  const UnitQuaternion<float> q = UnitQuaternion<float>::from_two_vectors(a, b);
+  const Vector3<float> r = q.rotate(a.normalized());
+  const Vector3<float> want = -a.normalized();
+  INFO(q << " takes a/|a| to " << r);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(std::fabs(r[i] - want[i]) <= 4 * test::eps<float>);
+}
+
 TEMPLATE_TEST_CASE("q and -q are the same rotation: is_same_rotation and canonical",
                    "[representation]", float, double, long double) {
   using T = TestType;

@@ -306,7 +306,12 @@ class UnitQuaternion {
       const T nan = std::numeric_limits<T>::quiet_NaN();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
-    const Vector3<T> c = detail::accurate_cross(as, bs);
+    Vector3<T> c = detail::accurate_cross(as, bs);
+    // |a x b| this small, with |a| and |b| near 1, is sin(angle) far below rounding (< 3e-16
+    // for float, 1e-146 for double), and its components have lost their relative precision
+    // in the subnormals (found by fuzzing: a half-turn about an axis not perpendicular to a
+    // for nearly antiparallel float inputs). Such inputs are parallel or antiparallel.
+    if (!(c.squared_norm() >= detail::lowest_safe_squared_norm<T>)) c = Vector3<T>{};
     const T d = as.dot(bs);
     const T nn = as.norm() * bs.norm();
     if (d >= T(0)) return Quaternion<T>{nn + d, c}.normalized();
