@@ -529,7 +529,7 @@ void RotateMany_EigenMatrix(benchmark::State& s) {
 template <class T>
 void FmaPeak(benchmark::State& s) {
   constexpr std::size_t w = hamilton::detail::soa_width<T>;
-#if HAMILTON_BATCH_SIMD
+#if HAMILTON_SIMD
   using V = hamilton::detail::Vec<T, w>;
 #else
   using V = T;

@@ -51,3 +51,20 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   set_tests_properties(sanitizer_canary PROPERTIES WILL_FAIL TRUE
     ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:exitcode=23;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endif()
+
+# Where nvcc exists: hamilton's constexpr core compiles as CUDA device code
+# (HAMILTON_HOST_DEVICE), float and double, warnings as errors. Compile only: CI machines
+# have no GPU. --expt-relaxed-constexpr lets device code call the standard library's
+# constexpr functions (std::numeric_limits, std::is_constant_evaluated); 20012 and 20208
+# are nvcc's notes on Eigen's defaulted members and on long double, which is double in
+# device code.
+find_program(HAMILTON_NVCC nvcc PATHS /usr/local/cuda/bin)
+if(HAMILTON_NVCC)
+  add_test(NAME cuda_device_compile
+    COMMAND "${HAMILTON_NVCC}" -std=c++20 --expt-relaxed-constexpr -Werror all-warnings
+            -diag-suppress 20012,20208 "-I${PROJECT_SOURCE_DIR}/include" "-I${_eigen_include}"
+            -c "${CMAKE_CURRENT_SOURCE_DIR}/cuda/device_test.cu"
+            -o "${CMAKE_CURRENT_BINARY_DIR}/cuda_device_test.o")
+else()
+  message(STATUS "hamilton: nvcc not found, the CUDA device-code compile test is skipped")
+endif()

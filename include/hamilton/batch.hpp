@@ -33,13 +33,11 @@
 
 #include "hamilton/detail/simd.hpp"
 
-#define HAMILTON_BATCH_SIMD HAMILTON_SIMD
-
 namespace hamilton {
 
 namespace detail {
 
-#if HAMILTON_BATCH_SIMD
+#if HAMILTON_SIMD
 
 // One SIMD register of T and its integer mask type, the one operation the extensions do
 // not provide, the square root (sqrtps/sqrtpd: correctly rounded, as std::sqrt), and the
@@ -174,9 +172,9 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
 // doubles with AVX, 4 or 2 with SSE2); 1 without SIMD.
 template <class T>
 inline constexpr std::size_t soa_width =
-#if HAMILTON_BATCH_SIMD && defined(__AVX__)
+#if HAMILTON_SIMD && defined(__AVX__)
     (std::is_same_v<T, float> || std::is_same_v<T, double>) ? 32 / sizeof(T) : 1;
-#elif HAMILTON_BATCH_SIMD
+#elif HAMILTON_SIMD
     (std::is_same_v<T, float> || std::is_same_v<T, double>) ? 16 / sizeof(T) : 1;
 #else
     1;
@@ -187,7 +185,7 @@ inline constexpr std::size_t soa_width =
 template <class T, class F>
 constexpr void soa_loop(std::size_t n, F&& f) {
   std::size_t i = 0;
-#if HAMILTON_BATCH_SIMD
+#if HAMILTON_SIMD
   if constexpr (soa_width<T> > 1) {
     if (!std::is_constant_evaluated()) {
       constexpr std::size_t w = soa_width<T>;
@@ -343,7 +341,7 @@ constexpr void slerp(std::span<const UnitQuaternion<T>> a, std::span<const UnitQ
                      std::span<const T> t, std::span<UnitQuaternion<T>> out) noexcept {
   const std::size_t n = std::min({a.size(), b.size(), t.size(), out.size()});
   std::size_t i = 0;
-#if HAMILTON_BATCH_SIMD
+#if HAMILTON_SIMD
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     if (!std::is_constant_evaluated()) {
       constexpr std::size_t W = detail::Pack<T>::width;

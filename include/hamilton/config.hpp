@@ -1,4 +1,5 @@
-// hamilton/config.hpp - HAMILTON_ASSERT, the one check of documented preconditions.
+// hamilton/config.hpp - HAMILTON_ASSERT, the one check of documented preconditions, and
+// HAMILTON_HOST_DEVICE, the mark of the functions CUDA device code may call.
 //
 // HAMILTON_ASSERT(condition, message) checks a precondition that hamilton documents (an
 // index below the dimension, non-negative weights, ...). The default follows assert(): it
@@ -19,6 +20,19 @@
 #else
 #include <cassert>
 #define HAMILTON_ASSERT(condition, message) assert((condition) && (message))
+#endif
+#endif
+
+// HAMILTON_HOST_DEVICE marks the constexpr core (scalar math, vectors, matrices,
+// quaternions, Euler angles, interpolation, 2-D rotations, rigid transforms) as callable
+// from both host and device code when compiled by nvcc (or HIP's clang); it expands to
+// nothing elsewhere. Conversions to and from Eigen types, io.hpp, batch.hpp and
+// orthonormalize.hpp stay host-only. Define it before including hamilton to override.
+#ifndef HAMILTON_HOST_DEVICE
+#if defined(__CUDACC__) || defined(__HIPCC__)
+#define HAMILTON_HOST_DEVICE __host__ __device__
+#else
+#define HAMILTON_HOST_DEVICE
 #endif
 #endif
 

@@ -41,7 +41,7 @@ struct AxisTriple {
   int first, second, third;  // 0 = x, 1 = y, 2 = z, in the order of the sequence's letters
 };
 
-constexpr AxisTriple axes_of(EulerAxes seq) noexcept {
+HAMILTON_HOST_DEVICE constexpr AxisTriple axes_of(EulerAxes seq) noexcept {
   switch (seq) {
     case EulerAxes::XYZ: return {0, 1, 2};
     case EulerAxes::XZY: return {0, 2, 1};
@@ -60,7 +60,7 @@ constexpr AxisTriple axes_of(EulerAxes seq) noexcept {
 }
 
 template <class T>
-constexpr UnitQuaternion<T> elementary(int axis, T angle) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> elementary(int axis, T angle) noexcept {
   const auto sc = math::sin_cos(angle / T(2));
   Vector3<T> v;
   v[static_cast<std::size_t>(axis)] = sc.sin;
@@ -69,7 +69,7 @@ constexpr UnitQuaternion<T> elementary(int axis, T angle) noexcept {
 
 // Into (-pi, pi]: atan2 sums and differences lie in [-2 pi, 2 pi].
 template <class T>
-constexpr T wrap_angle(T a) noexcept {
+HAMILTON_HOST_DEVICE constexpr T wrap_angle(T a) noexcept {
   constexpr T pi = math::pi<T>;
   constexpr T two_pi = T(2) * math::pi<T>;
   if (a > pi) a -= two_pi;
@@ -78,13 +78,13 @@ constexpr T wrap_angle(T a) noexcept {
 }
 
 template <class T>
-constexpr T hypot2(T a, T b) noexcept {
+HAMILTON_HOST_DEVICE constexpr T hypot2(T a, T b) noexcept {
   return Vector3<T>{a, b, T(0)}.norm();
 }
 
 
 template <class T>
-constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerAxes seq,
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerAxes seq,
                                                 EulerFrame frame) noexcept {
   const detail::AxisTriple ax = detail::axes_of(seq);
   const UnitQuaternion<T> q1 = detail::elementary(ax.first, angles[0]);
@@ -97,7 +97,7 @@ constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerA
 }
 
 template <class T>
-constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes seq,
+HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes seq,
                                          EulerFrame frame) noexcept {
   const detail::AxisTriple ax = detail::axes_of(seq);
   const bool extrinsic = frame == EulerFrame::extrinsic;
@@ -169,13 +169,13 @@ constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes s
 }  // namespace detail
 
 template <class T>
-constexpr UnitQuaternion<T> UnitQuaternion<T>::from_euler(const Vector3<T>& angles, EulerAxes seq,
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> UnitQuaternion<T>::from_euler(const Vector3<T>& angles, EulerAxes seq,
                                                           EulerFrame frame) noexcept {
   return detail::euler_to_quaternion(angles, seq, frame);
 }
 
 template <class T>
-constexpr Vector3<T> UnitQuaternion<T>::to_euler(EulerAxes seq, EulerFrame frame) const noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> UnitQuaternion<T>::to_euler(EulerAxes seq, EulerFrame frame) const noexcept {
   return detail::quaternion_to_euler(*this, seq, frame);
 }
 

@@ -26,7 +26,7 @@ namespace detail {
 // result is a; for b == -a there is no arc and a perpendicular one is used), and the
 // result is renormalised so that it is unit to rounding.
 template <class T>
-constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
   const Quaternion<T> diff = b - a;
   const Quaternion<T> sum = a + b;
   const T d = diff.norm();  // scaled: no underflow for tiny angles
@@ -86,9 +86,17 @@ struct SlerpPolys<float> {
   static constexpr float cos[] = {9.9999999977915403197e-01f, -4.9999999355437856484e-01f, 4.1666636159723188839e-02f, -1.3888360284402972168e-03f, 2.4760109673158089582e-05f, -2.6050657493696640274e-07f};
 };
 
+// The same tables as data members, for CUDA device code (see slerp_short_poly).
+template <class T>
+struct SlerpPolysCopy {
+  decltype(std::to_array(SlerpPolys<T>::atan)) atan = std::to_array(SlerpPolys<T>::atan);
+  decltype(std::to_array(SlerpPolys<T>::sinc)) sinc = std::to_array(SlerpPolys<T>::sinc);
+  decltype(std::to_array(SlerpPolys<T>::cos)) cos = std::to_array(SlerpPolys<T>::cos);
+};
+
 // u^(2^K) by squaring (the same expressions wherever used, so compilers share them).
 template <std::size_t K, class U>
-constexpr U pow2k(U u) noexcept {
+HAMILTON_HOST_DEVICE constexpr U pow2k(U u) noexcept {
   if constexpr (K == 0) {
     return u;
   } else {
@@ -102,7 +110,7 @@ constexpr U pow2k(U u) noexcept {
 // the dependency chain is about log2(Len) multiply-adds deep instead of Len. Latency is
 // what limits slerp, in the per-element and in the batch form.
 template <std::size_t Lo, std::size_t Len, class C, class U>
-constexpr U estrin(const C& c, U u) noexcept {
+HAMILTON_HOST_DEVICE constexpr U estrin(const C& c, U u) noexcept {
   if constexpr (Len == 1) {
     return U{} + c[Lo];  // U{} + : a scalar or a broadcast register
   } else {
@@ -115,12 +123,12 @@ constexpr U estrin(const C& c, U u) noexcept {
 // The polynomial sum c[i] u^i. U is T, or a SIMD register of T (batch.hpp, which passes
 // coefficients already broadcast to registers, as a std::array).
 template <class T, std::size_t N, class U>
-constexpr U poly(const T (&c)[N], U u) noexcept {
+HAMILTON_HOST_DEVICE constexpr U poly(const T (&c)[N], U u) noexcept {
   static_assert(N >= 2);
   return estrin<0, N>(c, u);
 }
 template <class V, std::size_t N>
-constexpr V poly(const std::array<V, N>& c, V u) noexcept {
+HAMILTON_HOST_DEVICE constexpr V poly(const std::array<V, N>& c, V u) noexcept {
   static_assert(N >= 2);
   return estrin<0, N>(c, u);
 }
@@ -133,7 +141,7 @@ constexpr V poly(const std::array<V, N>& c, V u) noexcept {
 // by the half-angle formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for
 // t theta in [0, pi/2] from the polynomials; q receives the renormalised result.
 template <class T, class U, class Polys, class Sqrt>
-constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2, U t, const Polys& p, Sqrt sqrt,
+HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2, U t, const Polys& p, Sqrt sqrt,
                                U (&q)[4]) noexcept {
   // |a + b'| from |a + b'|^2 + |b' - a|^2 = 2 |a|^2 + 2 |b'|^2 = 4: at least sqrt(2) on
   // the shorter arc, so the subtraction loses nothing; independent of d's square root.
@@ -168,7 +176,7 @@ constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2, U
 // not fuse multiply-adds (-ffp-contract=off; with contraction the two differ by a few
 // ulp).
 template <class T>
-constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
   const Quaternion<T> diff = b - a;
   const T d = diff.norm();
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
@@ -176,13 +184,20 @@ constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quate
   const T av[4] = {a.x(), a.y(), a.z(), a.w()};
   const T dv[4] = {diff.x(), diff.y(), diff.z(), diff.w()};
   T q[4];
-  slerp_poly_core<T>(av, dv, d, diff.squared_norm(), t, SlerpPolys<T>{}, [](T v) { return math::sqrt(v); }, q);
+#if defined(__CUDA_ARCH__)
+  // Device code cannot read a host class's static arrays, only copy them in a constant
+  // expression: the tables as members of a local constant.
+  constexpr SlerpPolysCopy<T> polys{};
+#else
+  constexpr SlerpPolys<T> polys{};
+#endif
+  slerp_poly_core<T>(av, dv, d, diff.squared_norm(), t, polys, [](T v) { return math::sqrt(v); }, q);
   return UnitQuaternion<T>::unchecked(Quaternion<T>{q[3], q[0], q[1], q[2]});
 }
 
 // q or -q, whichever is on ref's side of the double cover (ref.q >= 0).
 template <class T>
-constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion<T>& ref, const UnitQuaternion<T>& q) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion<T>& ref, const UnitQuaternion<T>& q) noexcept {
   return dot(ref, q) < T(0) ? -q : q;
 }
 
@@ -195,7 +210,7 @@ constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion<T>& ref, const UnitQ
 /// circle. For b = -a (the same rotation as a) every t gives that rotation (a itself
 /// for t < 1, b = -a at t = 1). Unit to rounding.
 template <class T>
-constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   const Quaternion<T> qa = a.quaternion();
@@ -215,7 +230,7 @@ constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaterni
 /// (which for a.b < 0 is the longer way round as rotations). For b = -a the arc is the
 /// one through a * i (a turn about a's own x axis), documented because it is a choice.
 template <class T>
-constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
                                        T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
@@ -228,7 +243,7 @@ constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a, const UnitQua
 /// 0.142 rad (8.1 degrees), near t = 0.24.
 /// t = 0 and 1 give a and b exactly; b = -a gives a for every t.
 template <class T>
-constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
@@ -240,7 +255,7 @@ constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaterni
 /// The rotation angle of a^-1 b, in [0, pi]: 4 atan2(|a - b'|, |a + b'|) with b' = +-b on
 /// a's side, accurate at 1e-8 rad and at pi, the same for b and -b.
 template <class T>
-constexpr T angular_distance(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr T angular_distance(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   return T(4) * math::atan2((a.quaternion() - qb).norm(), (a.quaternion() + qb).norm());
 }
@@ -251,7 +266,7 @@ namespace detail {
 // rotations (no trigonometry: t = sign(z) / (|z| + sqrt(z^2 + 1))), to convergence.
 // Deterministic and the same at compile time and at run time.
 template <class T>
-constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) noexcept {
+HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) noexcept {
   T v[4][4] = {};
   for (int i = 0; i < 4; ++i) v[i][i] = T(1);
   for (int sweep = 0; sweep < 50; ++sweep) {
@@ -313,7 +328,7 @@ constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) noexcept {
 /// (canonical()); when the largest eigenvalue is not unique (rotations spread so evenly
 /// that no average is defined) one of its eigenvectors is returned.
 template <class T>
-constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
                                     std::span<const T> weights) noexcept {
   HAMILTON_ASSERT(weights.empty() || weights.size() == qs.size(), "average: as many weights as rotations");
   T m[4][4] = {};
@@ -343,7 +358,7 @@ constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
 
 /// The unweighted average (all weights 1).
 template <class T>
-constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs) noexcept {
   return average(qs, std::span<const T>{});
 }
 
@@ -351,7 +366,7 @@ constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs) noexc
 /// s = q exp(-(log(q^-1 next) + log(q^-1 prev)) / 4), with the neighbours taken on q's
 /// side of the double cover.
 template <class T>
-constexpr UnitQuaternion<T> squad_control(const UnitQuaternion<T>& prev, const UnitQuaternion<T>& q,
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_control(const UnitQuaternion<T>& prev, const UnitQuaternion<T>& q,
                                           const UnitQuaternion<T>& next) noexcept {
   const UnitQuaternion<T> p = detail::on_side_of(q, prev);
   const UnitQuaternion<T> n = detail::on_side_of(q, next);
@@ -365,7 +380,7 @@ constexpr UnitQuaternion<T> squad_control(const UnitQuaternion<T>& prev, const U
 /// points s0 and s1 (from squad_control):
 /// slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 t (1 - t)). q0 at t = 0, q1 at t = 1.
 template <class T>
-constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1,
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1,
                                   const UnitQuaternion<T>& s0, const UnitQuaternion<T>& s1, T t) noexcept {
   const UnitQuaternion<T> outer = slerp_long(q0, q1, t);
   const UnitQuaternion<T> inner = slerp_long(s0, s1, t);
@@ -379,7 +394,7 @@ constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0, const UnitQuatern
 /// the key itself. u is clamped to [0, n - 1]; one key gives that key; no keys the
 /// identity. Cost: the sign chain is walked from key 0, O(floor(u)) per call.
 template <class T>
-constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys, T u) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys, T u) noexcept {
   const std::size_t n = keys.size();
   if (n == 0) return {};
   if (n == 1 || !(u > T(0))) return keys[0];

@@ -22,6 +22,18 @@
 #include "hamilton/config.hpp"
 #include "hamilton/detail/two_over_pi.hpp"
 
+// The constant-evaluation branch of the transcendental functions. nvcc's device pass
+// (__CUDA_ARCH__) leaves it out: those paths work in long double with tables that device
+// code cannot reach, so device code always calls CUDA's own functions, and sin, cos,
+// atan2, exp and log are constant expressions on the host only (sqrt, abs and copysign
+// on both sides).
+#if defined(__CUDA_ARCH__)
+#define HAMILTON_IF_CONSTANT_EVALUATED(statement)
+#else
+#define HAMILTON_IF_CONSTANT_EVALUATED(statement) \
+  if (std::is_constant_evaluated()) statement
+#endif
+
 namespace hamilton::math {
 
 /// The three standard floating-point types, for which the constexpr paths exist.
@@ -41,19 +53,19 @@ namespace detail {
 using L = long double;
 
 template <class T>
-constexpr T quiet_nan() noexcept {
+HAMILTON_HOST_DEVICE constexpr T quiet_nan() noexcept {
   return std::numeric_limits<T>::quiet_NaN();
 }
 template <class T>
-constexpr T infinity() noexcept {
+HAMILTON_HOST_DEVICE constexpr T infinity() noexcept {
   return std::numeric_limits<T>::infinity();
 }
 template <class T>
-constexpr bool is_nan(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool is_nan(T x) noexcept {
   return x != x;
 }
 template <class T>
-constexpr bool is_inf(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool is_inf(T x) noexcept {
   return x == infinity<T>() || x == -infinity<T>();
 }
 
@@ -61,7 +73,7 @@ constexpr bool is_inf(T x) noexcept {
 // compile time; it is the only portable way to read the sign of a zero in a constant
 // expression (std::bit_cast of an x87 long double is rejected by Clang).
 template <class T>
-constexpr T copysign_ce(T magnitude, T sign) noexcept {
+HAMILTON_HOST_DEVICE constexpr T copysign_ce(T magnitude, T sign) noexcept {
   if constexpr (std::is_same_v<T, float>) {
     return __builtin_copysignf(magnitude, sign);
   } else if constexpr (std::is_same_v<T, double>) {
@@ -72,19 +84,19 @@ constexpr T copysign_ce(T magnitude, T sign) noexcept {
 }
 
 template <class T>
-constexpr bool sign_bit(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool sign_bit(T x) noexcept {
   return copysign_ce(T(1), x) < T(0);
 }
 
 // 2^k for 0 <= k < 64, exactly.
 template <class T>
-constexpr T pow2_small(int k) noexcept {
+HAMILTON_HOST_DEVICE constexpr T pow2_small(int k) noexcept {
   return static_cast<T>(std::uint64_t{1} << k);
 }
 
 // Veltkamp's splitting constant 2^ceil(p/2) + 1 for a p-bit significand.
 template <class T>
-constexpr T split_constant() noexcept {
+HAMILTON_HOST_DEVICE constexpr T split_constant() noexcept {
   constexpr int p = std::numeric_limits<T>::digits;
   return pow2_small<T>((p + 1) / 2) + T(1);
 }
@@ -100,20 +112,20 @@ struct dd {
 };
 
 template <class T>
-constexpr dd<T> two_sum(T a, T b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> two_sum(T a, T b) noexcept {
   const T s = a + b;
   const T bb = s - a;
   return {s, (a - (s - bb)) + (b - bb)};
 }
 
 template <class T>
-constexpr dd<T> quick_two_sum(T a, T b) noexcept {  // requires |a| >= |b| or a == 0
+HAMILTON_HOST_DEVICE constexpr dd<T> quick_two_sum(T a, T b) noexcept {  // requires |a| >= |b| or a == 0
   const T s = a + b;
   return {s, b - (s - a)};
 }
 
 template <class T>
-constexpr dd<T> split(T a) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> split(T a) noexcept {
   const T c = split_constant<T>() * a;
   const T hi = c - (c - a);
   return {hi, a - hi};
@@ -122,7 +134,7 @@ constexpr dd<T> split(T a) noexcept {
 // Exact product a*b = p + e (no fma: std::fma is not constexpr on Clang). Requires that
 // a*b neither overflows nor underflows, which every caller here guarantees.
 template <class T>
-constexpr dd<T> two_prod(T a, T b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> two_prod(T a, T b) noexcept {
   const T p = a * b;
   const dd<T> as = split(a);
   const dd<T> bs = split(b);
@@ -131,12 +143,12 @@ constexpr dd<T> two_prod(T a, T b) noexcept {
 }
 
 template <class T>
-constexpr dd<T> operator-(dd<T> a) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> operator-(dd<T> a) noexcept {
   return {-a.hi, -a.lo};
 }
 
 template <class T>
-constexpr dd<T> operator+(dd<T> a, dd<T> b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> operator+(dd<T> a, dd<T> b) noexcept {
   dd<T> s = two_sum(a.hi, b.hi);
   const dd<T> t = two_sum(a.lo, b.lo);
   s.lo += t.hi;
@@ -146,19 +158,19 @@ constexpr dd<T> operator+(dd<T> a, dd<T> b) noexcept {
 }
 
 template <class T>
-constexpr dd<T> operator-(dd<T> a, dd<T> b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> operator-(dd<T> a, dd<T> b) noexcept {
   return a + (-b);
 }
 
 template <class T>
-constexpr dd<T> operator*(dd<T> a, dd<T> b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> operator*(dd<T> a, dd<T> b) noexcept {
   dd<T> p = two_prod(a.hi, b.hi);
   p.lo += a.hi * b.lo + a.lo * b.hi;
   return quick_two_sum(p.hi, p.lo);
 }
 
 template <class T>
-constexpr dd<T> operator/(dd<T> a, dd<T> b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> operator/(dd<T> a, dd<T> b) noexcept {
   // Three quotient digits, each corrected against the exact remainder.
   const T q1 = a.hi / b.hi;
   dd<T> r = a - b * dd<T>{q1, T(0)};
@@ -172,7 +184,7 @@ constexpr dd<T> operator/(dd<T> a, dd<T> b) noexcept {
 // p q - r t with exact products (Kahan's determinant trick with Dekker's product in place
 // of fma): accurate to a few ulp of the result even when the two products nearly cancel.
 template <class T>
-constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
   const dd<T> x = two_prod(p, q);
   const dd<T> y = two_prod(r, t);
   return (x.hi - y.hi) + (x.lo - y.lo);
@@ -184,7 +196,7 @@ constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
 
 // 2^k exactly, for any k from min_exponent - digits to max_exponent - 1.
 template <class T>
-constexpr T pow2_any(int k) noexcept {
+HAMILTON_HOST_DEVICE constexpr T pow2_any(int k) noexcept {
   T p = T(1);
   while (k >= 30) {
     p *= pow2_small<T>(30);
@@ -199,7 +211,7 @@ constexpr T pow2_any(int k) noexcept {
 
 // The exponent k with m in [2^(k-1), 2^k) for finite m > 0 (as std::frexp).
 template <class T>
-constexpr int binade_exponent(T m) noexcept {
+HAMILTON_HOST_DEVICE constexpr int binade_exponent(T m) noexcept {
   if (!std::is_constant_evaluated()) {
     int k = 0;
     std::frexp(m, &k);
@@ -228,7 +240,7 @@ constexpr int binade_exponent(T m) noexcept {
 // x * 2^k for any k with a single rounding (as std::ldexp): exact power-of-two steps
 // while the value stays normal, then one multiplication by an exact power of two.
 template <class T>
-constexpr T scale2_any(T x, int k) noexcept {
+HAMILTON_HOST_DEVICE constexpr T scale2_any(T x, int k) noexcept {
   constexpr T big = pow2_small<T>(30);
   while (k > 30 && (x < std::numeric_limits<T>::max() / big && x > -std::numeric_limits<T>::max() / big)) {
     x *= big;
@@ -256,7 +268,7 @@ constexpr T scale2_any(T x, int k) noexcept {
 inline constexpr L series_tolerance = pow2_any<L>(-130);
 
 template <class T>
-constexpr T sqrt_ce(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T sqrt_ce(T x) noexcept {
   if (is_nan(x)) return x;
   if (x < T(0)) return quiet_nan<T>();
   if (x == T(0) || x == infinity<T>()) return x;  // keeps the sign of -0
@@ -310,7 +322,7 @@ constexpr T sqrt_ce(T x) noexcept {
 }
 
 template <class T>
-constexpr dd<T> sqrt_dd(dd<T> a) noexcept {  // requires a > 0
+HAMILTON_HOST_DEVICE constexpr dd<T> sqrt_dd(dd<T> a) noexcept {  // requires a > 0
   const T y = sqrt_ce(a.hi);
   const dd<T> residual = a - two_prod(y, y);
   return quick_two_sum(y, residual.hi / (T(2) * y));
@@ -336,7 +348,7 @@ inline constexpr dd<L> quarter_pi_dd{half_pi_dd.hi / 2, half_pi_dd.lo / 2};
 
 // dd divided by an ordinary number (one correction step; cheaper than dd / dd).
 template <class T>
-constexpr dd<T> div_scalar(dd<T> a, T b) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<T> div_scalar(dd<T> a, T b) noexcept {
   const T q1 = a.hi / b;
   const dd<T> p = two_prod(q1, b);
   const T r = ((a.hi - p.hi) - p.lo) + a.lo;
@@ -354,14 +366,14 @@ struct reduced {
   dd<L> r;
 };
 
-constexpr int two_over_pi_bit(int i) noexcept {  // b(i), i >= 1
+HAMILTON_HOST_DEVICE constexpr int two_over_pi_bit(int i) noexcept {  // b(i), i >= 1
   const int word = (i - 1) / 32;
   constexpr int n_words = sizeof(hamilton::detail::two_over_pi_words) / sizeof(std::uint32_t);
   if (word >= n_words) return 0;
   return static_cast<int>((hamilton::detail::two_over_pi_words[word] >> (31 - (i - 1) % 32)) & 1u);
 }
 
-constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
+HAMILTON_HOST_DEVICE constexpr reduced reduce_half_pi(L ax) noexcept {  // ax finite, ax > pi/4
   constexpr int digits = std::numeric_limits<L>::digits;
   static_assert(digits <= 128, "significands above 128 bits are not supported");
   static_assert(std::numeric_limits<L>::is_iec559 && std::numeric_limits<L>::radix == 2,
@@ -469,7 +481,7 @@ constexpr int moderate_reduction_bits =
 
 // k may be off by one where 2/pi in 64 bits is not enough (113-bit formats near 2^62);
 // r is then up to 3pi/4 and the series still converge, with the quadrant matching r.
-constexpr reduced reduce_half_pi_moderate(L ax) noexcept {  // pi/4 < ax < 2^bits
+HAMILTON_HOST_DEVICE constexpr reduced reduce_half_pi_moderate(L ax) noexcept {  // pi/4 < ax < 2^bits
   constexpr L two_over_pi = static_cast<L>(0xA2F9836E4E441529ull) / pow2_small<L>(32) /
                             pow2_small<L>(32);
   const auto k = static_cast<std::uint64_t>(ax * two_over_pi + L(0.5));
@@ -480,7 +492,7 @@ constexpr reduced reduce_half_pi_moderate(L ax) noexcept {  // pi/4 < ax < 2^bit
 }
 
 // Taylor series in dd; |r| <= pi/4 needs at most about 17 terms each.
-constexpr dd<L> sin_series(dd<L> r) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<L> sin_series(dd<L> r) noexcept {
   const dd<L> r2 = r * r;
   dd<L> term = r;
   dd<L> sum = r;
@@ -494,7 +506,7 @@ constexpr dd<L> sin_series(dd<L> r) noexcept {
   return sum;
 }
 
-constexpr dd<L> cos_series(dd<L> r) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<L> cos_series(dd<L> r) noexcept {
   const dd<L> r2 = r * r;
   dd<L> term{L(1), L(0)};
   dd<L> sum{L(1), L(0)};
@@ -507,7 +519,7 @@ constexpr dd<L> cos_series(dd<L> r) noexcept {
   return sum;
 }
 
-constexpr reduced reduce_any(L ax) noexcept {  // ax finite, >= 0
+HAMILTON_HOST_DEVICE constexpr reduced reduce_any(L ax) noexcept {  // ax finite, >= 0
   if (ax <= quarter_pi_dd.hi) return {0, {ax, L(0)}};
   if (ax < pow2_small<L>(moderate_reduction_bits)) return reduce_half_pi_moderate(ax);
   return reduce_half_pi(ax);
@@ -515,7 +527,7 @@ constexpr reduced reduce_any(L ax) noexcept {  // ax finite, >= 0
 
 // Which series to sum and with which sign: sin(x) = s(r), c(r), -s(r), -c(r) for
 // quadrants 0..3; cos(x) is sin shifted by one quadrant.
-constexpr dd<L> sin_of_reduced(const reduced& red) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<L> sin_of_reduced(const reduced& red) noexcept {
   switch (red.quadrant) {
     case 1: return cos_series(red.r);
     case 2: return -sin_series(red.r);
@@ -525,7 +537,7 @@ constexpr dd<L> sin_of_reduced(const reduced& red) noexcept {
 }
 
 template <class T>
-constexpr T sin_ce(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T sin_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
   if (x == T(0)) return x;  // keeps the sign of zero
   const bool neg = x < T(0);
@@ -534,7 +546,7 @@ constexpr T sin_ce(T x) noexcept {
 }
 
 template <class T>
-constexpr T cos_ce(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
   reduced red = reduce_any(x < T(0) ? -static_cast<L>(x) : static_cast<L>(x));
   red.quadrant = (red.quadrant + 1) & 3;
@@ -543,7 +555,7 @@ constexpr T cos_ce(T x) noexcept {
 
 // Both at once: one reduction, and each series once.
 template <class T>
-constexpr SinCos<T> sin_cos_ce(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr SinCos<T> sin_cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return {quiet_nan<T>(), quiet_nan<T>()};
   if (x == T(0)) return {x, T(1)};
   const bool neg = x < T(0);
@@ -562,7 +574,7 @@ constexpr SinCos<T> sin_cos_ce(T x) noexcept {
 
 // atan(t) for t in [0, 1] in dd: three argument halvings
 // atan(t) = 2 atan(t / (1 + sqrt(1 + t^2))) bring t below 0.1, then the Taylor series.
-constexpr dd<L> atan_unit(dd<L> t) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<L> atan_unit(dd<L> t) noexcept {
   int halvings = 0;
   const dd<L> one{L(1), L(0)};
   while (t.hi > L(0.1)) {
@@ -583,7 +595,7 @@ constexpr dd<L> atan_unit(dd<L> t) noexcept {
 }
 
 template <class T>
-constexpr T atan2_ce(T y, T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T atan2_ce(T y, T x) noexcept {
   if (is_nan(x) || is_nan(y)) return x + y;
   const T pi = static_cast<T>(pi_dd.hi);
   const T half_pi = static_cast<T>(half_pi_dd.hi);
@@ -639,7 +651,7 @@ inline constexpr dd<L> ln2_dd = [] {
 }();
 
 template <class T>
-constexpr T exp_ce(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T exp_ce(T x) noexcept {
   if (is_nan(x)) return x;
   if (x == infinity<T>()) return x;
   if (x == -infinity<T>()) return T(0);
@@ -687,7 +699,7 @@ constexpr T exp_ce(T x) noexcept {
 }
 
 template <class T>
-constexpr T log_ce(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T log_ce(T x) noexcept {
   if (is_nan(x)) return x;
   if (x < T(0)) return quiet_nan<T>();
   if (x == T(0)) return -infinity<T>();
@@ -725,7 +737,7 @@ constexpr T log_ce(T x) noexcept {
 
 /// |x|. Constexpr for the standard floating types; abs(-0) is +0.
 template <class T>
-constexpr T abs(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T abs(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     if (std::is_constant_evaluated()) return detail::copysign_ce(x, T(1));
     return std::fabs(x);
@@ -737,14 +749,14 @@ constexpr T abs(T x) noexcept {
 
 /// The magnitude of `magnitude` with the sign of `sign` (zeros and NaNs included).
 template <StandardFloat T>
-constexpr T copysign(T magnitude, T sign) noexcept {
+HAMILTON_HOST_DEVICE constexpr T copysign(T magnitude, T sign) noexcept {
   if (std::is_constant_evaluated()) return detail::copysign_ce(magnitude, sign);
   return std::copysign(magnitude, sign);
 }
 
 /// Square root; correctly rounded in constant evaluation (tests/math_test.cpp).
 template <class T>
-constexpr T sqrt(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T sqrt(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     if (std::is_constant_evaluated()) return detail::sqrt_ce(x);
     return std::sqrt(x);
@@ -756,9 +768,9 @@ constexpr T sqrt(T x) noexcept {
 
 /// Sine of x radians; in constant evaluation exact argument reduction for every finite x.
 template <class T>
-constexpr T sin(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T sin(T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) return detail::sin_ce(x);
+    HAMILTON_IF_CONSTANT_EVALUATED(return detail::sin_ce(x);)
     return std::sin(x);
   } else {
     using std::sin;
@@ -768,9 +780,9 @@ constexpr T sin(T x) noexcept {
 
 /// Cosine of x radians; in constant evaluation exact argument reduction for every finite x.
 template <class T>
-constexpr T cos(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T cos(T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) return detail::cos_ce(x);
+    HAMILTON_IF_CONSTANT_EVALUATED(return detail::cos_ce(x);)
     return std::cos(x);
   } else {
     using std::cos;
@@ -780,9 +792,9 @@ constexpr T cos(T x) noexcept {
 
 /// sin(x) and cos(x) together ({sin, cos}); in constant evaluation one argument reduction.
 template <class T>
-constexpr SinCos<T> sin_cos(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr SinCos<T> sin_cos(T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) return detail::sin_cos_ce(x);
+    HAMILTON_IF_CONSTANT_EVALUATED(return detail::sin_cos_ce(x);)
     return {std::sin(x), std::cos(x)};
   } else {
     using std::cos;
@@ -794,9 +806,9 @@ constexpr SinCos<T> sin_cos(T x) noexcept {
 /// e^x; in constant evaluation exact argument reduction, overflow to +inf and underflow
 /// to 0 as std::exp.
 template <class T>
-constexpr T exp(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T exp(T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) return detail::exp_ce(x);
+    HAMILTON_IF_CONSTANT_EVALUATED(return detail::exp_ce(x);)
     return std::exp(x);
   } else {
     using std::exp;
@@ -806,9 +818,9 @@ constexpr T exp(T x) noexcept {
 
 /// Natural logarithm; log(0) = -inf, log(x < 0) = NaN, as std::log.
 template <class T>
-constexpr T log(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T log(T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) return detail::log_ce(x);
+    HAMILTON_IF_CONSTANT_EVALUATED(return detail::log_ce(x);)
     return std::log(x);
   } else {
     using std::log;
@@ -819,9 +831,9 @@ constexpr T log(T x) noexcept {
 /// Angle of the point (x, y) in (-pi, pi], with the C standard's rules for zeros and
 /// infinities.
 template <class T>
-constexpr T atan2(T y, T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr T atan2(T y, T x) noexcept {
   if constexpr (StandardFloat<T>) {
-    if (std::is_constant_evaluated()) return detail::atan2_ce(y, x);
+    HAMILTON_IF_CONSTANT_EVALUATED(return detail::atan2_ce(y, x);)
     return std::atan2(y, x);
   } else {
     using std::atan2;

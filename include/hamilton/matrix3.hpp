@@ -34,7 +34,7 @@ class Matrix3 {
   constexpr Matrix3() noexcept = default;
 
   /// Entries in reading order: m00 m01 m02 / m10 m11 m12 / m20 m21 m22.
-  constexpr Matrix3(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept
+  HAMILTON_HOST_DEVICE constexpr Matrix3(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept
       : m_{m00, m10, m20, m01, m11, m21, m02, m12, m22} {}
 
   /// From any Eigen 3x3 expression of scalar T (implicit).
@@ -56,48 +56,48 @@ class Matrix3 {
     return Eigen::Map<const Eigen::Matrix<T, 3, 3>>(m_);
   }
 
-  static constexpr Matrix3 zero() noexcept { return {}; }
-  static constexpr Matrix3 identity() noexcept {
+  HAMILTON_HOST_DEVICE static constexpr Matrix3 zero() noexcept { return {}; }
+  HAMILTON_HOST_DEVICE static constexpr Matrix3 identity() noexcept {
     return {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)};
   }
-  static constexpr Matrix3 from_rows(const Vector3<T>& r0, const Vector3<T>& r1,
+  HAMILTON_HOST_DEVICE static constexpr Matrix3 from_rows(const Vector3<T>& r0, const Vector3<T>& r1,
                                      const Vector3<T>& r2) noexcept {
     return {r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]};
   }
-  static constexpr Matrix3 from_columns(const Vector3<T>& c0, const Vector3<T>& c1,
+  HAMILTON_HOST_DEVICE static constexpr Matrix3 from_columns(const Vector3<T>& c0, const Vector3<T>& c1,
                                         const Vector3<T>& c2) noexcept {
     return {c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]};
   }
 
   /// Entry (row, col); precondition row, col < 3 (HAMILTON_ASSERT; past it, row or column
   /// 2).
-  constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
+  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
     return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
   }
-  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
     return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
   }
-  [[nodiscard]] constexpr Vector3<T> row(std::size_t i) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> row(std::size_t i) const noexcept {
     return {m_[i], m_[3 + i], m_[6 + i]};
   }
-  [[nodiscard]] constexpr Vector3<T> col(std::size_t j) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> col(std::size_t j) const noexcept {
     return {m_[3 * j], m_[3 * j + 1], m_[3 * j + 2]};
   }
   /// Column-major storage.
-  constexpr T* data() noexcept { return m_; }
-  [[nodiscard]] constexpr const T* data() const noexcept { return m_; }
+  HAMILTON_HOST_DEVICE constexpr T* data() noexcept { return m_; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
 
-  [[nodiscard]] constexpr Matrix3 transpose() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3 transpose() const noexcept {
     Matrix3 t;
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) t(c, r) = (*this)(r, c);
     }
     return t;
   }
-  [[nodiscard]] constexpr T trace() const noexcept { return m_[0] + m_[4] + m_[8]; }
-  [[nodiscard]] constexpr T determinant() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T trace() const noexcept { return m_[0] + m_[4] + m_[8]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T determinant() const noexcept {
     return col(0).dot(col(1).cross(col(2)));
   }
 
@@ -114,14 +114,14 @@ class Matrix3 {
     return *this;
   }
 
-  friend constexpr Matrix3 operator+(Matrix3 a, const Matrix3& b) noexcept { return a += b; }
-  friend constexpr Matrix3 operator-(Matrix3 a, const Matrix3& b) noexcept { return a -= b; }
-  friend constexpr Matrix3 operator-(Matrix3 a) noexcept { return a *= T(-1); }
-  friend constexpr Matrix3 operator*(Matrix3 a, T s) noexcept { return a *= s; }
-  friend constexpr Matrix3 operator*(T s, Matrix3 a) noexcept { return a *= s; }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator+(Matrix3 a, const Matrix3& b) noexcept { return a += b; }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator-(Matrix3 a, const Matrix3& b) noexcept { return a -= b; }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator-(Matrix3 a) noexcept { return a *= T(-1); }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(Matrix3 a, T s) noexcept { return a *= s; }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(T s, Matrix3 a) noexcept { return a *= s; }
 
   /// Matrix product: 27 multiplications and 18 additions.
-  friend constexpr Matrix3 operator*(const Matrix3& a, const Matrix3& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(const Matrix3& a, const Matrix3& b) noexcept {
     Matrix3 p;
     for (std::size_t c = 0; c < 3; ++c) {
       for (std::size_t r = 0; r < 3; ++r) {
@@ -130,7 +130,7 @@ class Matrix3 {
     }
     return p;
   }
-  friend constexpr Vector3<T> operator*(const Matrix3& a, const Vector3<T>& v) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Matrix3& a, const Vector3<T>& v) noexcept {
     return {a(0, 0) * v[0] + a(0, 1) * v[1] + a(0, 2) * v[2],
             a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
             a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]};
@@ -151,13 +151,13 @@ namespace detail {
 
 // The largest |m(i, j)|; NaN if any entry is NaN.
 template <class T>
-constexpr T max_abs_entry(const Matrix3<T>& m) noexcept {
+HAMILTON_HOST_DEVICE constexpr T max_abs_entry(const Matrix3<T>& m) noexcept {
   return max_abs<9>(m.data());
 }
 
 // |M|_F^2, column by column.
 template <class T>
-constexpr T squared_frobenius(const Matrix3<T>& m) noexcept {
+HAMILTON_HOST_DEVICE constexpr T squared_frobenius(const Matrix3<T>& m) noexcept {
   T s = T(0);
   for (std::size_t c = 0; c < 3; ++c) s += m.col(c).squared_norm();
   return s;

@@ -22,15 +22,15 @@ class Rotation2D {
   using Scalar = T;
 
   constexpr Rotation2D() noexcept = default;
-  static constexpr Rotation2D identity() noexcept { return {}; }
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D identity() noexcept { return {}; }
   /// The rotation by `angle` radians (counter-clockwise).
-  static constexpr Rotation2D from_angle(T angle) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D from_angle(T angle) noexcept {
     const auto sc = math::sin_cos(angle);
     return Rotation2D(sc.cos, sc.sin);
   }
   /// re + i im divided by its modulus (without overflow or underflow); zero gives the
   /// identity; NaN gives NaN.
-  static constexpr Rotation2D from_complex(T re, T im) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D from_complex(T re, T im) noexcept {
     const T m = math::abs(re) > math::abs(im) ? math::abs(re) : math::abs(im);
     if (m == T(0)) return {};
     if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
@@ -44,7 +44,7 @@ class Rotation2D {
   /// The rotation nearest (Frobenius) to any 2x2 matrix M: (m00 + m11) + i (m10 - m01),
   /// normalised. Exact for rotations and scaled rotations; a matrix with no rotational
   /// part (m00 = -m11 and m01 = m10, e.g. a reflection) gives the identity.
-  static constexpr Rotation2D from_matrix(const Matrix2<T>& m) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D from_matrix(const Matrix2<T>& m) noexcept {
     // Halved first when an entry is so large that the sums could overflow.
     const T lim = std::numeric_limits<T>::max() / T(4);
     const bool huge = math::abs(m(0, 0)) > lim || math::abs(m(1, 1)) > lim ||
@@ -53,31 +53,31 @@ class Rotation2D {
     return from_complex(s * m(0, 0) + s * m(1, 1), s * m(1, 0) - s * m(0, 1));
   }
   /// Wraps (re, im) without normalising. Precondition: re^2 + im^2 = 1 to rounding.
-  static constexpr Rotation2D unchecked(T re, T im) noexcept { return Rotation2D(re, im); }
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D unchecked(T re, T im) noexcept { return Rotation2D(re, im); }
 
   /// From Eigen's Rotation2D (an angle).
   explicit Rotation2D(const Eigen::Rotation2D<T>& r) : Rotation2D(from_angle(r.angle())) {}
   [[nodiscard]] Eigen::Rotation2D<T> to_eigen() const { return Eigen::Rotation2D<T>(angle()); }
 
-  [[nodiscard]] constexpr T real() const noexcept { return c_[0]; }
-  [[nodiscard]] constexpr T imag() const noexcept { return c_[1]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T real() const noexcept { return c_[0]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T imag() const noexcept { return c_[1]; }
   /// The angle in (-pi, pi], from atan2.
-  [[nodiscard]] constexpr T angle() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
     return math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi, never -pi
   }
-  [[nodiscard]] constexpr Rotation2D inverse() const noexcept { return Rotation2D(c_[0], -c_[1]); }
-  [[nodiscard]] constexpr Rotation2D conjugate() const noexcept { return inverse(); }
-  [[nodiscard]] constexpr Matrix2<T> to_matrix() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D inverse() const noexcept { return Rotation2D(c_[0], -c_[1]); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D conjugate() const noexcept { return inverse(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix2<T> to_matrix() const noexcept {
     return {c_[0], -c_[1], c_[1], c_[0]};
   }
-  [[nodiscard]] constexpr Vector2<T> rotate(const Vector2<T>& p) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector2<T> rotate(const Vector2<T>& p) const noexcept {
     return {c_[0] * p[0] - c_[1] * p[1], c_[1] * p[0] + c_[0] * p[1]};
   }
 
-  friend constexpr Rotation2D operator*(const Rotation2D& a, const Rotation2D& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Rotation2D operator*(const Rotation2D& a, const Rotation2D& b) noexcept {
     return Rotation2D(a.c_[0] * b.c_[0] - a.c_[1] * b.c_[1], a.c_[0] * b.c_[1] + a.c_[1] * b.c_[0]);
   }
-  friend constexpr Vector2<T> operator*(const Rotation2D& r, const Vector2<T>& p) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Rotation2D& r, const Vector2<T>& p) noexcept {
     return r.rotate(p);
   }
   friend constexpr bool operator==(const Rotation2D& a, const Rotation2D& b) noexcept {
@@ -85,7 +85,7 @@ class Rotation2D {
   }
 
  private:
-  constexpr Rotation2D(T re, T im) noexcept : c_{re, im} {}
+  HAMILTON_HOST_DEVICE constexpr Rotation2D(T re, T im) noexcept : c_{re, im} {}
   T c_[2]{T(1), T(0)};
 };
 
@@ -93,7 +93,7 @@ class Rotation2D {
 /// a^-1 b (in (-pi, pi]); t = 0 gives a, t = 1 gives b to rounding; any real t. For b
 /// exactly opposite a (angle pi) the arc is the counter-clockwise one.
 template <class T>
-constexpr Rotation2D<T> interpolate(const Rotation2D<T>& a, const Rotation2D<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr Rotation2D<T> interpolate(const Rotation2D<T>& a, const Rotation2D<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   return a * Rotation2D<T>::from_angle(t * (a.inverse() * b).angle());

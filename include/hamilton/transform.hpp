@@ -19,7 +19,7 @@ class Matrix4 {
  public:
   using Scalar = T;
   constexpr Matrix4() noexcept = default;
-  static constexpr Matrix4 identity() noexcept {
+  HAMILTON_HOST_DEVICE static constexpr Matrix4 identity() noexcept {
     Matrix4 m;
     for (std::size_t i = 0; i < 4; ++i) m(i, i) = T(1);
     return m;
@@ -39,12 +39,12 @@ class Matrix4 {
   [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 4, 4>>(m_);
   }
-  constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[4 * c + r]; }
-  constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[4 * c + r]; }
+  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
     return m_[4 * c + r];
   }
-  [[nodiscard]] constexpr const T* data() const noexcept { return m_; }
-  friend constexpr Matrix4 operator*(const Matrix4& a, const Matrix4& b) noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix4 operator*(const Matrix4& a, const Matrix4& b) noexcept {
     Matrix4 p;
     for (std::size_t c = 0; c < 4; ++c) {
       for (std::size_t r = 0; r < 4; ++r) {
@@ -74,14 +74,14 @@ class Transform {
   using Scalar = T;
 
   constexpr Transform() noexcept = default;
-  constexpr Transform(const UnitQuaternion<T>& rotation, const Vector3<T>& translation) noexcept
+  HAMILTON_HOST_DEVICE constexpr Transform(const UnitQuaternion<T>& rotation, const Vector3<T>& translation) noexcept
       : r_(rotation), t_(translation) {}
-  static constexpr Transform identity() noexcept { return {}; }
+  HAMILTON_HOST_DEVICE static constexpr Transform identity() noexcept { return {}; }
 
   /// From a homogeneous matrix [R t; 0 1]: R through UnitQuaternion::from_matrix (so a
   /// block that is not quite orthonormal gives the nearby rotation), t from the last
   /// column. The bottom row is not read (a projective matrix is not a rigid motion).
-  static constexpr Transform from_matrix(const Matrix4<T>& m) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr Transform from_matrix(const Matrix4<T>& m) noexcept {
     const Matrix3<T> r{m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
                        m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
     return {UnitQuaternion<T>::from_matrix(r), Vector3<T>{m(0, 3), m(1, 3), m(2, 3)}};
@@ -97,24 +97,24 @@ class Transform {
     return iso;
   }
 
-  [[nodiscard]] constexpr const UnitQuaternion<T>& rotation() const noexcept { return r_; }
-  [[nodiscard]] constexpr const Vector3<T>& translation() const noexcept { return t_; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const UnitQuaternion<T>& rotation() const noexcept { return r_; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Vector3<T>& translation() const noexcept { return t_; }
 
   /// R p + t.
-  [[nodiscard]] constexpr Vector3<T> apply_to_point(const Vector3<T>& p) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_point(const Vector3<T>& p) const noexcept {
     return r_.rotate(p) + t_;
   }
   /// R d: directions (differences of points) are not translated.
-  [[nodiscard]] constexpr Vector3<T> apply_to_direction(const Vector3<T>& d) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_direction(const Vector3<T>& d) const noexcept {
     return r_.rotate(d);
   }
   /// The inverse motion p -> R^-1 (p - t).
-  [[nodiscard]] constexpr Transform inverse() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform inverse() const noexcept {
     const UnitQuaternion<T> ri = r_.inverse();
     return {ri, -ri.rotate(t_)};
   }
   /// [R t; 0 0 0 1].
-  [[nodiscard]] constexpr Matrix4<T> to_matrix() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix4<T> to_matrix() const noexcept {
     const Matrix3<T> r = r_.to_matrix();
     Matrix4<T> m = Matrix4<T>::identity();
     for (std::size_t i = 0; i < 3; ++i) {
@@ -125,11 +125,11 @@ class Transform {
   }
 
   /// Composition: (a * b)(p) == a(b(p)).
-  friend constexpr Transform operator*(const Transform& a, const Transform& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Transform operator*(const Transform& a, const Transform& b) noexcept {
     return {a.r_ * b.r_, a.r_.rotate(b.t_) + a.t_};
   }
   /// Applies the transform to a point.
-  friend constexpr Vector3<T> operator*(const Transform& a, const Vector3<T>& p) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Transform& a, const Vector3<T>& p) noexcept {
     return a.apply_to_point(p);
   }
   friend constexpr bool operator==(const Transform& a, const Transform& b) noexcept {

@@ -51,7 +51,7 @@ namespace detail {
 // p q - r t: exact products for the standard types, the plain expression for others
 // (autodiff scalars), which keeps their derivatives.
 template <class T>
-constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
   if constexpr (math::StandardFloat<T>) {
     return math::detail::diff_of_products(p, q, r, t);
   } else {
@@ -63,7 +63,7 @@ constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
 // with Dekker's product instead of fma), so that it is accurate to a few ulp of its own
 // size even when a and b are nearly parallel or antiparallel. Inputs of magnitude <= 1.
 template <class T>
-constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
   return {diff_of_products(a[1], b[2], a[2], b[1]), diff_of_products(a[2], b[0], a[0], b[2]),
           diff_of_products(a[0], b[1], a[1], b[0])};
 }
@@ -72,7 +72,7 @@ constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) no
 // below the largest may lose bits to underflow, a relative change below eps^2). Zero
 // stays zero; a NaN or infinite component gives all NaN.
 template <class T>
-constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs<3>(v.data());  // NaN if any component is NaN
     if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
@@ -94,7 +94,7 @@ constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
 // A unit vector perpendicular to the unit vector u: u x e_k normalised, e_k the
 // coordinate axis least aligned with u.
 template <class T>
-constexpr Vector3<T> perpendicular(const Vector3<T>& u) noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> perpendicular(const Vector3<T>& u) noexcept {
   const T ax = math::abs(u[0]), ay = math::abs(u[1]), az = math::abs(u[2]);
   Vector3<T> e = Vector3<T>::unit_z();
   if (ax <= ay && ax <= az) {
@@ -108,7 +108,7 @@ constexpr Vector3<T> perpendicular(const Vector3<T>& u) noexcept {
 // Whether |M|_F^2 = n2 is in the range where from_matrix can form the determinant and
 // the scale without overflow or underflow (entries within about 2^(+-max_exponent/4)).
 template <class T>
-constexpr bool matrix_scale_is_safe(T n2) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool matrix_scale_is_safe(T n2) noexcept {
   if constexpr (math::StandardFloat<T>) {
     constexpr T hi = math::sqrt(std::numeric_limits<T>::max());
     constexpr T lo = math::sqrt(std::numeric_limits<T>::min());
@@ -132,23 +132,23 @@ class UnitQuaternion {
 
   /// The identity rotation 1 + 0i + 0j + 0k.
   constexpr UnitQuaternion() noexcept = default;
-  static constexpr UnitQuaternion identity() noexcept { return {}; }
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion identity() noexcept { return {}; }
 
   /// w + xi + yj + zk divided by its norm (see Quaternion::normalized for zero and NaN).
-  static constexpr UnitQuaternion from_wxyz(T w, T x, T y, T z) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(T w, T x, T y, T z) noexcept {
     return Quaternion<T>{w, x, y, z}.normalized();
   }
-  static constexpr UnitQuaternion from_wxyz(std::span<const T, 4> wxyz) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(std::span<const T, 4> wxyz) noexcept {
     return Quaternion<T>::from_wxyz(wxyz).normalized();
   }
-  static constexpr UnitQuaternion from_xyzw(T x, T y, T z, T w) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(T x, T y, T z, T w) noexcept {
     return Quaternion<T>{w, x, y, z}.normalized();
   }
-  static constexpr UnitQuaternion from_xyzw(std::span<const T, 4> xyzw) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(std::span<const T, 4> xyzw) noexcept {
     return Quaternion<T>::from_xyzw(xyzw).normalized();
   }
   /// Wraps q without normalising. Precondition (not checked): |q| = 1 to rounding.
-  static constexpr UnitQuaternion unchecked(const Quaternion<T>& q) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion unchecked(const Quaternion<T>& q) noexcept {
     return UnitQuaternion(q);
   }
 
@@ -156,7 +156,7 @@ class UnitQuaternion {
   /// unit: it is normalised here, without overflow or underflow for any finite length. A
   /// zero axis gives the identity (for every angle); NaN in either argument, or an
   /// infinite axis component, gives all NaN.
-  static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis, T angle) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis, T angle) noexcept {
     const Vector3<T> u = axis.normalized();
     if (u == Vector3<T>{}) return {};
     if (!(u[0] == u[0]) || !(angle == angle)) {
@@ -172,7 +172,7 @@ class UnitQuaternion {
   /// sin(|v|/2)/|v| comes from its Taylor series 1/2 (1 - h^2/6 + h^4/120), h = |v|/2: the
   /// threshold h < eps^(1/4) keeps the dropped term h^6/5040 below eps^1.5/5040, and the
   /// series keeps derivatives right for automatic differentiation at and near zero.
-  static constexpr UnitQuaternion from_rotation_vector(const Vector3<T>& v) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_rotation_vector(const Vector3<T>& v) noexcept {
     const T theta = v.norm();
     const T half = theta / T(2);
     const T h2 = half * half;
@@ -202,7 +202,7 @@ class UnitQuaternion {
 
   /// The rotation vector axis * angle with angle in [0, pi]: for w < 0 the equivalent -q
   /// is used, so the short vector is returned. The identity gives the zero vector.
-  [[nodiscard]] constexpr Vector3<T> to_rotation_vector() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_rotation_vector() const noexcept {
     const Vector3<T> v = q_.w() < T(0) ? -q_.vec() : q_.vec();
     const T w = math::abs(q_.w());
     const T n = v.norm();
@@ -222,7 +222,7 @@ class UnitQuaternion {
   /// - a matrix with det < 0 (a reflection; -R for an improper orthogonal matrix) gives
   ///   the rotation of -M; the zero matrix gives the identity; NaN or inf entries give NaN.
   /// The sign is that of the pivot (q or -q: the same rotation; see canonical()).
-  static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m) noexcept {
     if (!std::is_constant_evaluated()) {  // the common case, small enough to inline
       const T n2 = detail::squared_frobenius(m);
       if (detail::matrix_scale_is_safe(n2)) return from_safe_matrix(m, n2);
@@ -233,7 +233,7 @@ class UnitQuaternion {
  private:
   // The rest of from_matrix: huge, tiny, zero, NaN and inf entries, and constant
   // evaluation (where GCC allows no overflow, not even on the way).
-  static constexpr UnitQuaternion from_any_matrix(const Matrix3<T>& m_in) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_any_matrix(const Matrix3<T>& m_in) noexcept {
     Matrix3<T> r = m_in;
     bool plain = true;
     if (std::is_constant_evaluated()) {
@@ -257,7 +257,7 @@ class UnitQuaternion {
   }
 
   // from_matrix for entries in the safe range, n2 = |M|_F^2.
-  static constexpr UnitQuaternion from_safe_matrix(const Matrix3<T>& m_in, T n2) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_safe_matrix(const Matrix3<T>& m_in, T n2) noexcept {
     Matrix3<T> r = m_in;
     if (r.determinant() < T(0)) r = -r;
     const T s = math::sqrt(n2 * (T(1) / T(3)));
@@ -295,7 +295,7 @@ class UnitQuaternion {
   /// a) give the identity exactly;
   /// exactly antiparallel ones a half-turn about the axis a x e_k / |a x e_k|, e_k the
   /// coordinate axis least aligned with a. A zero vector gives the identity; NaN gives NaN.
-  static constexpr UnitQuaternion from_two_vectors(const Vector3<T>& a,
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_two_vectors(const Vector3<T>& a,
                                                    const Vector3<T>& b) noexcept {
     // Scaled by powers of two only (exact), so that parallel inputs have an exactly zero
     // cross product and every product below is in range.
@@ -324,12 +324,12 @@ class UnitQuaternion {
   /// The rotation with the given Euler or fixed angles, in SciPy's conventions (see
   /// euler.hpp): intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
   /// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles.
-  static constexpr UnitQuaternion from_euler(const Vector3<T>& angles, EulerAxes seq,
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_euler(const Vector3<T>& angles, EulerAxes seq,
                                              EulerFrame frame) noexcept;
   /// The canonical Euler angles: first and third in (-pi, pi], middle in [-pi/2, pi/2]
   /// (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is 0.
   /// from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
-  [[nodiscard]] constexpr Vector3<T> to_euler(EulerAxes seq, EulerFrame frame) const noexcept;
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(EulerAxes seq, EulerFrame frame) const noexcept;
 
   /// A rotation drawn uniformly from SO(3) (Haar measure) with any standard uniform
   /// random bit generator, by Shoemake's method ("Uniform random rotations", Graphics
@@ -351,7 +351,7 @@ class UnitQuaternion {
 
   /// The same rotation with w >= 0 (and, when w == 0, the first nonzero of x, y, z
   /// positive): one representative of {q, -q}, so canonical forms compare with ==.
-  [[nodiscard]] constexpr UnitQuaternion canonical() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion canonical() const noexcept {
     const T w = q_.w(), x = q_.x(), y = q_.y(), z = q_.z();
     bool flip = w < T(0);
     if (w == T(0)) flip = x < T(0) || (x == T(0) && (y < T(0) || (y == T(0) && z < T(0))));
@@ -371,28 +371,28 @@ class UnitQuaternion {
     return Eigen::AngleAxis<T>(angle(), axis().to_eigen());
   }
 
-  [[nodiscard]] constexpr const T& w() const noexcept { return q_.w(); }
-  [[nodiscard]] constexpr const T& x() const noexcept { return q_.x(); }
-  [[nodiscard]] constexpr const T& y() const noexcept { return q_.y(); }
-  [[nodiscard]] constexpr const T& z() const noexcept { return q_.z(); }
-  [[nodiscard]] constexpr Vector3<T> vec() const noexcept { return q_.vec(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& w() const noexcept { return q_.w(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return q_.x(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& y() const noexcept { return q_.y(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& z() const noexcept { return q_.z(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> vec() const noexcept { return q_.vec(); }
   /// Pointer to the storage x, y, z, w (read only: writing could break the invariant).
-  [[nodiscard]] constexpr const T* data() const noexcept { return q_.data(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return q_.data(); }
   /// The same four components as a general quaternion.
-  [[nodiscard]] constexpr const Quaternion<T>& quaternion() const noexcept { return q_; }
-  constexpr operator const Quaternion<T>&() const noexcept {  // NOLINT(google-explicit-constructor)
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Quaternion<T>& quaternion() const noexcept { return q_; }
+  HAMILTON_HOST_DEVICE constexpr operator const Quaternion<T>&() const noexcept {  // NOLINT(google-explicit-constructor)
     return q_;
   }
 
   /// The inverse rotation; for a unit quaternion the conjugate is the inverse.
-  [[nodiscard]] constexpr UnitQuaternion conjugate() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion conjugate() const noexcept {
     return UnitQuaternion(q_.conjugate());
   }
-  [[nodiscard]] constexpr UnitQuaternion inverse() const noexcept { return conjugate(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion inverse() const noexcept { return conjugate(); }
 
   /// p' = q (0, p) conj(q), in the form p + 2w (v x p) + 2 v x (v x p) with
   /// t = 2 (v x p): 15 multiplications and 15 additions (Rodrigues' formula, the cheap way).
-  [[nodiscard]] constexpr Vector3<T> rotate(const Vector3<T>& p) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> rotate(const Vector3<T>& p) const noexcept {
     const Vector3<T> v = q_.vec();
     const Vector3<T> t = T(2) * v.cross(p);
     return p + q_.w() * t + v.cross(t);
@@ -406,13 +406,13 @@ class UnitQuaternion {
 
   /// The rotation angle in [0, pi], as 2 atan2(|v|, |w|): accurate for tiny angles and
   /// near pi, where acos(w) is not.
-  [[nodiscard]] constexpr T angle() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
     return T(2) * math::atan2(q_.vec().norm(), math::abs(q_.w()));
   }
   /// The unit rotation axis that goes with angle() (the sign of v flipped when w < 0, so
   /// that the angle is in [0, pi]). The identity has no axis: it gives (1, 0, 0), as
   /// Eigen's AngleAxis does. NaN gives NaN.
-  [[nodiscard]] constexpr Vector3<T> axis() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> axis() const noexcept {
     const Vector3<T> u = q_.vec().normalized();
     if (u == Vector3<T>{}) return Vector3<T>::unit_x();
     return q_.w() < T(0) ? -u : u;
@@ -420,7 +420,7 @@ class UnitQuaternion {
 
   /// The rotation matrix R with R p == rotate(p):
   /// R = I + 2w [v]x + 2 [v]x^2 (the unit form; assumes |q| = 1).
-  [[nodiscard]] constexpr Matrix3<T> to_matrix() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> to_matrix() const noexcept {
     const T w = q_.w(), x = q_.x(), y = q_.y(), z = q_.z();
     const T x2 = x + x, y2 = y + y, z2 = z + z;
     const T xx = x * x2, yy = y * y2, zz = z * z2;
@@ -432,14 +432,14 @@ class UnitQuaternion {
   }
 
   /// Composition: (a * b) applies b first, then a.
-  friend constexpr UnitQuaternion operator*(const UnitQuaternion& a,
+  HAMILTON_HOST_DEVICE friend constexpr UnitQuaternion operator*(const UnitQuaternion& a,
                                             const UnitQuaternion& b) noexcept {
     return UnitQuaternion(a.q_ * b.q_);
   }
   constexpr UnitQuaternion& operator*=(const UnitQuaternion& b) noexcept {
     return *this = *this * b;
   }
-  friend constexpr Vector3<T> operator*(const UnitQuaternion& q, const Vector3<T>& p) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const UnitQuaternion& q, const Vector3<T>& p) noexcept {
     return q.rotate(p);
   }
   template <class Derived>
@@ -449,25 +449,25 @@ class UnitQuaternion {
     return q.rotate(p);
   }
   /// -q: the same rotation, the other sheet of the double cover.
-  friend constexpr UnitQuaternion operator-(const UnitQuaternion& a) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr UnitQuaternion operator-(const UnitQuaternion& a) noexcept {
     return UnitQuaternion(-a.q_);
   }
   // Arithmetic that leaves the unit sphere gives a general Quaternion.
-  friend constexpr Quaternion<T> operator+(const UnitQuaternion& a,
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator+(const UnitQuaternion& a,
                                            const UnitQuaternion& b) noexcept {
     return a.q_ + b.q_;
   }
-  friend constexpr Quaternion<T> operator-(const UnitQuaternion& a,
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator-(const UnitQuaternion& a,
                                            const UnitQuaternion& b) noexcept {
     return a.q_ - b.q_;
   }
-  friend constexpr Quaternion<T> operator*(const UnitQuaternion& a, T s) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator*(const UnitQuaternion& a, T s) noexcept {
     return a.q_ * s;
   }
-  friend constexpr Quaternion<T> operator*(T s, const UnitQuaternion& a) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator*(T s, const UnitQuaternion& a) noexcept {
     return s * a.q_;
   }
-  friend constexpr Quaternion<T> operator/(const UnitQuaternion& a, T s) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator/(const UnitQuaternion& a, T s) noexcept {
     return a.q_ / s;
   }
   /// Exact component-wise equality: q != -q although both are the same rotation.
@@ -476,14 +476,14 @@ class UnitQuaternion {
   }
 
  private:
-  constexpr explicit UnitQuaternion(const Quaternion<T>& q) noexcept : q_(q) {}
+  HAMILTON_HOST_DEVICE constexpr explicit UnitQuaternion(const Quaternion<T>& q) noexcept : q_(q) {}
   friend class Quaternion<T>;
 
   Quaternion<T> q_{T(1), T(0), T(0), T(0)};
 };
 
 template <class T>
-constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
   return dot(a.quaternion(), b.quaternion());
 }
 
@@ -491,18 +491,18 @@ namespace detail {
 // Quaternion::normalized() for the inputs the plain sum of squares cannot take (huge,
 // tiny, zero, NaN, inf), out of the common path so that the common path inlines.
 template <class T>
-constexpr UnitQuaternion<T> normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept;
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept;
 }  // namespace detail
 
 template <class T>
-constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
   T n2{};
   if (detail::plain_squared_norm(c_, n2)) return UnitQuaternion<T>(*this / math::sqrt(n2));
   return detail::normalized_by_scaling(*this, c_);
 }
 
 template <class T>
-constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept {
   const T m = detail::max_abs(c);
   if (m == T(0)) return UnitQuaternion<T>{};
   if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
@@ -516,7 +516,7 @@ constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q
 /// True when a and b are the same rotation to within `tolerance` radians: the angle of
 /// a^-1 b, from atan2 (so q and -q are the same rotation). NaN gives false.
 template <class T>
-constexpr bool is_same_rotation(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
+HAMILTON_HOST_DEVICE constexpr bool is_same_rotation(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
                                 T tolerance = T(8) * std::numeric_limits<T>::epsilon()) noexcept {
   return (a.conjugate() * b).angle() <= tolerance;
 }
@@ -533,7 +533,7 @@ struct SwingTwist {
 /// perpendicular to n) the twist is undefined and the identity is returned, so swing = q;
 /// a zero axis gives the same.
 template <class T>
-constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q, const Vector3<T>& axis) noexcept {
+HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q, const Vector3<T>& axis) noexcept {
   const Vector3<T> n = axis.normalized();
   if (n == Vector3<T>{}) return {q, UnitQuaternion<T>{}};
   const Vector3<T> p = n * q.vec().dot(n);
@@ -550,7 +550,7 @@ constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q, const Vector3<T>
 /// the axis is undefined) keeps its axis-free form: pow(1, t) = 1, pow(-1, t) =
 /// cos(t pi) + i sin(t pi), with the x axis as documented for axis().
 template <class T>
-constexpr UnitQuaternion<T> pow(const UnitQuaternion<T>& q, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> pow(const UnitQuaternion<T>& q, T t) noexcept {
   const Vector3<T> v = q.vec();
   const T n = v.norm();
   const T theta = math::atan2(n, q.w());  // in [0, pi]

@@ -20,7 +20,7 @@ class Vector2 {
  public:
   using Scalar = T;
   constexpr Vector2() noexcept = default;
-  constexpr Vector2(T x, T y) noexcept : v_{x, y} {}
+  HAMILTON_HOST_DEVICE constexpr Vector2(T x, T y) noexcept : v_{x, y} {}
   template <class Derived>
     requires EigenShape<Derived, T, 2, 1>
   Vector2(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
@@ -36,27 +36,27 @@ class Vector2 {
     return Eigen::Matrix<T, 2, 1>(v_[0], v_[1]);
   }
   /// Component i; precondition i < 2 (HAMILTON_ASSERT; past it, the last component).
-  constexpr T& operator[](std::size_t i) noexcept {
+  HAMILTON_HOST_DEVICE constexpr T& operator[](std::size_t i) noexcept {
     HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
     return v_[i < 2 ? i : 1];
   }
-  constexpr const T& operator[](std::size_t i) const noexcept {
+  HAMILTON_HOST_DEVICE constexpr const T& operator[](std::size_t i) const noexcept {
     HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
     return v_[i < 2 ? i : 1];
   }
-  [[nodiscard]] constexpr const T& x() const noexcept { return v_[0]; }
-  [[nodiscard]] constexpr const T& y() const noexcept { return v_[1]; }
-  [[nodiscard]] constexpr const T* data() const noexcept { return v_; }
-  [[nodiscard]] constexpr T dot(const Vector2& b) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return v_[0]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& y() const noexcept { return v_[1]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return v_; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T dot(const Vector2& b) const noexcept {
     return v_[0] * b.v_[0] + v_[1] * b.v_[1];
   }
-  friend constexpr Vector2 operator+(const Vector2& a, const Vector2& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator+(const Vector2& a, const Vector2& b) noexcept {
     return {a.v_[0] + b.v_[0], a.v_[1] + b.v_[1]};
   }
-  friend constexpr Vector2 operator-(const Vector2& a, const Vector2& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator-(const Vector2& a, const Vector2& b) noexcept {
     return {a.v_[0] - b.v_[0], a.v_[1] - b.v_[1]};
   }
-  friend constexpr Vector2 operator*(T s, const Vector2& a) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator*(T s, const Vector2& a) noexcept {
     return {s * a.v_[0], s * a.v_[1]};
   }
   friend constexpr bool operator==(const Vector2& a, const Vector2& b) noexcept {
@@ -73,7 +73,7 @@ class Matrix2 {
  public:
   using Scalar = T;
   constexpr Matrix2() noexcept = default;
-  constexpr Matrix2(T m00, T m01, T m10, T m11) noexcept : m_{m00, m10, m01, m11} {}
+  HAMILTON_HOST_DEVICE constexpr Matrix2(T m00, T m01, T m10, T m11) noexcept : m_{m00, m10, m01, m11} {}
   template <class Derived>
     requires EigenShape<Derived, T, 2, 2>
   Matrix2(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
@@ -90,16 +90,16 @@ class Matrix2 {
   [[nodiscard]] Eigen::Matrix<T, 2, 2> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 2, 2>>(m_);
   }
-  constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[2 * c + r]; }
-  constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[2 * c + r]; }
+  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
     return m_[2 * c + r];
   }
-  [[nodiscard]] constexpr const T* data() const noexcept { return m_; }
-  friend constexpr Matrix2 operator*(const Matrix2& a, const Matrix2& b) noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
+  HAMILTON_HOST_DEVICE friend constexpr Matrix2 operator*(const Matrix2& a, const Matrix2& b) noexcept {
     return {a(0, 0) * b(0, 0) + a(0, 1) * b(1, 0), a(0, 0) * b(0, 1) + a(0, 1) * b(1, 1),
             a(1, 0) * b(0, 0) + a(1, 1) * b(1, 0), a(1, 0) * b(0, 1) + a(1, 1) * b(1, 1)};
   }
-  friend constexpr Vector2<T> operator*(const Matrix2& a, const Vector2<T>& v) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Matrix2& a, const Vector2<T>& v) noexcept {
     return {a(0, 0) * v[0] + a(0, 1) * v[1], a(1, 0) * v[0] + a(1, 1) * v[1]};
   }
   friend constexpr bool operator==(const Matrix2& a, const Matrix2& b) noexcept {

@@ -35,7 +35,7 @@ class Vector3 {
 
   /// The zero vector.
   constexpr Vector3() noexcept = default;
-  constexpr Vector3(T x, T y, T z) noexcept : v_{x, y, z} {}
+  HAMILTON_HOST_DEVICE constexpr Vector3(T x, T y, T z) noexcept : v_{x, y, z} {}
 
   /// From any Eigen 3x1 expression of scalar T (implicit, so Eigen vectors can be passed
   /// wherever a Vector3 is taken).
@@ -59,41 +59,41 @@ class Vector3 {
     return Eigen::Matrix<T, 3, 1>(v_[0], v_[1], v_[2]);
   }
 
-  static constexpr Vector3 zero() noexcept { return {}; }
-  static constexpr Vector3 unit_x() noexcept { return {T(1), T(0), T(0)}; }
-  static constexpr Vector3 unit_y() noexcept { return {T(0), T(1), T(0)}; }
-  static constexpr Vector3 unit_z() noexcept { return {T(0), T(0), T(1)}; }
+  HAMILTON_HOST_DEVICE static constexpr Vector3 zero() noexcept { return {}; }
+  HAMILTON_HOST_DEVICE static constexpr Vector3 unit_x() noexcept { return {T(1), T(0), T(0)}; }
+  HAMILTON_HOST_DEVICE static constexpr Vector3 unit_y() noexcept { return {T(0), T(1), T(0)}; }
+  HAMILTON_HOST_DEVICE static constexpr Vector3 unit_z() noexcept { return {T(0), T(0), T(1)}; }
 
   /// Component i; precondition i < 3 (HAMILTON_ASSERT; past it, the last component).
-  constexpr T& operator[](std::size_t i) noexcept {
+  HAMILTON_HOST_DEVICE constexpr T& operator[](std::size_t i) noexcept {
     HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
     return v_[i < 3 ? i : 2];
   }
-  constexpr const T& operator[](std::size_t i) const noexcept {
+  HAMILTON_HOST_DEVICE constexpr const T& operator[](std::size_t i) const noexcept {
     HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
     return v_[i < 3 ? i : 2];
   }
-  constexpr T& x() noexcept { return v_[0]; }
-  constexpr T& y() noexcept { return v_[1]; }
-  constexpr T& z() noexcept { return v_[2]; }
-  [[nodiscard]] constexpr const T& x() const noexcept { return v_[0]; }
-  [[nodiscard]] constexpr const T& y() const noexcept { return v_[1]; }
-  [[nodiscard]] constexpr const T& z() const noexcept { return v_[2]; }
-  constexpr T* data() noexcept { return v_; }
-  [[nodiscard]] constexpr const T* data() const noexcept { return v_; }
+  HAMILTON_HOST_DEVICE constexpr T& x() noexcept { return v_[0]; }
+  HAMILTON_HOST_DEVICE constexpr T& y() noexcept { return v_[1]; }
+  HAMILTON_HOST_DEVICE constexpr T& z() noexcept { return v_[2]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return v_[0]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& y() const noexcept { return v_[1]; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& z() const noexcept { return v_[2]; }
+  HAMILTON_HOST_DEVICE constexpr T* data() noexcept { return v_; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return v_; }
 
-  [[nodiscard]] constexpr T dot(const Vector3& b) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T dot(const Vector3& b) const noexcept {
     return v_[0] * b.v_[0] + v_[1] * b.v_[1] + v_[2] * b.v_[2];
   }
-  [[nodiscard]] constexpr Vector3 cross(const Vector3& b) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3 cross(const Vector3& b) const noexcept {
     return {v_[1] * b.v_[2] - v_[2] * b.v_[1], v_[2] * b.v_[0] - v_[0] * b.v_[2],
             v_[0] * b.v_[1] - v_[1] * b.v_[0]};
   }
-  [[nodiscard]] constexpr T squared_norm() const noexcept { return dot(*this); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T squared_norm() const noexcept { return dot(*this); }
 
   /// Euclidean length, without overflow or underflow for any finite components (scaled
   /// by the largest one when the plain sum of squares is out of range). NaN propagates.
-  [[nodiscard]] constexpr T norm() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T norm() const noexcept {
     T n2{};
     if (detail::plain_squared_norm(v_, n2)) return math::sqrt(n2);
     return detail::scaled_norm(v_);
@@ -103,7 +103,7 @@ class Vector3 {
   /// (scaled by its largest component when the plain sum of squares would overflow or
   /// lose precision to underflow). The zero vector gives the zero vector; a NaN or an
   /// infinite component gives all NaN.
-  [[nodiscard]] constexpr Vector3 normalized() const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3 normalized() const noexcept {
     T n2{};
     if (detail::plain_squared_norm(v_, n2)) return *this / math::sqrt(n2);
     const T m = detail::max_abs(v_);
@@ -133,14 +133,14 @@ class Vector3 {
     return *this;
   }
 
-  friend constexpr Vector3 operator+(Vector3 a, const Vector3& b) noexcept { return a += b; }
-  friend constexpr Vector3 operator-(Vector3 a, const Vector3& b) noexcept { return a -= b; }
-  friend constexpr Vector3 operator-(const Vector3& a) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator+(Vector3 a, const Vector3& b) noexcept { return a += b; }
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator-(Vector3 a, const Vector3& b) noexcept { return a -= b; }
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator-(const Vector3& a) noexcept {
     return {-a.v_[0], -a.v_[1], -a.v_[2]};
   }
-  friend constexpr Vector3 operator*(Vector3 a, T s) noexcept { return a *= s; }
-  friend constexpr Vector3 operator*(T s, Vector3 a) noexcept { return a *= s; }
-  friend constexpr Vector3 operator/(Vector3 a, T s) noexcept { return a /= s; }
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator*(Vector3 a, T s) noexcept { return a *= s; }
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator*(T s, Vector3 a) noexcept { return a *= s; }
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator/(Vector3 a, T s) noexcept { return a /= s; }
   /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
   friend constexpr bool operator==(const Vector3& a, const Vector3& b) noexcept {
     return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1] && a.v_[2] == b.v_[2];
@@ -151,11 +151,11 @@ class Vector3 {
 };
 
 template <class T>
-constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) noexcept {
   return a.dot(b);
 }
 template <class T>
-constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
   return a.cross(b);
 }
 

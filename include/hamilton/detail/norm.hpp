@@ -19,7 +19,7 @@ inline constexpr T lowest_safe_squared_norm = std::numeric_limits<T>::min() / st
 // True when a sum of squares n2 was computed without overflow and without losing
 // relative precision to underflow (see above). NaN gives false.
 template <class T>
-constexpr bool squared_norm_is_safe(T n2) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool squared_norm_is_safe(T n2) noexcept {
   if constexpr (math::StandardFloat<T>) {
     return n2 >= lowest_safe_squared_norm<T> && n2 <= std::numeric_limits<T>::max();
   } else {
@@ -29,7 +29,7 @@ constexpr bool squared_norm_is_safe(T n2) noexcept {
 
 // Largest |c[i]| of the N values from c; NaN if any is NaN.
 template <std::size_t N, class T>
-constexpr T max_abs(const T* c) noexcept {
+HAMILTON_HOST_DEVICE constexpr T max_abs(const T* c) noexcept {
   T m = math::abs(c[0]);
   bool nan = !(c[0] == c[0]);
   for (std::size_t i = 1; i < N; ++i) {
@@ -40,7 +40,7 @@ constexpr T max_abs(const T* c) noexcept {
   return nan ? std::numeric_limits<T>::quiet_NaN() : m;
 }
 template <class T, std::size_t N>
-constexpr T max_abs(const T (&c)[N]) noexcept {
+HAMILTON_HOST_DEVICE constexpr T max_abs(const T (&c)[N]) noexcept {
   return max_abs<N>(&c[0]);
 }
 
@@ -48,7 +48,7 @@ constexpr T max_abs(const T (&c)[N]) noexcept {
 // squares may only be formed when no square can overflow: this says whether every |c[i]|
 // is small enough for that (and large enough that nothing is lost to underflow).
 template <class T, std::size_t N>
-constexpr bool squares_in_range(const T (&c)[N]) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N]) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs(c);
     constexpr T hi = math::sqrt(std::numeric_limits<T>::max()) / T(4);
@@ -64,8 +64,8 @@ constexpr bool squares_in_range(const T (&c)[N]) noexcept {
 // components first, since GCC refuses even forming an overflowing square); false when the
 // caller must scale by the largest component instead (huge, tiny, zero, NaN or inf).
 template <class T, std::size_t N>
-constexpr bool plain_squared_norm(const T (&c)[N], T& n2) noexcept {
-  if (std::is_constant_evaluated() && !squares_in_range(c)) return false;
+HAMILTON_HOST_DEVICE constexpr bool plain_squared_norm(const T (&c)[N], T& n2) noexcept {
+  HAMILTON_IF_CONSTANT_EVALUATED(if (!squares_in_range(c)) return false;)
   n2 = T(0);
   for (std::size_t i = 0; i < N; ++i) n2 += c[i] * c[i];
   return squared_norm_is_safe(n2);
@@ -75,7 +75,7 @@ constexpr bool plain_squared_norm(const T (&c)[N], T& n2) noexcept {
 // finite input (1e300 and denormal components included); NaN in, NaN out; an infinite
 // component gives +inf.
 template <class T, std::size_t N>
-constexpr T scaled_norm(const T (&c)[N]) noexcept {
+HAMILTON_HOST_DEVICE constexpr T scaled_norm(const T (&c)[N]) noexcept {
   const T m = max_abs(c);
   if (!(m == m)) return m;
   if (m == T(0)) return T(0);

@@ -1,11 +1,13 @@
 // hamilton/detail/simd.hpp - the SIMD building blocks of hamilton/batch.hpp: GCC/Clang
-// vector extensions on x86 with SSE2 or later. HAMILTON_SIMD is 0 elsewhere, and when HAMILTON_NO_SIMD is defined.
+// vector extensions on x86 with SSE2 or later. HAMILTON_SIMD is 0 elsewhere, under nvcc
+// (whose front end rejects the casts between vector types), and when HAMILTON_NO_SIMD is
+// defined.
 #ifndef HAMILTON_DETAIL_SIMD_HPP
 #define HAMILTON_DETAIL_SIMD_HPP
 
 #include <cstddef>
 
-#if !defined(HAMILTON_NO_SIMD) && (defined(__GNUC__) || defined(__clang__)) && \
+#if !defined(HAMILTON_NO_SIMD) && !defined(__CUDACC__) && (defined(__GNUC__) || defined(__clang__)) && \
     (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
 #define HAMILTON_SIMD 1
 #include <immintrin.h>
