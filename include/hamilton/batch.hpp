@@ -157,7 +157,7 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
   slerp_poly_core<T>(av, dv, P::sqrt(d2), d2, tv, *polys, P::sqrt, q);
   P::store(out, q);
   // The rare lanes outside the kernel's domain, after the store (so that out may be a).
-  const M ok = (tv > T(0)) & (tv < T(1)) & (d2 >= lowest_safe_squared_norm<T>) &
+  const M ok = (tv > T(0)) & (tv < T(1)) & (d2 >= lowest_safe_squared_norm<T>()) &
                (d2 <= std::numeric_limits<T>::max());
   for (std::size_t l = 0; l < P::width; ++l) {
     if (ok[l] == 0) {

@@ -70,8 +70,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> elementary(int axis, T angle) n
 // Into (-pi, pi]: atan2 sums and differences lie in [-2 pi, 2 pi].
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T wrap_angle(T a) noexcept {
-  constexpr T pi = math::pi<T>;
-  constexpr T two_pi = T(2) * math::pi<T>;
+  const T pi = math::constants<T>::pi();
+  const T two_pi = T(2) * math::constants<T>::pi();
   if (a > pi) a -= two_pi;
   if (a <= -pi) a += two_pi;
   return a;
@@ -143,7 +143,7 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
   // carries the whole rotation to rounding, so it is treated as locked: the result then
   // matches SciPy's convention for rotations built at the lock in floating point, and
   // from_euler(to_euler(q)) is still q to rounding.
-  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T eps = math::constants<T>::epsilon();
   const bool locked_sum = r_cd <= eps * r_ab;   // middle at 0 (proper) / -pi/2 (TB)
   const bool locked_diff = r_ab <= eps * r_cd;  // middle at pi (proper) / +pi/2 (TB)
   if (locked_sum || locked_diff) {

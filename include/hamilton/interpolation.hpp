@@ -40,23 +40,28 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& 
   T s = p.norm();
   // theta = atan2(|p|, a.b): well conditioned at both ends, also when |a| and |b| are 1
   // only to rounding (2 atan2(d, e) is not, next to b == -a).
+  if (s == T(0) && d <= e) {
+    // a == b: a itself (p is zero), formed so that autodiff scalars keep the derivative
+    // t p' in b, which the angle (|p| has no derivative at 0) cannot carry.
+    return (a + p * t).normalized();
+  }
   T theta = math::atan2(s, dot(a, b));
-  if (s == T(0) && d > e) {
+  if (s == T(0)) {
     // b == -a: every great circle through a and -a is an arc; take the one through
     // a * i, which is perpendicular to a, so the motion is about a's own x axis.
     p = a * Quaternion<T>{T(0), T(1), T(0), T(0)};
     s = T(1);
-    theta = math::pi<T>;
+    theta = math::constants<T>::pi();
   }
   T x = t * theta;
   if constexpr (math::StandardFloat<T>) {
-    if (!(math::abs(x) <= std::numeric_limits<T>::max()) && math::abs(t) <= std::numeric_limits<T>::max() &&
+    if (!(math::abs(x) <= math::constants<T>::max()) && math::abs(t) <= math::constants<T>::max() &&
         theta > T(0)) {
       // A finite t so large that t theta overflows (found by fuzzing: NaN for t = -2.6e38
       // in float): the motion is periodic in t with period 2 pi / theta, and fmod is
       // exact. (At that size the ulp of t already spans many periods: any phase is as
       // good as the input.)
-      x = std::fmod(t, T(2) * math::pi<T> / theta) * theta;
+      x = std::fmod(t, T(2) * math::constants<T>::pi() / theta) * theta;
     }
   }
   const auto sc = math::sin_cos(x);
@@ -180,7 +185,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaterni
   const Quaternion<T> diff = b - a;
   const T d = diff.norm();
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
-  if (!(diff.squared_norm() >= lowest_safe_squared_norm<T>)) return (a + diff * t).normalized();
+  if (!(diff.squared_norm() >= lowest_safe_squared_norm<T>())) return (a + diff * t).normalized();
   const T av[4] = {a.x(), a.y(), a.z(), a.w()};
   const T dv[4] = {diff.x(), diff.y(), diff.z(), diff.w()};
   T q[4];
@@ -280,7 +285,7 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) 
         if (m[p][q] == T(0)) continue;
         // An off-diagonal entry below eps^2 of its diagonal no longer changes anything:
         // drop it (which also bounds |z| by about 1/eps^2, so z^2 cannot overflow).
-        constexpr T eps = std::numeric_limits<T>::epsilon();
+        const T eps = math::constants<T>::epsilon();
         if (math::abs(m[p][q]) <= eps * eps * (math::abs(m[p][p]) + math::abs(m[q][q]))) {
           m[p][q] = m[q][p] = T(0);
           continue;

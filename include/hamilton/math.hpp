@@ -49,6 +49,26 @@ struct SinCos {
 };
 
 namespace detail {
+template <class T>
+struct plain_of {
+  using type = T;
+};
+// An autodiff scalar whose derivatives are an Eigen expression (what AutoDiffScalar's
+// operators return) stands for the scalar with the evaluated derivative type.
+template <template <class> class S, class D>
+  requires requires { typename std::remove_cvref_t<D>::PlainObject; }
+struct plain_of<S<D>> {
+  using type = S<typename std::remove_cvref_t<D>::PlainObject>;
+};
+}  // namespace detail
+
+/// T itself, except for an autodiff scalar holding an expression (Eigen's AutoDiffScalar
+/// after arithmetic), which becomes the scalar with evaluated derivatives. The math
+/// functions return Plain<T>, so that `math::exp(a / b)` has the scalar type of a and b.
+template <class T>
+using Plain = typename detail::plain_of<T>::type;
+
+namespace detail {
 
 using L = long double;
 
@@ -737,13 +757,13 @@ HAMILTON_HOST_DEVICE constexpr T log_ce(T x) noexcept {
 
 /// |x|. Constexpr for the standard floating types; abs(-0) is +0.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T abs(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> abs(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     if (std::is_constant_evaluated()) return detail::copysign_ce(x, T(1));
     return std::fabs(x);
   } else {
     using std::abs;
-    return abs(x);
+    return Plain<T>(abs(Plain<T>(x)));
   }
 }
 
@@ -756,94 +776,132 @@ HAMILTON_HOST_DEVICE constexpr T copysign(T magnitude, T sign) noexcept {
 
 /// Square root; correctly rounded in constant evaluation (tests/math_test.cpp).
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T sqrt(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> sqrt(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     if (std::is_constant_evaluated()) return detail::sqrt_ce(x);
     return std::sqrt(x);
   } else {
     using std::sqrt;
-    return sqrt(x);
+    return Plain<T>(sqrt(Plain<T>(x)));
   }
 }
 
 /// Sine of x radians; in constant evaluation exact argument reduction for every finite x.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T sin(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> sin(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     HAMILTON_IF_CONSTANT_EVALUATED(return detail::sin_ce(x);)
     return std::sin(x);
   } else {
     using std::sin;
-    return sin(x);
+    return Plain<T>(sin(Plain<T>(x)));
   }
 }
 
 /// Cosine of x radians; in constant evaluation exact argument reduction for every finite x.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T cos(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> cos(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     HAMILTON_IF_CONSTANT_EVALUATED(return detail::cos_ce(x);)
     return std::cos(x);
   } else {
     using std::cos;
-    return cos(x);
+    return Plain<T>(cos(Plain<T>(x)));
   }
 }
 
 /// sin(x) and cos(x) together ({sin, cos}); in constant evaluation one argument reduction.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr SinCos<T> sin_cos(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr SinCos<Plain<T>> sin_cos(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     HAMILTON_IF_CONSTANT_EVALUATED(return detail::sin_cos_ce(x);)
     return {std::sin(x), std::cos(x)};
   } else {
     using std::cos;
     using std::sin;
-    return {sin(x), cos(x)};
+    const Plain<T> p(x);
+    return {Plain<T>(sin(p)), Plain<T>(cos(p))};
   }
 }
 
 /// e^x; in constant evaluation exact argument reduction, overflow to +inf and underflow
 /// to 0 as std::exp.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T exp(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> exp(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     HAMILTON_IF_CONSTANT_EVALUATED(return detail::exp_ce(x);)
     return std::exp(x);
   } else {
     using std::exp;
-    return exp(x);
+    return Plain<T>(exp(Plain<T>(x)));
   }
 }
 
 /// Natural logarithm; log(0) = -inf, log(x < 0) = NaN, as std::log.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T log(T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> log(T x) noexcept {
   if constexpr (StandardFloat<T>) {
     HAMILTON_IF_CONSTANT_EVALUATED(return detail::log_ce(x);)
     return std::log(x);
   } else {
     using std::log;
-    return log(x);
+    return Plain<T>(log(Plain<T>(x)));
   }
 }
 
 /// Angle of the point (x, y) in (-pi, pi], with the C standard's rules for zeros and
 /// infinities.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T atan2(T y, T x) noexcept {
+HAMILTON_HOST_DEVICE constexpr Plain<T> atan2(T y, T x) noexcept {
   if constexpr (StandardFloat<T>) {
     HAMILTON_IF_CONSTANT_EVALUATED(return detail::atan2_ce(y, x);)
     return std::atan2(y, x);
   } else {
     using std::atan2;
-    return atan2(y, x);
+    return Plain<T>(atan2(Plain<T>(y), Plain<T>(x)));
   }
 }
 
-/// pi rounded to T.
+/// pi rounded to T (float, double or long double; for other scalars see constants<T>).
 template <class T>
 inline constexpr T pi = static_cast<T>(detail::pi_dd.hi);
+
+namespace detail {
+template <class T>
+struct real_of {
+  using type = T;
+};
+template <class T>
+  requires(!StandardFloat<T>) && requires { typename T::Real; }
+struct real_of<T> {
+  using type = typename real_of<typename T::Real>::type;
+};
+template <class T>
+  requires(!StandardFloat<T>) && (!requires { typename T::Real; }) && requires { typename T::Scalar; }
+struct real_of<T> {
+  using type = typename real_of<typename T::Scalar>::type;
+};
+}  // namespace detail
+
+/// The floating type a scalar is built on: T itself for float, double and long double;
+/// for other scalars (automatic differentiation: Eigen's AutoDiffScalar has Real, Ceres'
+/// Jet has Scalar) that type, recursively (nested autodiff).
+template <class T>
+using RealOf = typename detail::real_of<T>::type;
+
+/// The constants hamilton's algorithms need, as T: std::numeric_limits of RealOf<T>, and
+/// pi. For the standard floating types these are constant expressions; for autodiff
+/// scalars they are values with zero derivatives.
+template <class T>
+struct constants {
+  using R = RealOf<T>;
+  HAMILTON_HOST_DEVICE static constexpr T epsilon() noexcept { return T(std::numeric_limits<R>::epsilon()); }
+  HAMILTON_HOST_DEVICE static constexpr T min() noexcept { return T(std::numeric_limits<R>::min()); }
+  HAMILTON_HOST_DEVICE static constexpr T max() noexcept { return T(std::numeric_limits<R>::max()); }
+  HAMILTON_HOST_DEVICE static constexpr T infinity() noexcept { return T(std::numeric_limits<R>::infinity()); }
+  HAMILTON_HOST_DEVICE static constexpr T quiet_nan() noexcept { return T(std::numeric_limits<R>::quiet_NaN()); }
+  HAMILTON_HOST_DEVICE static constexpr T pi() noexcept { return T(math::pi<R>); }
+};
 
 }  // namespace hamilton::math
 

@@ -101,7 +101,7 @@ class Quaternion {
     if (detail::plain_squared_norm(c_, n2)) return conjugate() / n2;
     const T m = detail::max_abs(c_);
     if (m == T(0)) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
+      const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan, nan};
     }
     if (!(m == m)) return {m, m, m, m};
@@ -169,28 +169,19 @@ HAMILTON_HOST_DEVICE constexpr T dot(const Quaternion<T>& a, const Quaternion<T>
 }
 
 namespace detail {
-// Where the sin(n)/n-type series take over: n < eps^(1/4), so that terms of order n^4
-// relative are below eps (1e-4 for non-standard scalars).
+// Where the sin(n)/n-type series take over: n < eps^(1/4), so that the terms of order
+// n^6 they drop are below eps^1.5 (eps of the floating type under an autodiff scalar).
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T series_threshold() noexcept {
   if constexpr (math::StandardFloat<T>) {
-    return math::sqrt(math::sqrt(std::numeric_limits<T>::epsilon()));
+    return math::sqrt(math::sqrt(math::constants<T>::epsilon()));
+  } else if constexpr (math::StandardFloat<math::RealOf<T>>) {
+    return T(series_threshold<math::RealOf<T>>());
   } else {
     return T(1e-4);
   }
 }
 
-// sin(n)/n: Taylor series 1 - n^2/6 (1 - n^2/20) below series_threshold() (the dropped
-// term n^4/120 relative is below eps/120 there), so that it is exact at 0 and keeps
-// derivatives.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr T sinc(T n) noexcept {
-  if (math::abs(n) < series_threshold<T>()) {
-    const T n2 = n * n;
-    return T(1) - n2 / T(6) * (T(1) - n2 / T(20));
-  }
-  return math::sin(n) / n;
-}
 }  // namespace detail
 
 /// The quaternion exponential e^q = e^w (cos|v| + v sin|v| / |v|), for every quaternion
@@ -200,14 +191,26 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Quaternion<T> exp(const Quaternion<T>& q) noexcept {
   const Vector3<T> v = q.vec();
   const T n = v.norm();
-  if (n == T(0)) return {math::exp(q.w()), T(0), T(0), T(0)};
   // e^w applied as e^(w/2) twice, so that a component stays finite when its value is
   // (e^w alone overflows for w > ln max, where e^w cos|v| may still fit), and zero
   // components stay zero instead of becoming 0 * inf = NaN.
   const T eh = math::exp(q.w() / T(2));
+  auto scale = [eh](T c) -> T {
+    if constexpr (math::StandardFloat<T>) {
+      if (c == T(0)) return c;
+    }
+    return (c * eh) * eh;  // autodiff: a zero component still has the derivative e^w dc
+  };
+  if (n < detail::series_threshold<T>()) {
+    // cos|v| and sin|v|/|v| from their series in |v|^2 (exact at v = 0, and |v|^2 keeps
+    // the derivatives that |v| has not at 0).
+    const T n2 = v.squared_norm();
+    const T c = T(1) - n2 / T(2) * (T(1) - n2 / T(12));
+    const T f = T(1) - n2 / T(6) * (T(1) - n2 / T(20));
+    return {scale(c), scale(v[0] * f), scale(v[1] * f), scale(v[2] * f)};
+  }
   const auto sc = math::sin_cos(n);
-  const T f = detail::sinc(n);
-  auto scale = [eh](T c) { return c == T(0) ? c : (c * eh) * eh; };
+  const T f = sc.sin / n;
   return {scale(sc.cos), scale(v[0] * f), scale(v[1] * f), scale(v[2] * f)};
 }
 
@@ -222,8 +225,9 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> log(const Quaternion<T>& q) noexcep
   const Vector3<T> v = q.vec();
   const T n = v.norm();
   if (n == T(0)) {
-    return q.w() < T(0) ? Quaternion<T>{lr, math::pi<T>, T(0), T(0)}
-                        : Quaternion<T>{lr, T(0), T(0), T(0)};
+    // For w > 0 the factor's limit 1 / w: zero, with the right derivative for autodiff.
+    return q.w() < T(0) ? Quaternion<T>{lr, math::constants<T>::pi(), T(0), T(0)}
+                        : Quaternion<T>{lr, v * (T(1) / q.w())};
   }
   // atan2(n, w) / n; for w > 0 and n << w it is (1/w)(1 - (n/w)^2/3 + ...), which the
   // direct quotient also gives to rounding: there is no cancellation to avoid.

@@ -33,8 +33,8 @@ class Rotation2D {
   HAMILTON_HOST_DEVICE static constexpr Rotation2D from_complex(T re, T im) noexcept {
     const T m = math::abs(re) > math::abs(im) ? math::abs(re) : math::abs(im);
     if (m == T(0)) return {};
-    if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
+    if (!(m == m) || m == math::constants<T>::infinity()) {
+      const T nan = math::constants<T>::quiet_nan();
       return Rotation2D(nan, nan);
     }
     const T a = re / m, b = im / m;
@@ -46,7 +46,7 @@ class Rotation2D {
   /// part (m00 = -m11 and m01 = m10, e.g. a reflection) gives the identity.
   HAMILTON_HOST_DEVICE static constexpr Rotation2D from_matrix(const Matrix2<T>& m) noexcept {
     // Halved first when an entry is so large that the sums could overflow.
-    const T lim = std::numeric_limits<T>::max() / T(4);
+    const T lim = math::constants<T>::max() / T(4);
     const bool huge = math::abs(m(0, 0)) > lim || math::abs(m(1, 1)) > lim ||
                       math::abs(m(0, 1)) > lim || math::abs(m(1, 0)) > lim;
     const T s = huge ? T(0.5) : T(1);

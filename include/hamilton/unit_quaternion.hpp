@@ -75,8 +75,8 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs<3>(v.data());  // NaN if any component is NaN
-    if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
+    if (!(m == m) || m == math::constants<T>::infinity()) {
+      const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan};
     }
     if (m == T(0)) return {};
@@ -110,8 +110,8 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> perpendicular(const Vector3<T>& u) noe
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool matrix_scale_is_safe(T n2) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    constexpr T hi = math::sqrt(std::numeric_limits<T>::max());
-    constexpr T lo = math::sqrt(std::numeric_limits<T>::min());
+    constexpr T hi = math::sqrt(math::constants<T>::max());
+    constexpr T lo = math::sqrt(math::constants<T>::min());
     return n2 >= lo && n2 <= hi;
   } else {
     return true;
@@ -160,7 +160,7 @@ class UnitQuaternion {
     const Vector3<T> u = axis.normalized();
     if (u == Vector3<T>{}) return {};
     if (!(u[0] == u[0]) || !(angle == angle)) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
+      const T nan = math::constants<T>::quiet_nan();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
     const auto sc = math::sin_cos(angle / T(2));
@@ -175,10 +175,11 @@ class UnitQuaternion {
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_rotation_vector(const Vector3<T>& v) noexcept {
     const T theta = v.norm();
     const T half = theta / T(2);
-    const T h2 = half * half;
     T factor;  // sin(theta/2) / theta
     T c;       // cos(theta/2)
     if (half < detail::series_threshold<T>()) {
+      // h^2 from |v|^2, not from |v|: |v| has no derivative at 0 (autodiff would give NaN).
+      const T h2 = v.squared_norm() / T(4);
       factor = T(0.5) * (T(1) - h2 / T(6) * (T(1) - h2 / T(20)));
       c = T(1) - h2 / T(2) * (T(1) - h2 / T(12));
     } else {
@@ -189,7 +190,7 @@ class UnitQuaternion {
     // (c, v factor) is unit to rounding as it stands: normalising it again would add
     // rounding with a bias (+0.13 eps in |q| - 1 on average, measured; it makes a product
     // of many such rotations grow in norm linearly).
-    if (!(theta <= T(1) / std::numeric_limits<T>::epsilon())) {
+    if (!(theta <= T(1) / math::constants<T>::epsilon())) {
       // Beyond 1/eps (where the factor can become subnormal, and |v| itself can overflow
       // for finite components: found by fuzzing), and for NaN: the unit axis times the
       // sine of the half angle |v / 2|, which is finite for every finite v.
@@ -206,7 +207,9 @@ class UnitQuaternion {
     const Vector3<T> v = q_.w() < T(0) ? -q_.vec() : q_.vec();
     const T w = math::abs(q_.w());
     const T n = v.norm();
-    if (n == T(0)) return {};
+    // At n = 0 the factor's limit 2 / w (w = 1 there): the zero vector, and the right
+    // derivative for autodiff scalars (|v| itself has none at 0).
+    if (n == T(0)) return v * (T(2) / w);
     // 2 atan2(n, w) / n, well conditioned for every n > 0 (no cancellation).
     return v * (T(2) * math::atan2(n, w) / n);
   }
@@ -243,8 +246,8 @@ class UnitQuaternion {
     T n2 = plain ? detail::squared_frobenius(r) : T(0);
     if (!plain || !detail::matrix_scale_is_safe(n2)) {
       const T m = detail::max_abs_entry(r);
-      if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
+      if (!(m == m) || m == math::constants<T>::infinity()) {
+        const T nan = math::constants<T>::quiet_nan();
         return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
       }
       if (m == T(0)) return {};
@@ -303,7 +306,7 @@ class UnitQuaternion {
     const Vector3<T> bs = detail::scale_to_unit_binade(b);
     if (as == Vector3<T>{} || bs == Vector3<T>{}) return {};
     if (!(as[0] == as[0]) || !(bs[0] == bs[0])) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
+      const T nan = math::constants<T>::quiet_nan();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
     Vector3<T> c = detail::accurate_cross(as, bs);
@@ -311,7 +314,7 @@ class UnitQuaternion {
     // for float, 1e-146 for double), and its components have lost their relative precision
     // in the subnormals (found by fuzzing: a half-turn about an axis not perpendicular to a
     // for nearly antiparallel float inputs). Such inputs are parallel or antiparallel.
-    if (!(c.squared_norm() >= detail::lowest_safe_squared_norm<T>)) c = Vector3<T>{};
+    if (!(c.squared_norm() >= detail::lowest_safe_squared_norm<T>())) c = Vector3<T>{};
     const T d = as.dot(bs);
     const T nn = as.norm() * bs.norm();
     if (d >= T(0)) return Quaternion<T>{nn + d, c}.normalized();
@@ -342,7 +345,7 @@ class UnitQuaternion {
     const T u1 = detail::uniform01<T>(g);
     const T u2 = detail::uniform01<T>(g);
     const T u3 = detail::uniform01<T>(g);
-    const T two_pi = T(2) * math::pi<T>;
+    const T two_pi = T(2) * math::constants<T>::pi();
     const T r1 = math::sqrt(T(1) - u1), r2 = math::sqrt(u1);
     const auto a = math::sin_cos(two_pi * u2);
     const auto b = math::sin_cos(two_pi * u3);
@@ -505,8 +508,8 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept {
   const T m = detail::max_abs(c);
   if (m == T(0)) return UnitQuaternion<T>{};
-  if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
+  if (!(m == m) || m == math::constants<T>::infinity()) {
+    const T nan = math::constants<T>::quiet_nan();
     return UnitQuaternion<T>::unchecked(Quaternion<T>{nan, nan, nan, nan});
   }
   const Quaternion<T> s = q / m;
@@ -517,7 +520,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(c
 /// a^-1 b, from atan2 (so q and -q are the same rotation). NaN gives false.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool is_same_rotation(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
-                                T tolerance = T(8) * std::numeric_limits<T>::epsilon()) noexcept {
+                                T tolerance = T(8) * math::constants<T>::epsilon()) noexcept {
   return (a.conjugate() * b).angle() <= tolerance;
 }
 

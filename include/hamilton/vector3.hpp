@@ -108,8 +108,8 @@ class Vector3 {
     if (detail::plain_squared_norm(v_, n2)) return *this / math::sqrt(n2);
     const T m = detail::max_abs(v_);
     if (m == T(0)) return {};
-    if (!(m == m) || m == std::numeric_limits<T>::infinity()) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
+    if (!(m == m) || m == math::constants<T>::infinity()) {
+      const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan};
     }
     const Vector3 s = *this / m;

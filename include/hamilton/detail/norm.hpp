@@ -14,14 +14,16 @@ namespace hamilton::detail {
 // below min/eps can only be wrong by less than denorm_min = eps * min, which is then
 // below eps^2 relative to the sum.
 template <class T>
-inline constexpr T lowest_safe_squared_norm = std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+HAMILTON_HOST_DEVICE constexpr T lowest_safe_squared_norm() noexcept {
+  return math::constants<T>::min() / math::constants<T>::epsilon();
+}
 
 // True when a sum of squares n2 was computed without overflow and without losing
 // relative precision to underflow (see above). NaN gives false.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool squared_norm_is_safe(T n2) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    return n2 >= lowest_safe_squared_norm<T> && n2 <= std::numeric_limits<T>::max();
+    return n2 >= lowest_safe_squared_norm<T>() && n2 <= math::constants<T>::max();
   } else {
     return true;  // non-standard scalars (autodiff): the plain formula, keeps derivatives
   }
@@ -37,7 +39,7 @@ HAMILTON_HOST_DEVICE constexpr T max_abs(const T* c) noexcept {
     nan = nan || !(c[i] == c[i]);
     if (a > m) m = a;
   }
-  return nan ? std::numeric_limits<T>::quiet_NaN() : m;
+  return nan ? math::constants<T>::quiet_nan() : m;
 }
 template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr T max_abs(const T (&c)[N]) noexcept {
@@ -51,8 +53,8 @@ template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N]) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs(c);
-    constexpr T hi = math::sqrt(std::numeric_limits<T>::max()) / T(4);
-    constexpr T lo = math::sqrt(lowest_safe_squared_norm<T>);
+    constexpr T hi = math::sqrt(math::constants<T>::max()) / T(4);
+    constexpr T lo = math::sqrt(lowest_safe_squared_norm<T>());
     return m <= hi && m >= lo;
   } else {
     return true;
@@ -79,7 +81,7 @@ HAMILTON_HOST_DEVICE constexpr T scaled_norm(const T (&c)[N]) noexcept {
   const T m = max_abs(c);
   if (!(m == m)) return m;
   if (m == T(0)) return T(0);
-  if (m == std::numeric_limits<T>::infinity()) return m;
+  if (m == math::constants<T>::infinity()) return m;
   T s2 = T(0);
   for (std::size_t i = 0; i < N; ++i) {
     const T s = c[i] / m;
