@@ -68,3 +68,28 @@ if(HAMILTON_NVCC)
 else()
   message(STATUS "hamilton: nvcc not found, the CUDA device-code compile test is skipped")
 endif()
+
+# Printing: operator<< always; fmt::format through hamilton/fmt.hpp when {fmt} is found.
+add_executable(io_test print/io_test.cpp)
+target_link_libraries(io_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
+find_package(fmt QUIET)
+if(fmt_FOUND)
+  target_link_libraries(io_test PRIVATE fmt::fmt)
+  target_compile_definitions(io_test PRIVATE HAMILTON_TEST_FMT)
+else()
+  message(STATUS "hamilton: {fmt} not found, hamilton/fmt.hpp is not tested")
+endif()
+add_test(NAME io COMMAND io_test)
+
+# std::format through io.hpp's std::formatter: Debian 12's only <format> is libc++ 16's
+# (with -fexperimental-library), so a separate program built with clang++-16 -stdlib=libc++.
+find_program(HAMILTON_CLANG16 clang++-16)
+if(HAMILTON_CLANG16 AND EXISTS /usr/lib/llvm-16/include/c++/v1/format)
+  add_test(NAME std_format
+    COMMAND "${CMAKE_COMMAND}" "-DCXX=${HAMILTON_CLANG16}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+            "-DEIGEN=${_eigen_include}" "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/print/std_format_test.cpp"
+            "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/std_format_test"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/print/run_std_format.cmake")
+else()
+  message(STATUS "hamilton: libc++ 16 not found, std::formatter is not tested")
+endif()

@@ -1,64 +1,165 @@
-// hamilton/io.hpp - operator<< for hamilton's types, kept out of the core headers so that
-// including hamilton never pulls in <ostream>.
+// hamilton/io.hpp - printing hamilton's types: operator<< everywhere, and std::formatter
+// where the standard library has <format> (GCC 12's libstdc++ has none; libc++ 16 has it
+// with -fexperimental-library). Kept out of the core headers so that including hamilton
+// never pulls in <ostream>.
 //
 // Every printed form names its components, so the (w, x, y, z) / [x, y, z, w] order
-// question never has to be guessed: "(w=1, x=0, y=0, z=0)".
+// question never has to be guessed: "(w=1, x=0, y=0, z=0)". The forms are listed in
+// hamilton/detail/print.hpp. With std::format (and fmt, hamilton/fmt.hpp) a format
+// specification applies to every scalar: std::format("{:.3f}", q) gives
+// "(w=1.000, x=0.000, y=0.000, z=0.000)".
 #ifndef HAMILTON_IO_HPP
 #define HAMILTON_IO_HPP
 
 #include <ostream>
+#include <version>
 
-#include "hamilton/matrix3.hpp"
-#include "hamilton/rotation2d.hpp"
-#include "hamilton/transform.hpp"
-#include "hamilton/vector2.hpp"
-#include "hamilton/quaternion.hpp"
-#include "hamilton/unit_quaternion.hpp"
-#include "hamilton/vector3.hpp"
+#include "hamilton/detail/print.hpp"
+
+// HAMILTON_HAS_STD_FORMAT: 1 when std::formatter specialisations are provided. Defined
+// from the library's feature macro, or for libc++ when its (then incomplete) <format> is
+// enabled; define it to 0 before including io.hpp to leave them out.
+#ifndef HAMILTON_HAS_STD_FORMAT
+#if defined(__cpp_lib_format) && __cpp_lib_format >= 201907L
+#define HAMILTON_HAS_STD_FORMAT 1
+#elif defined(_LIBCPP_VERSION) && _LIBCPP_VERSION >= 16000 && \
+    !defined(_LIBCPP_HAS_NO_INCOMPLETE_FORMAT) && __has_include(<format>)
+#define HAMILTON_HAS_STD_FORMAT 1
+#else
+#define HAMILTON_HAS_STD_FORMAT 0
+#endif
+#endif
+
+#if HAMILTON_HAS_STD_FORMAT
+#include <format>
+#endif
 
 namespace hamilton {
 
-template <class T>
-std::ostream& operator<<(std::ostream& os, const Vector3<T>& v) {
-  return os << "(x=" << v.x() << ", y=" << v.y() << ", z=" << v.z() << ')';
-}
-
-template <class T>
-std::ostream& operator<<(std::ostream& os, const Quaternion<T>& q) {
-  return os << "(w=" << q.w() << ", x=" << q.x() << ", y=" << q.y() << ", z=" << q.z()
-            << ')';
-}
-
-template <class T>
-std::ostream& operator<<(std::ostream& os, const UnitQuaternion<T>& q) {
-  return os << q.quaternion();
-}
-
-/// Three rows in brackets: [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]].
-template <class T>
-std::ostream& operator<<(std::ostream& os, const Matrix3<T>& m) {
-  os << '[';
-  for (std::size_t r = 0; r < 3; ++r) {
-    os << (r == 0 ? "[" : ", [") << m(r, 0) << ", " << m(r, 1) << ", " << m(r, 2) << ']';
+namespace detail {
+struct OstreamSink {
+  std::ostream& os;
+  void text(const char* s) { os << s; }
+  template <class T>
+  void value(const T& v) {
+    os << v;
   }
-  return os << ']';
-}
+};
+}  // namespace detail
 
 template <class T>
 std::ostream& operator<<(std::ostream& os, const Vector2<T>& v) {
-  return os << "(x=" << v.x() << ", y=" << v.y() << ')';
+  detail::OstreamSink s{os};
+  detail::print_to(s, v);
+  return os;
 }
-
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Vector3<T>& v) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, v);
+  return os;
+}
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Quaternion<T>& q) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, q);
+  return os;
+}
+template <class T>
+std::ostream& operator<<(std::ostream& os, const UnitQuaternion<T>& q) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, q);
+  return os;
+}
 template <class T>
 std::ostream& operator<<(std::ostream& os, const Rotation2D<T>& r) {
-  return os << "(re=" << r.real() << ", im=" << r.imag() << ')';
+  detail::OstreamSink s{os};
+  detail::print_to(s, r);
+  return os;
 }
-
+/// Rows in brackets: [[m00, m01], [m10, m11]].
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Matrix2<T>& m) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, m);
+  return os;
+}
+/// Three rows in brackets: [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]].
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Matrix3<T>& m) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, m);
+  return os;
+}
+/// Four rows in brackets.
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Matrix4<T>& m) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, m);
+  return os;
+}
 template <class T>
 std::ostream& operator<<(std::ostream& os, const Transform<T>& t) {
-  return os << "{rotation=" << t.rotation() << ", translation=" << t.translation() << '}';
+  detail::OstreamSink s{os};
+  detail::print_to(s, t);
+  return os;
 }
 
 }  // namespace hamilton
+
+#if HAMILTON_HAS_STD_FORMAT
+namespace hamilton::detail {
+
+// A std::formatter of the scalar type parses the specification once; every scalar of
+// the value is formatted with it.
+template <class T, class Value>
+struct StdFormatter : std::formatter<T, char> {
+  template <class Context>
+  auto format(const Value& v, Context& ctx) const {
+    struct Sink {
+      const std::formatter<T, char>& f;
+      Context& ctx;
+      void text(const char* s) {
+        auto out = ctx.out();
+        for (; *s != '\0'; ++s) *out++ = *s;
+        ctx.advance_to(out);
+      }
+      void value(const T& x) { ctx.advance_to(f.format(x, ctx)); }
+    } sink{*this, ctx};
+    print_to(sink, v);
+    return ctx.out();
+  }
+};
+
+}  // namespace hamilton::detail
+
+template <class T>
+struct std::formatter<hamilton::Vector2<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Vector2<T>> {};
+template <class T>
+struct std::formatter<hamilton::Vector3<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Vector3<T>> {};
+template <class T>
+struct std::formatter<hamilton::Quaternion<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Quaternion<T>> {};
+template <class T>
+struct std::formatter<hamilton::UnitQuaternion<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::UnitQuaternion<T>> {};
+template <class T>
+struct std::formatter<hamilton::Rotation2D<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Rotation2D<T>> {};
+template <class T>
+struct std::formatter<hamilton::Matrix2<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Matrix2<T>> {};
+template <class T>
+struct std::formatter<hamilton::Matrix3<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Matrix3<T>> {};
+template <class T>
+struct std::formatter<hamilton::Matrix4<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Matrix4<T>> {};
+template <class T>
+struct std::formatter<hamilton::Transform<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Transform<T>> {};
+#endif  // HAMILTON_HAS_STD_FORMAT
 
 #endif  // HAMILTON_IO_HPP

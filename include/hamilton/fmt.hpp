@@ -1,0 +1,64 @@
+// hamilton/fmt.hpp - fmt::formatter for hamilton's types, for projects that use {fmt}
+// (opt-in: include it only where fmt is available; hamilton itself never needs fmt).
+// The printed forms are io.hpp's (hamilton/detail/print.hpp), and a format
+// specification applies to every scalar: fmt::format("{:.3f}", q) gives
+// "(w=1.000, x=0.000, y=0.000, z=0.000)".
+#ifndef HAMILTON_FMT_HPP
+#define HAMILTON_FMT_HPP
+
+#include <fmt/format.h>
+
+#include "hamilton/detail/print.hpp"
+
+namespace hamilton::detail {
+
+template <class T, class Value>
+struct FmtFormatter : fmt::formatter<T> {
+  template <class Context>
+  auto format(const Value& v, Context& ctx) const -> decltype(ctx.out()) {
+    struct Sink {
+      const fmt::formatter<T>& f;
+      Context& ctx;
+      void text(const char* s) {
+        auto out = ctx.out();
+        for (; *s != '\0'; ++s) *out++ = *s;
+        ctx.advance_to(out);
+      }
+      void value(const T& x) { ctx.advance_to(f.format(x, ctx)); }
+    } sink{*this, ctx};
+    print_to(sink, v);
+    return ctx.out();
+  }
+};
+
+}  // namespace hamilton::detail
+
+template <class T>
+struct fmt::formatter<hamilton::Vector2<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Vector2<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Vector3<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Vector3<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Quaternion<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Quaternion<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::UnitQuaternion<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::UnitQuaternion<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Rotation2D<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Rotation2D<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Matrix2<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Matrix2<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Matrix3<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Matrix3<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Matrix4<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Matrix4<T>> {};
+template <class T>
+struct fmt::formatter<hamilton::Transform<T>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Transform<T>> {};
+
+#endif  // HAMILTON_FMT_HPP
