@@ -93,3 +93,8 @@ if(HAMILTON_CLANG16 AND EXISTS /usr/lib/llvm-16/include/c++/v1/format)
 else()
   message(STATUS "hamilton: libc++ 16 not found, std::formatter is not tested")
 endif()
+
+# The translation unit scripts/lint gives clang-tidy and cppcheck: every class template
+# explicitly instantiated. Compiling it here keeps it valid.
+add_library(hamilton_lint_instantiate OBJECT lint/instantiate.cpp)
+target_link_libraries(hamilton_lint_instantiate PRIVATE hamilton::hamilton)

@@ -107,7 +107,8 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
   const int j = ax.second;
   const bool proper = ax.first == ax.third;
   const int k = proper ? 3 - i - j : (extrinsic ? ax.third : ax.first);
-  const T sign = static_cast<T>((i - j) * (j - k) * (k - i) / 2);  // +1 cyclic, -1 not
+  const int parity = (i - j) * (j - k) * (k - i) / 2;  // exact: the product is +-2
+  const T sign = static_cast<T>(parity);  // +1 cyclic, -1 not
   const T qw = q.w();
   const T qi = q.data()[i];
   const T qj = q.data()[j];

@@ -120,7 +120,7 @@ HAMILTON_HOST_DEVICE constexpr U estrin(const C& c, U u) noexcept {
     return U{} + c[Lo];  // U{} + : a scalar or a broadcast register
   } else {
     constexpr std::size_t m = std::bit_floor(Len - 1);
-    constexpr std::size_t k = static_cast<std::size_t>(std::countr_zero(m));
+    constexpr auto k = static_cast<std::size_t>(std::countr_zero(m));
     return estrin<Lo, m>(c, u) + pow2k<k>(u) * estrin<Lo + m, Len - m>(c, u);
   }
 }
@@ -169,7 +169,7 @@ HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&d
   // so one Newton step from 1 renormalises to rounding without a square root or a
   // division. The sum in storage order, as squared_norm().
   const U f = T(1.5) - T(0.5) * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (int i = 0; i < 4; ++i) q[i] = q[i] * f;
+  for (U& qi : q) qi = qi * f;
 }
 
 // The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls:
@@ -294,10 +294,10 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) 
         const T t = (z >= T(0) ? T(1) : T(-1)) / (math::abs(z) + math::sqrt(z * z + T(1)));
         const T c = T(1) / math::sqrt(t * t + T(1));
         const T s = t * c;
-        for (int k = 0; k < 4; ++k) {  // columns p, q of m
-          const T mkp = m[k][p], mkq = m[k][q];
-          m[k][p] = c * mkp - s * mkq;
-          m[k][q] = s * mkp + c * mkq;
+        for (auto& row : m) {  // columns p, q of m
+          const T mkp = row[p], mkq = row[q];
+          row[p] = c * mkp - s * mkq;
+          row[q] = s * mkp + c * mkq;
         }
         for (int k = 0; k < 4; ++k) {  // rows p, q of m
           const T mpk = m[p][k], mqk = m[q][k];
@@ -305,10 +305,10 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) 
           m[q][k] = s * mpk + c * mqk;
         }
         m[p][q] = m[q][p] = T(0);  // what the rotation was chosen to achieve
-        for (int k = 0; k < 4; ++k) {
-          const T vkp = v[k][p], vkq = v[k][q];
-          v[k][p] = c * vkp - s * vkq;
-          v[k][q] = s * vkp + c * vkq;
+        for (auto& row : v) {
+          const T vkp = row[p], vkq = row[q];
+          row[p] = c * vkp - s * vkq;
+          row[q] = s * vkp + c * vkq;
         }
       }
     }
@@ -409,7 +409,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(std::span<const Un
     for (std::size_t i = 1; i < n; ++i) k = detail::on_side_of(k, keys[i]);
     return k;
   }
-  std::size_t seg = static_cast<std::size_t>(u);  // u in (0, n - 1): floor
+  auto seg = static_cast<std::size_t>(u);  // u in (0, n - 1): floor
   if (seg + 2 > n) seg = n - 2;
   const T left = u - static_cast<T>(seg);
   // Keys seg-1 .. seg+2 on a consistent sheet, walking the chain from key 0.

@@ -82,7 +82,7 @@ HAMILTON_HOST_DEVICE constexpr T infinity() noexcept {
 }
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool is_nan(T x) noexcept {
-  return x != x;
+  return x != x;  // NOLINT(misc-redundant-expression): the NaN test that is constexpr
 }
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool is_inf(T x) noexcept {
@@ -512,7 +512,7 @@ HAMILTON_HOST_DEVICE constexpr reduced reduce_half_pi_moderate(L ax) noexcept { 
 }
 
 // Taylor series in dd; |r| <= pi/4 needs at most about 17 terms each.
-HAMILTON_HOST_DEVICE constexpr dd<L> sin_series(dd<L> r) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<L> sin_series(const dd<L>& r) noexcept {
   const dd<L> r2 = r * r;
   dd<L> term = r;
   dd<L> sum = r;
@@ -526,7 +526,7 @@ HAMILTON_HOST_DEVICE constexpr dd<L> sin_series(dd<L> r) noexcept {
   return sum;
 }
 
-HAMILTON_HOST_DEVICE constexpr dd<L> cos_series(dd<L> r) noexcept {
+HAMILTON_HOST_DEVICE constexpr dd<L> cos_series(const dd<L>& r) noexcept {
   const dd<L> r2 = r * r;
   dd<L> term{L(1), L(0)};
   dd<L> sum{L(1), L(0)};

@@ -84,7 +84,7 @@ constexpr Matrix3<T> newton_polar(const Matrix3<T>& m) noexcept {
   Matrix3<T> x = scaled_to_unit_binade(m);
   for (int k = 0; k < 100; ++k) {
     const Matrix3<T> xi = inverse3(x);
-    if (!(xi(0, 0) == xi(0, 0))) return xi;  // singular: NaN
+    if (math::detail::is_nan(xi(0, 0))) return xi;  // singular: NaN
     // Higham's scaling for the early iterations; plain Newton once nearly converged.
     T g = T(1);
     if (k < 4) g = math::sqrt(frobenius(xi) / frobenius(x));
@@ -129,8 +129,8 @@ template <class T>
 Matrix3<T> nearest_rotation_svd(const Matrix3<T>& m) {
   const Eigen::Matrix<T, 3, 3> e = m.to_eigen();
   const Eigen::JacobiSVD<Eigen::Matrix<T, 3, 3>> svd(e, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Matrix<T, 3, 3> u = svd.matrixU();
-  const Eigen::Matrix<T, 3, 3> v = svd.matrixV();
+  const Eigen::Matrix<T, 3, 3>& u = svd.matrixU();
+  const Eigen::Matrix<T, 3, 3>& v = svd.matrixV();
   const Eigen::Matrix<T, 3, 1> d(T(1), T(1),
                                  (u * v.transpose()).determinant() < T(0) ? T(-1) : T(1));
   // U and V are orthogonal only to some tens of eps; one Newton step (X + X^-T) / 2

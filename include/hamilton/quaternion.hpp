@@ -104,7 +104,7 @@ class Quaternion {
       const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan, nan};
     }
-    if (!(m == m)) return {m, m, m, m};
+    if (math::detail::is_nan(m)) return {m, m, m, m};
     // q^-1 = conj(q/m) / |q/m|^2 / m, each step in range.
     const Quaternion s = *this / m;
     return s.conjugate() / s.squared_norm() / m;

@@ -33,7 +33,7 @@ class Rotation2D {
   HAMILTON_HOST_DEVICE static constexpr Rotation2D from_complex(T re, T im) noexcept {
     const T m = math::abs(re) > math::abs(im) ? math::abs(re) : math::abs(im);
     if (m == T(0)) return {};
-    if (!(m == m) || m == math::constants<T>::infinity()) {
+    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
       const T nan = math::constants<T>::quiet_nan();
       return Rotation2D(nan, nan);
     }

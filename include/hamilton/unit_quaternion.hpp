@@ -75,7 +75,7 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs<3>(v.data());  // NaN if any component is NaN
-    if (!(m == m) || m == math::constants<T>::infinity()) {
+    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
       const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan};
     }
@@ -159,7 +159,7 @@ class UnitQuaternion {
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis, T angle) noexcept {
     const Vector3<T> u = axis.normalized();
     if (u == Vector3<T>{}) return {};
-    if (!(u[0] == u[0]) || !(angle == angle)) {
+    if (math::detail::is_nan(u[0]) || math::detail::is_nan(angle)) {
       const T nan = math::constants<T>::quiet_nan();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
@@ -246,7 +246,7 @@ class UnitQuaternion {
     T n2 = plain ? detail::squared_frobenius(r) : T(0);
     if (!plain || !detail::matrix_scale_is_safe(n2)) {
       const T m = detail::max_abs_entry(r);
-      if (!(m == m) || m == math::constants<T>::infinity()) {
+      if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
         const T nan = math::constants<T>::quiet_nan();
         return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
       }
@@ -305,7 +305,7 @@ class UnitQuaternion {
     const Vector3<T> as = detail::scale_to_unit_binade(a);
     const Vector3<T> bs = detail::scale_to_unit_binade(b);
     if (as == Vector3<T>{} || bs == Vector3<T>{}) return {};
-    if (!(as[0] == as[0]) || !(bs[0] == bs[0])) {
+    if (math::detail::is_nan(as[0]) || math::detail::is_nan(bs[0])) {
       const T nan = math::constants<T>::quiet_nan();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
@@ -508,7 +508,7 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept {
   const T m = detail::max_abs(c);
   if (m == T(0)) return UnitQuaternion<T>{};
-  if (!(m == m) || m == math::constants<T>::infinity()) {
+  if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
     const T nan = math::constants<T>::quiet_nan();
     return UnitQuaternion<T>::unchecked(Quaternion<T>{nan, nan, nan, nan});
   }

@@ -108,7 +108,7 @@ class Vector3 {
     if (detail::plain_squared_norm(v_, n2)) return *this / math::sqrt(n2);
     const T m = detail::max_abs(v_);
     if (m == T(0)) return {};
-    if (!(m == m) || m == math::constants<T>::infinity()) {
+    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
       const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan};
     }

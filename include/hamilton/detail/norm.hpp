@@ -33,10 +33,10 @@ HAMILTON_HOST_DEVICE constexpr bool squared_norm_is_safe(T n2) noexcept {
 template <std::size_t N, class T>
 HAMILTON_HOST_DEVICE constexpr T max_abs(const T* c) noexcept {
   T m = math::abs(c[0]);
-  bool nan = !(c[0] == c[0]);
+  bool nan = math::detail::is_nan(c[0]);
   for (std::size_t i = 1; i < N; ++i) {
     const T a = math::abs(c[i]);
-    nan = nan || !(c[i] == c[i]);
+    nan = nan || math::detail::is_nan(c[i]);
     if (a > m) m = a;
   }
   return nan ? math::constants<T>::quiet_nan() : m;
@@ -79,7 +79,7 @@ HAMILTON_HOST_DEVICE constexpr bool plain_squared_norm(const T (&c)[N], T& n2) n
 template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr T scaled_norm(const T (&c)[N]) noexcept {
   const T m = max_abs(c);
-  if (!(m == m)) return m;
+  if (math::detail::is_nan(m)) return m;
   if (m == T(0)) return T(0);
   if (m == math::constants<T>::infinity()) return m;
   T s2 = T(0);

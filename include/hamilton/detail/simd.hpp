@@ -21,6 +21,7 @@ namespace hamilton::detail {
 // Element-wise operators, scalar operands broadcast.
 template <class T, std::size_t N>
 struct VecOf {
+  // NOLINTNEXTLINE(modernize-use-using): the attribute needs the typedef form.
   typedef T type __attribute__((vector_size(N * sizeof(T))));
 };
 template <class T, std::size_t N>
