@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
+#include <Eigen/Geometry>
 #include <hamilton/hamilton.hpp>
 
 #if HAMILTON_BENCH_GLM
@@ -41,7 +41,6 @@
 #include <glm/gtc/quaternion.hpp>
 #endif
 #if HAMILTON_BENCH_QVM
-#include <boost/version.hpp>
 #include <boost/qvm/mat.hpp>
 #include <boost/qvm/mat_operations.hpp>
 #include <boost/qvm/quat.hpp>
@@ -49,13 +48,14 @@
 #include <boost/qvm/quat_vec_operations.hpp>
 #include <boost/qvm/vec.hpp>
 #include <boost/qvm/vec_operations.hpp>
+#include <boost/version.hpp>
 #endif
 
 namespace {
 
 constexpr std::size_t n_l1 = 128;        // Compose, ComposeChain: every form fits L1
-constexpr std::size_t n_small = 1024;     // the other families
-constexpr std::size_t n_large = 262144;   // Compose, ComposeChain: far beyond L2
+constexpr std::size_t n_small = 1024;    // the other families
+constexpr std::size_t n_large = 262144;  // Compose, ComposeChain: far beyond L2
 
 using hamilton::Matrix3;
 using hamilton::Quaternion;
@@ -106,10 +106,13 @@ struct RotationData {
       p.push_back(Vector3<T>{u(g), u(g), u(g)});
       ep.push_back(p.back().to_eigen());
       raw.push_back(Quaternion<T>{u(g), u(g), u(g), u(g)} * T(3));
-      eraw.push_back(Eigen::Quaternion<T>(raw.back().w(), raw.back().x(), raw.back().y(), raw.back().z()));
+      eraw.push_back(
+          Eigen::Quaternion<T>(raw.back().w(), raw.back().x(), raw.back().y(), raw.back().z()));
       t.push_back(u01(g));
-      qw.push_back(q.back().w()), qx.push_back(q.back().x()), qy.push_back(q.back().y()), qz.push_back(q.back().z());
-      rw.push_back(r.back().w()), rx.push_back(r.back().x()), ry.push_back(r.back().y()), rz.push_back(r.back().z());
+      qw.push_back(q.back().w()), qx.push_back(q.back().x()), qy.push_back(q.back().y()),
+          qz.push_back(q.back().z());
+      rw.push_back(r.back().w()), rx.push_back(r.back().x()), ry.push_back(r.back().y()),
+          rz.push_back(r.back().z());
       px.push_back(p.back()[0]), py.push_back(p.back()[1]), pz.push_back(p.back()[2]);
 #if HAMILTON_BENCH_GLM
       gq.push_back(glm::qua<T>(q.back().w(), q.back().x(), q.back().y(), q.back().z()));
@@ -117,7 +120,8 @@ struct RotationData {
       graw.push_back(glm::qua<T>(raw.back().w(), raw.back().x(), raw.back().y(), raw.back().z()));
       glm::mat<3, 3, T> ga, gb;  // column-major: ga[column][row]
       for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t k = 0; k < 3; ++k) ga[int(c)][int(k)] = m.back()(k, c), gb[int(c)][int(k)] = n.back()(k, c);
+        for (std::size_t k = 0; k < 3; ++k)
+          ga[int(c)][int(k)] = m.back()(k, c), gb[int(c)][int(k)] = n.back()(k, c);
       gm.push_back(ga);
       gn.push_back(gb);
       gp.push_back(glm::vec<3, T>(p.back()[0], p.back()[1], p.back()[2]));
@@ -125,7 +129,8 @@ struct RotationData {
 #if HAMILTON_BENCH_QVM
       vq.push_back(boost::qvm::quat<T>{{q.back().w(), q.back().x(), q.back().y(), q.back().z()}});
       vr.push_back(boost::qvm::quat<T>{{r.back().w(), r.back().x(), r.back().y(), r.back().z()}});
-      vraw.push_back(boost::qvm::quat<T>{{raw.back().w(), raw.back().x(), raw.back().y(), raw.back().z()}});
+      vraw.push_back(
+          boost::qvm::quat<T>{{raw.back().w(), raw.back().x(), raw.back().y(), raw.back().z()}});
       boost::qvm::mat<T, 3, 3> a;  // a[row][column]
       for (std::size_t k = 0; k < 3; ++k)
         for (std::size_t c = 0; c < 3; ++c) a.a[k][c] = m.back()(k, c);
@@ -181,20 +186,24 @@ std::size_t arg(const benchmark::State& s) { return static_cast<std::size_t>(s.r
 template <class T>
 void Compose_Hamilton(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<UnitQuaternion<T>>(s, d.size(), [&](std::size_t i) { return d.q[i] * d.r[i]; }, 16, 12);
+  over_array<UnitQuaternion<T>>(
+      s, d.size(), [&](std::size_t i) { return d.q[i] * d.r[i]; }, 16, 12);
 }
 template <class T>
 void Compose_HamiltonMatrix(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<Matrix3<T>>(s, d.size(), [&](std::size_t i) { return d.m[i] * d.n[i]; }, 27, 18);
+  over_array<Matrix3<T>>(
+      s, d.size(), [&](std::size_t i) { return d.m[i] * d.n[i]; }, 27, 18);
 }
 template <class T>
 void Compose_HamiltonBatch(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
   const std::size_t n = d.size();
   std::vector<T> w(n), x(n), y(n), z(n);
-  const hamilton::batch::QuaternionArrays<const T> a{d.qw.data(), d.qx.data(), d.qy.data(), d.qz.data(), n};
-  const hamilton::batch::QuaternionArrays<const T> b{d.rw.data(), d.rx.data(), d.ry.data(), d.rz.data(), n};
+  const hamilton::batch::QuaternionArrays<const T> a{d.qw.data(), d.qx.data(), d.qy.data(),
+                                                     d.qz.data(), n};
+  const hamilton::batch::QuaternionArrays<const T> b{d.rw.data(), d.rx.data(), d.ry.data(),
+                                                     d.rz.data(), n};
   const hamilton::batch::QuaternionArrays<T> out{w.data(), x.data(), y.data(), z.data(), n};
   for (auto _ : s) {
     benchmark::DoNotOptimize(w.data());
@@ -206,30 +215,35 @@ void Compose_HamiltonBatch(benchmark::State& s) {
 template <class T>
 void Compose_Eigen(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<Eigen::Quaternion<T>>(s, d.size(), [&](std::size_t i) { return d.eq[i] * d.er[i]; }, 16, 12);
+  over_array<Eigen::Quaternion<T>>(
+      s, d.size(), [&](std::size_t i) { return d.eq[i] * d.er[i]; }, 16, 12);
 }
 template <class T>
 void Compose_EigenMatrix(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<EMat<T>>(s, d.size(), [&](std::size_t i) -> EMat<T> { return d.em[i] * d.en[i]; }, 27, 18);
+  over_array<EMat<T>>(
+      s, d.size(), [&](std::size_t i) -> EMat<T> { return d.em[i] * d.en[i]; }, 27, 18);
 }
 #if HAMILTON_BENCH_GLM
 template <class T>
 void Compose_Glm(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<glm::qua<T>>(s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gr[i]; }, 16, 12);
+  over_array<glm::qua<T>>(
+      s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gr[i]; }, 16, 12);
 }
 template <class T>
 void Compose_GlmMatrix(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<glm::mat<3, 3, T>>(s, d.size(), [&](std::size_t i) { return d.gm[i] * d.gn[i]; }, 27, 18);
+  over_array<glm::mat<3, 3, T>>(
+      s, d.size(), [&](std::size_t i) { return d.gm[i] * d.gn[i]; }, 27, 18);
 }
 #endif
 #if HAMILTON_BENCH_QVM
 template <class T>
 void Compose_Qvm(benchmark::State& s) {
   const auto& d = data<T>(arg(s));
-  over_array<boost::qvm::quat<T>>(s, d.size(), [&](std::size_t i) { return d.vq[i] * d.vr[i]; }, 16, 12);
+  over_array<boost::qvm::quat<T>>(
+      s, d.size(), [&](std::size_t i) { return d.vq[i] * d.vr[i]; }, 16, 12);
 }
 #endif
 
@@ -271,24 +285,28 @@ void ComposeChain_Qvm(benchmark::State& s) {
 template <class T>
 void Rotate_Hamilton(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<Vector3<T>>(s, d.size(), [&](std::size_t i) { return d.q[i].rotate(d.p[i]); }, 15, 15);
+  over_array<Vector3<T>>(
+      s, d.size(), [&](std::size_t i) { return d.q[i].rotate(d.p[i]); }, 15, 15);
 }
 template <class T>
 void Rotate_HamiltonEigenTyped(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<EVec<T>>(s, d.size(), [&](std::size_t i) -> EVec<T> { return d.q[i] * d.ep[i]; }, 15, 15);
+  over_array<EVec<T>>(
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.q[i] * d.ep[i]; }, 15, 15);
 }
 template <class T>
 void Rotate_HamiltonMatrix(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<Vector3<T>>(s, d.size(), [&](std::size_t i) { return d.m[i] * d.p[i]; }, 9, 6);
+  over_array<Vector3<T>>(
+      s, d.size(), [&](std::size_t i) { return d.m[i] * d.p[i]; }, 9, 6);
 }
 template <class T>
 void Rotate_HamiltonBatch(benchmark::State& s) {
   const auto& d = data<T>(n_small);
   const std::size_t n = d.size();
   std::vector<T> x(n), y(n), z(n);
-  const hamilton::batch::QuaternionArrays<const T> q{d.qw.data(), d.qx.data(), d.qy.data(), d.qz.data(), n};
+  const hamilton::batch::QuaternionArrays<const T> q{d.qw.data(), d.qx.data(), d.qy.data(),
+                                                     d.qz.data(), n};
   const hamilton::batch::Vector3Arrays<const T> p{d.px.data(), d.py.data(), d.pz.data(), n};
   const hamilton::batch::Vector3Arrays<T> out{x.data(), y.data(), z.data(), n};
   for (auto _ : s) {
@@ -301,23 +319,27 @@ void Rotate_HamiltonBatch(benchmark::State& s) {
 template <class T>
 void Rotate_Eigen(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<EVec<T>>(s, d.size(), [&](std::size_t i) -> EVec<T> { return d.eq[i] * d.ep[i]; }, 15, 15);
+  over_array<EVec<T>>(
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.eq[i] * d.ep[i]; }, 15, 15);
 }
 template <class T>
 void Rotate_EigenMatrix(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<EVec<T>>(s, d.size(), [&](std::size_t i) -> EVec<T> { return d.em[i] * d.ep[i]; }, 9, 6);
+  over_array<EVec<T>>(
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.em[i] * d.ep[i]; }, 9, 6);
 }
 #if HAMILTON_BENCH_GLM
 template <class T>
 void Rotate_Glm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<glm::vec<3, T>>(s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gp[i]; }, 15, 15);
+  over_array<glm::vec<3, T>>(
+      s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gp[i]; }, 15, 15);
 }
 template <class T>
 void Rotate_GlmMatrix(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<glm::vec<3, T>>(s, d.size(), [&](std::size_t i) { return d.gm[i] * d.gp[i]; }, 9, 6);
+  over_array<glm::vec<3, T>>(
+      s, d.size(), [&](std::size_t i) { return d.gm[i] * d.gp[i]; }, 9, 6);
 }
 #endif
 #if HAMILTON_BENCH_QVM
@@ -337,27 +359,32 @@ void ToMatrix_Hamilton(benchmark::State& s) {
 template <class T>
 void ToMatrix_HamiltonEigenTyped(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<EMat<T>>(s, d.size(), [&](std::size_t i) -> EMat<T> { return d.q[i].to_matrix().to_eigen(); });
+  over_array<EMat<T>>(s, d.size(),
+                      [&](std::size_t i) -> EMat<T> { return d.q[i].to_matrix().to_eigen(); });
 }
 template <class T>
 void ToMatrix_Eigen(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<EMat<T>>(s, d.size(), [&](std::size_t i) -> EMat<T> { return d.eq[i].toRotationMatrix(); });
+  over_array<EMat<T>>(s, d.size(),
+                      [&](std::size_t i) -> EMat<T> { return d.eq[i].toRotationMatrix(); });
 }
 template <class T>
 void FromMatrix_Hamilton(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<UnitQuaternion<T>>(s, d.size(), [&](std::size_t i) { return UnitQuaternion<T>::from_matrix(d.m[i]); });
+  over_array<UnitQuaternion<T>>(
+      s, d.size(), [&](std::size_t i) { return UnitQuaternion<T>::from_matrix(d.m[i]); });
 }
 template <class T>
 void FromMatrix_HamiltonEigenTyped(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<UnitQuaternion<T>>(s, d.size(), [&](std::size_t i) { return UnitQuaternion<T>::from_matrix(d.em[i]); });
+  over_array<UnitQuaternion<T>>(
+      s, d.size(), [&](std::size_t i) { return UnitQuaternion<T>::from_matrix(d.em[i]); });
 }
 template <class T>
 void FromMatrix_Eigen(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<Eigen::Quaternion<T>>(s, d.size(), [&](std::size_t i) { return Eigen::Quaternion<T>(d.em[i]); });
+  over_array<Eigen::Quaternion<T>>(s, d.size(),
+                                   [&](std::size_t i) { return Eigen::Quaternion<T>(d.em[i]); });
 }
 template <class T>
 void Normalize_Hamilton(benchmark::State& s) {
@@ -367,13 +394,15 @@ void Normalize_Hamilton(benchmark::State& s) {
 template <class T>
 void Normalize_Eigen(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<Eigen::Quaternion<T>>(s, d.size(), [&](std::size_t i) { return d.eraw[i].normalized(); });
+  over_array<Eigen::Quaternion<T>>(s, d.size(),
+                                   [&](std::size_t i) { return d.eraw[i].normalized(); });
 }
 #if HAMILTON_BENCH_GLM
 template <class T>
 void ToMatrix_Glm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<glm::mat<3, 3, T>>(s, d.size(), [&](std::size_t i) { return glm::mat3_cast(d.gq[i]); });
+  over_array<glm::mat<3, 3, T>>(s, d.size(),
+                                [&](std::size_t i) { return glm::mat3_cast(d.gq[i]); });
 }
 template <class T>
 void FromMatrix_Glm(benchmark::State& s) {
@@ -390,19 +419,22 @@ void Normalize_Glm(benchmark::State& s) {
 template <class T>
 void ToMatrix_Qvm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<boost::qvm::mat<T, 3, 3>>(
-      s, d.size(), [&](std::size_t i) { return boost::qvm::convert_to<boost::qvm::mat<T, 3, 3>>(d.vq[i]); });
+  over_array<boost::qvm::mat<T, 3, 3>>(s, d.size(), [&](std::size_t i) {
+    return boost::qvm::convert_to<boost::qvm::mat<T, 3, 3>>(d.vq[i]);
+  });
 }
 template <class T>
 void FromMatrix_Qvm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<boost::qvm::quat<T>>(
-      s, d.size(), [&](std::size_t i) { return boost::qvm::convert_to<boost::qvm::quat<T>>(d.vm[i]); });
+  over_array<boost::qvm::quat<T>>(s, d.size(), [&](std::size_t i) {
+    return boost::qvm::convert_to<boost::qvm::quat<T>>(d.vm[i]);
+  });
 }
 template <class T>
 void Normalize_Qvm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<boost::qvm::quat<T>>(s, d.size(), [&](std::size_t i) { return boost::qvm::normalized(d.vraw[i]); });
+  over_array<boost::qvm::quat<T>>(s, d.size(),
+                                  [&](std::size_t i) { return boost::qvm::normalized(d.vraw[i]); });
 }
 #endif
 
@@ -410,7 +442,8 @@ void Normalize_Qvm(benchmark::State& s) {
 template <class T>
 void Slerp_Hamilton(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<UnitQuaternion<T>>(s, d.size(), [&](std::size_t i) { return hamilton::slerp(d.q[i], d.r[i], d.t[i]); });
+  over_array<UnitQuaternion<T>>(
+      s, d.size(), [&](std::size_t i) { return hamilton::slerp(d.q[i], d.r[i], d.t[i]); });
 }
 template <class T>
 void Slerp_HamiltonBatch(benchmark::State& s) {
@@ -426,20 +459,23 @@ void Slerp_HamiltonBatch(benchmark::State& s) {
 template <class T>
 void Slerp_Eigen(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<Eigen::Quaternion<T>>(s, d.size(), [&](std::size_t i) { return d.eq[i].slerp(d.t[i], d.er[i]); });
+  over_array<Eigen::Quaternion<T>>(s, d.size(),
+                                   [&](std::size_t i) { return d.eq[i].slerp(d.t[i], d.er[i]); });
 }
 #if HAMILTON_BENCH_GLM
 template <class T>
 void Slerp_Glm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<glm::qua<T>>(s, d.size(), [&](std::size_t i) { return glm::slerp(d.gq[i], d.gr[i], d.t[i]); });
+  over_array<glm::qua<T>>(s, d.size(),
+                          [&](std::size_t i) { return glm::slerp(d.gq[i], d.gr[i], d.t[i]); });
 }
 #endif
 #if HAMILTON_BENCH_QVM
 template <class T>
 void Slerp_Qvm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<boost::qvm::quat<T>>(s, d.size(), [&](std::size_t i) { return boost::qvm::slerp(d.vq[i], d.vr[i], d.t[i]); });
+  over_array<boost::qvm::quat<T>>(
+      s, d.size(), [&](std::size_t i) { return boost::qvm::slerp(d.vq[i], d.vr[i], d.t[i]); });
 }
 #endif
 
@@ -555,13 +591,13 @@ void FmaPeak(benchmark::State& s) {
 #endif
 }
 
-#define HAMILTON_BENCH_BOTH(f) \
-  BENCHMARK_TEMPLATE(f, float);  \
+#define HAMILTON_BENCH_BOTH(f)  \
+  BENCHMARK_TEMPLATE(f, float); \
   BENCHMARK_TEMPLATE(f, double)
-#define HAMILTON_BENCH_SIZES(f)                                          \
-  BENCHMARK_TEMPLATE(f, float)->Arg(n_l1)->Arg(n_large);                 \
+#define HAMILTON_BENCH_SIZES(f)                          \
+  BENCHMARK_TEMPLATE(f, float)->Arg(n_l1)->Arg(n_large); \
   BENCHMARK_TEMPLATE(f, double)->Arg(n_l1)->Arg(n_large)
-#define HAMILTON_BENCH_MANY(f)                                           \
+#define HAMILTON_BENCH_MANY(f)                                                        \
   BENCHMARK_TEMPLATE(f, float)->DenseRange(1, 4)->RangeMultiplier(2)->Range(8, 4096); \
   BENCHMARK_TEMPLATE(f, double)->DenseRange(1, 4)->RangeMultiplier(2)->Range(8, 4096)
 
@@ -624,15 +660,17 @@ HAMILTON_BENCH_BOTH(FmaPeak);
 int main(int argc, char** argv) {
   benchmark::AddCustomContext("hamilton_flags", HAMILTON_BENCH_FLAGS);
   std::string contenders = "hamilton, Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
-                           std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
+                           std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                           std::to_string(EIGEN_MINOR_VERSION);
 #if HAMILTON_BENCH_GLM
-  contenders += ", glm " + std::to_string(GLM_VERSION_MAJOR) + "." + std::to_string(GLM_VERSION_MINOR) + "." +
-                std::to_string(GLM_VERSION_PATCH);
+  contenders += ", glm " + std::to_string(GLM_VERSION_MAJOR) + "." +
+                std::to_string(GLM_VERSION_MINOR) + "." + std::to_string(GLM_VERSION_PATCH);
 #else
   contenders += ", glm not found";
 #endif
 #if HAMILTON_BENCH_QVM
-  contenders += ", Boost.QVM " + std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000);
+  contenders += ", Boost.QVM " + std::to_string(BOOST_VERSION / 100000) + "." +
+                std::to_string(BOOST_VERSION / 100 % 1000);
 #else
   contenders += ", Boost.QVM not found";
 #endif

@@ -11,9 +11,9 @@
 //   quaternion_normalize, 1/100    the same, renormalised every step or every 100 steps
 // The steps are made in long double and rounded to the precision under test (a
 // quaternion s_k, and its matrix S_k, each component correctly rounded): a fresh random
-// one for every step, or one constant one. The reference is the exact product of those same rounded steps, carried in
-// double-double (about 106 bits; a long double product, 64 bits, would itself be off by
-// about 1e-13 after 10^7 steps, as much as double's own error): the study measures
+// one for every step, or one constant one. The reference is the exact product of those same rounded
+// steps, carried in double-double (about 106 bits; a long double product, 64 bits, would itself be
+// off by about 1e-13 after 10^7 steps, as much as double's own error): the study measures
 // accumulated rounding, not the rounding of the steps.
 //
 // At checkpoints 10, 100, ... --max-steps it records, per method:
@@ -112,7 +112,8 @@ DDQuat dd_mul(const DDQuat& a, const DDQuat& b) {
 DDMat dd_mul(const DDMat& a, const DDMat& b) {
   DDMat c;
   for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t k = 0; k < 3; ++k) c[3 * r + k] = a[3 * r] * b[k] + a[3 * r + 1] * b[3 + k] + a[3 * r + 2] * b[6 + k];
+    for (std::size_t k = 0; k < 3; ++k)
+      c[3 * r + k] = a[3 * r] * b[k] + a[3 * r + 1] * b[3 + k] + a[3 * r + 2] * b[6 + k];
   return c;
 }
 
@@ -142,9 +143,13 @@ Matrix3<LD> to_ld(const DDMat& m) {
     for (std::size_t c = 0; c < 3; ++c) l(r, c) = to_ld(m[3 * r + c]);
   return l;
 }
-Quaternion<LD> to_ld(const DDQuat& q) { return Quaternion<LD>(to_ld(q[0]), to_ld(q[1]), to_ld(q[2]), to_ld(q[3])); }
+Quaternion<LD> to_ld(const DDQuat& q) {
+  return Quaternion<LD>(to_ld(q[0]), to_ld(q[1]), to_ld(q[2]), to_ld(q[3]));
+}
 template <class T>
-Quaternion<LD> to_ld(const Quaternion<T>& q) { return Quaternion<LD>(LD(q.w()), LD(q.x()), LD(q.y()), LD(q.z())); }
+Quaternion<LD> to_ld(const Quaternion<T>& q) {
+  return Quaternion<LD>(LD(q.w()), LD(q.x()), LD(q.y()), LD(q.z()));
+}
 
 Matrix3<LD> project(const Matrix3<LD>& m) {
   return hamilton::orthonormalize(m, hamilton::Orthonormalization::newton_higham);
@@ -167,11 +172,13 @@ struct Errors {
   bool has_norm;
 };
 Errors errors(const Matrix3<LD>& m, const Matrix3<LD>& ref_rotation) {
-  return {hamilton::orthogonality_error(m), m.determinant() - 1, angle_between(project(m), ref_rotation), 0, false};
+  return {hamilton::orthogonality_error(m), m.determinant() - 1,
+          angle_between(project(m), ref_rotation), 0, false};
 }
 Errors errors(const Quaternion<LD>& q, const Quaternion<LD>& ref) {
   const LD n2 = q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z();
-  return {std::sqrt(LD(3)) * std::fabs(n2 * n2 - 1), n2 * n2 * n2 - 1, angle_between(q, ref), std::sqrt(n2) - 1, true};
+  return {std::sqrt(LD(3)) * std::fabs(n2 * n2 - 1), n2 * n2 * n2 - 1, angle_between(q, ref),
+          std::sqrt(n2) - 1, true};
 }
 
 // ---- the study ----
@@ -222,7 +229,8 @@ class StepSource {
   StepSource(bool random_small, std::uint64_t seed) : random_(random_small), g_(seed) {
     if (!random_) {
       for (std::size_t i = 0; i < chunk; ++i)
-        add_step(s_, UnitQuaternion<LD>::from_axis_angle(Vector3<LD>{1, 2, 3}.normalized(), 0.001L));
+        add_step(s_,
+                 UnitQuaternion<LD>::from_axis_angle(Vector3<LD>{1, 2, 3}.normalized(), 0.001L));
     }
   }
   // The next `count` (<= chunk) steps.
@@ -257,15 +265,17 @@ struct Method {
 };
 
 template <class T>
-void study(std::vector<Row>& rows, const char* precision, bool random_small, std::uint64_t max_steps,
-           std::uint64_t seed) {
+void study(std::vector<Row>& rows, const char* precision, bool random_small,
+           std::uint64_t max_steps, std::uint64_t seed) {
   const auto cps = checkpoints(max_steps);
   const std::string step = random_small ? "random_small" : "constant_axis";
   std::fprintf(stderr, "  %s %s ...\n", precision, step.c_str());
   StepSource<T> source(random_small, seed);
   const Steps<T>* s = nullptr;  // the current chunk
   std::vector<Method> methods;
-  const auto proto = [&](const char* name, int every) { return Row{precision, step, name, every, 0, {}, 0}; };
+  const auto proto = [&](const char* name, int every) {
+    return Row{precision, step, name, every, 0, {}, 0};
+  };
 
   // The references, in double-double; their measurements also record the rotation the
   // other methods are compared with at each checkpoint.
@@ -275,7 +285,8 @@ void study(std::vector<Row>& rows, const char* precision, bool random_small, std
   Matrix3<LD> ref_m_rot_now;
   methods.push_back({proto("quaternion_exact", 0),
                      [&](std::uint64_t, std::size_t count) {
-                       for (std::size_t i = 0; i < count; ++i) ref_q = dd_mul(ref_q, to_dd(s->q[i]));
+                       for (std::size_t i = 0; i < count; ++i)
+                         ref_q = dd_mul(ref_q, to_dd(s->q[i]));
                      },
                      [&](std::size_t) {
                        ref_q_now = to_ld(ref_q);
@@ -283,7 +294,8 @@ void study(std::vector<Row>& rows, const char* precision, bool random_small, std
                      }});
   methods.push_back({proto("matrix_exact", 0),
                      [&](std::uint64_t, std::size_t count) {
-                       for (std::size_t i = 0; i < count; ++i) ref_m = dd_mul(ref_m, to_dd(s->m[i]));
+                       for (std::size_t i = 0; i < count; ++i)
+                         ref_m = dd_mul(ref_m, to_dd(s->m[i]));
                      },
                      [&](std::size_t) {
                        const Matrix3<LD> m = to_ld(ref_m);
@@ -320,7 +332,8 @@ void study(std::vector<Row>& rows, const char* precision, bool random_small, std
                            Matrix3<T> m = mats[j];
                            for (std::size_t i = 0; i < count; ++i) {
                              m = m * s->m[i];
-                             if ((k0 + i + 1) % std::uint64_t(every) == 0) m = hamilton::orthonormalize(m, fix);
+                             if ((k0 + i + 1) % std::uint64_t(every) == 0)
+                               m = hamilton::orthonormalize(m, fix);
                            }
                            mats[j] = m;
                          },
@@ -342,7 +355,8 @@ void study(std::vector<Row>& rows, const char* precision, bool random_small, std
                          Quaternion<T> q = quats[jq];
                          for (std::size_t i = 0; i < count; ++i) {
                            q = q * s->q[i];
-                           if ((k0 + i + 1) % std::uint64_t(every) == 0) q = q.normalized().quaternion();
+                           if ((k0 + i + 1) % std::uint64_t(every) == 0)
+                             q = q.normalized().quaternion();
                          }
                          quats[jq] = q;
                        },
@@ -354,7 +368,8 @@ void study(std::vector<Row>& rows, const char* precision, bool random_small, std
   std::uint64_t k = 0;
   for (std::size_t c = 0; c < cps.size(); ++c) {
     while (k < cps[c]) {
-      const auto count = static_cast<std::size_t>(std::min<std::uint64_t>(StepSource<T>::chunk, cps[c] - k));
+      const auto count =
+          static_cast<std::size_t>(std::min<std::uint64_t>(StepSource<T>::chunk, cps[c] - k));
       s = &source.next(count);
       for (Method& m : methods) {
         const auto t0 = Clock::now();
@@ -385,11 +400,11 @@ int self_check() {
   {
     const double a = 1.0 + std::ldexp(1.0, -30);
     const DD d = DD{a} * DD{a} - DD{1.0 + std::ldexp(1.0, -29)};
-    check(d.hi == std::ldexp(1.0, -60) && d.lo == 0, "dd: (1 + 2^-30)^2 - (1 + 2^-29) == 2^-60 exactly", LD(d.hi),
-          LD(std::ldexp(1.0, -60)));
+    check(d.hi == std::ldexp(1.0, -60) && d.lo == 0,
+          "dd: (1 + 2^-30)^2 - (1 + 2^-29) == 2^-60 exactly", LD(d.hi), LD(std::ldexp(1.0, -60)));
     const DD e = (DD{1.0} + DD{std::ldexp(1.0, -70)}) - DD{1.0};
-    check(e.hi == std::ldexp(1.0, -70) && e.lo == 0, "dd: (1 + 2^-70) - 1 == 2^-70 exactly", LD(e.hi),
-          LD(std::ldexp(1.0, -70)));
+    check(e.hi == std::ldexp(1.0, -70) && e.lo == 0, "dd: (1 + 2^-70) - 1 == 2^-70 exactly",
+          LD(e.hi), LD(std::ldexp(1.0, -70)));
   }
   // 2. A constant step about a fixed axis has a closed form: s^n has angle n * angle(s) and
   //    norm |s|^n, about the same axis. Compare the double-double product after 10^5 steps.
@@ -407,11 +422,13 @@ int self_check() {
     const LD c = std::cos(LD(n) * half) * norm_n, f = std::sin(LD(n) * half) * norm_n / sv;
     const Quaternion<LD> closed(c, f * sl.x(), f * sl.y(), f * sl.z());
     LD diff = 0;
-    for (std::size_t i = 0; i < 4; ++i) diff = std::max(diff, std::fabs(ql.data()[i] - closed.data()[i]));
+    for (std::size_t i = 0; i < 4; ++i)
+      diff = std::max(diff, std::fabs(ql.data()[i] - closed.data()[i]));
     // The closed form itself is evaluated in long double: n * half carries about
     // n * eps_ld of argument error.
     const LD bound = LD(n) * LD(4) * std::numeric_limits<LD>::epsilon();
-    check(diff <= bound, "dd quaternion product, 10^5 constant steps, against the closed form", diff, bound);
+    check(diff <= bound, "dd quaternion product, 10^5 constant steps, against the closed form",
+          diff, bound);
   }
   // 3. The double-double matrix product against a long-double product of the same random
   //    steps (long double is independent arithmetic; it carries about k * eps_ld error).
@@ -427,12 +444,15 @@ int self_check() {
     }
     LD diff = 0;
     const Matrix3<LD> ml = to_ld(m);
-    for (std::size_t i = 0; i < 9; ++i) diff = std::max(diff, std::fabs(ml.data()[i] - l.data()[i]));
+    for (std::size_t i = 0; i < 9; ++i)
+      diff = std::max(diff, std::fabs(ml.data()[i] - l.data()[i]));
     const LD bound = LD(n) * LD(8) * std::numeric_limits<LD>::epsilon();
     const LD floor = LD(n) * LD(1e-4) * std::numeric_limits<LD>::epsilon();
-    check(diff <= bound && diff > 0, "dd matrix product, 10^5 random steps, against long double", diff, bound);
+    check(diff <= bound && diff > 0, "dd matrix product, 10^5 random steps, against long double",
+          diff, bound);
     // The comparison must see long double's own rounding, or it tests nothing.
-    check(diff >= floor, "  ... and the two differ by long double's rounding (not identical)", diff, floor);
+    check(diff >= floor, "  ... and the two differ by long double's rounding (not identical)", diff,
+          floor);
   }
   // 4. The angle measurement: two rotations 1e-15 rad apart about z, in both forms.
   {
@@ -440,7 +460,8 @@ int self_check() {
     const Quaternion<LD> a(1, 0, 0, 0), b(std::cos(t / 2), 0, 0, std::sin(t / 2));
     Matrix3<LD> rb = Matrix3<LD>::identity();
     rb(0, 0) = std::cos(t), rb(0, 1) = -std::sin(t), rb(1, 0) = std::sin(t), rb(1, 1) = std::cos(t);
-    const LD eq = std::fabs(angle_between(a, b) - t), em = std::fabs(angle_between(Matrix3<LD>::identity(), rb) - t);
+    const LD eq = std::fabs(angle_between(a, b) - t),
+             em = std::fabs(angle_between(Matrix3<LD>::identity(), rb) - t);
     check(eq <= t * 1e-3L, "angle_between(quaternions 1e-15 rad apart) - 1e-15", eq, t * 1e-3L);
     check(em <= t * 1e-3L, "angle_between(matrices 1e-15 rad apart) - 1e-15", em, t * 1e-3L);
   }
@@ -466,7 +487,9 @@ int main(int argc, char** argv) {
       std::printf("%d failure(s)\n", failures);
       return failures == 0 ? 0 : 1;
     } else {
-      std::fprintf(stderr, "usage: %s [--max-steps N (>= 10)] [--csv PATH] [--seed S] [--self-check]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--max-steps N (>= 10)] [--csv PATH] [--seed S] [--self-check]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -492,12 +515,14 @@ int main(int argc, char** argv) {
     }
   }
   std::ostream& out = csv.empty() ? std::cout : file;
-  out << "precision,step,method,every,steps,orthogonality_error,det_error,angle_error,ns_per_step,norm_error\n";
+  out << "precision,step,method,every,steps,orthogonality_error,det_error,angle_error,ns_per_step,"
+         "norm_error\n";
   char line[512];
   for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%s,%s,%d,%llu,%.6Le,%.6Le,%.6Le,%.3f,", r.precision.c_str(), r.step.c_str(),
-                  r.method.c_str(), r.every, static_cast<unsigned long long>(r.steps), r.e.orthogonality, r.e.det,
-                  r.e.angle, r.ns_per_step);
+    std::snprintf(line, sizeof line, "%s,%s,%s,%d,%llu,%.6Le,%.6Le,%.6Le,%.3f,",
+                  r.precision.c_str(), r.step.c_str(), r.method.c_str(), r.every,
+                  static_cast<unsigned long long>(r.steps), r.e.orthogonality, r.e.det, r.e.angle,
+                  r.ns_per_step);
     out << line;
     if (r.e.has_norm) {
       std::snprintf(line, sizeof line, "%.6Le", r.e.norm);

@@ -28,7 +28,8 @@ int main() {
   }
   const UnitQuaterniond mean = hamilton::average<double>(readings);
   const double error = hamilton::angular_distance(mean, truth);
-  std::printf("500 readings, worst %.2f deg off; their average is %.3f deg off\n", worst / deg, error / deg);
+  std::printf("500 readings, worst %.2f deg off; their average is %.3f deg off\n", worst / deg,
+              error / deg);
   // With 500 readings of ~2 deg noise the mean is within a fraction of a degree.
   return error < 0.5 * deg ? 0 : 1;
 }

@@ -30,9 +30,12 @@ int main() {
     const UnitQuaterniond smooth = hamilton::squad_spline<double>(path, u);
     const UnitQuaterniond piecewise = hamilton::slerp(keys[k], keys[k + 1], u - double(k));
     const double apart = hamilton::angular_distance(smooth, piecewise) / deg;
-    std::printf("%5.2f   %9.3f    %9.3f     %9.4f\n", u, smooth.angle() / deg, piecewise.angle() / deg, apart);
+    std::printf("%5.2f   %9.3f    %9.3f     %9.4f\n", u, smooth.angle() / deg,
+                piecewise.angle() / deg, apart);
     // At the keys both curves are the key itself.
-    if (i % 4 == 0 && hamilton::angular_distance(smooth, keys[static_cast<std::size_t>(i / 4)]) > 1e-12) ++bad;
+    if (i % 4 == 0 &&
+        hamilton::angular_distance(smooth, keys[static_cast<std::size_t>(i / 4)]) > 1e-12)
+      ++bad;
   }
   std::printf(bad == 0 ? "the spline passes through every key\n" : "the spline missed a key\n");
   return bad == 0 ? 0 : 1;

@@ -10,8 +10,8 @@ int main() {
   using hamilton::UnitQuaterniond;
   using hamilton::Vector3d;
   const Vector3d omega{0.3, -0.2, 1.1};  // rad/s, body frame
-  const double dt = 1e-3;                 // 1 kHz, as an IMU
-  const int steps = 60000;                // one minute
+  const double dt = 1e-3;                // 1 kHz, as an IMU
+  const int steps = 60000;               // one minute
 
   UnitQuaterniond q;  // the identity
   const UnitQuaterniond step = UnitQuaterniond::from_rotation_vector(omega * dt);
@@ -21,8 +21,8 @@ int main() {
   }
   const UnitQuaterniond exact = UnitQuaterniond::from_rotation_vector(omega * (dt * steps));
   const double error = hamilton::angular_distance(q, exact);
-  std::printf("after %d steps of %g s: rotated %.6f rad, error against the closed form %.3g rad\n", steps, dt,
-              q.angle(), error);
+  std::printf("after %d steps of %g s: rotated %.6f rad, error against the closed form %.3g rad\n",
+              steps, dt, q.angle(), error);
   std::printf("|q| - 1 = %.3g\n", q.quaternion().norm() - 1);
   return error < 1e-9 ? 0 : 1;
 }

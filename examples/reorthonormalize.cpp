@@ -15,8 +15,8 @@ int main() {
   const Matrix3f step = UnitQuaternionf::from_axis_angle(Vector3f{1, 2, 3}, 5e-4f).to_matrix();
   Matrix3f r = Matrix3f::identity();
   for (int i = 0; i < 200000; ++i) r = r * step;
-  std::printf("drifted:        |R^T R - I| = %.3e, det R - 1 = %+.3e\n", double(hamilton::orthogonality_error(r)),
-              double(r.determinant() - 1));
+  std::printf("drifted:        |R^T R - I| = %.3e, det R - 1 = %+.3e\n",
+              double(hamilton::orthogonality_error(r)), double(r.determinant() - 1));
 
   struct Method {
     Orthonormalization method;
@@ -33,12 +33,13 @@ int main() {
     const float err = hamilton::orthogonality_error(fixed);
     // How far each repair is from the nearest rotation, as an angle.
     const float apart = UnitQuaternionf::from_matrix(fixed * nearest.transpose()).angle();
-    std::printf("%-15s |R^T R - I| = %.3e, det R - 1 = %+.3e, %.2e rad from the nearest rotation\n", m.name,
-                double(err), double(fixed.determinant() - 1), double(apart));
+    std::printf("%-15s |R^T R - I| = %.3e, det R - 1 = %+.3e, %.2e rad from the nearest rotation\n",
+                m.name, double(err), double(fixed.determinant() - 1), double(apart));
     // The exact methods come back to rounding level; one first-order step leaves an error
     // of order e^2 from the drift e (so it is meant to run often, while e is small).
     const float drift = hamilton::orthogonality_error(r);
-    if (!(m.method == Orthonormalization::first_order ? err < 4 * drift * drift : err < 1e-5f)) ++bad;
+    if (!(m.method == Orthonormalization::first_order ? err < 4 * drift * drift : err < 1e-5f))
+      ++bad;
   }
   return bad == 0 ? 0 : 1;
 }

@@ -36,7 +36,8 @@ class Bytes {
     const auto sel = get<std::uint8_t>();
     if (sel & 1) return get<T>();
     const auto mant = static_cast<std::int16_t>(get<std::uint16_t>());
-    const int exp = static_cast<int>(static_cast<std::int8_t>(get<std::uint8_t>())) % (sizeof(T) == 4 ? 40 : 200);
+    const int exp = static_cast<int>(static_cast<std::int8_t>(get<std::uint8_t>())) %
+                    (sizeof(T) == 4 ? 40 : 200);
     return std::ldexp(static_cast<T>(mant), exp - 8);
   }
   bool empty() const { return n_ == 0; }
@@ -52,7 +53,8 @@ bool finite(const hamilton::Vector3<T>& v) {
 }
 template <class T>
 bool finite(const hamilton::UnitQuaternion<T>& q) {
-  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z());
+  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) &&
+         std::isfinite(q.z());
 }
 template <class T>
 bool all_nan(const hamilton::UnitQuaternion<T>& q) {
@@ -62,11 +64,13 @@ bool all_nan(const hamilton::UnitQuaternion<T>& q) {
 template <class T>
 long double norm_error(const hamilton::UnitQuaternion<T>& q) {
   const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  return std::fabs(std::sqrt(w * w + x * x + y * y + z * z) - 1) / std::numeric_limits<T>::epsilon();
+  return std::fabs(std::sqrt(w * w + x * x + y * y + z * z) - 1) /
+         std::numeric_limits<T>::epsilon();
 }
 // The angle between two rotations, in long double (q and -q equal).
 template <class T>
-long double angle_between(const hamilton::UnitQuaternion<T>& a, const hamilton::UnitQuaternion<T>& b) {
+long double angle_between(const hamilton::UnitQuaternion<T>& a,
+                          const hamilton::UnitQuaternion<T>& b) {
   const long double aw = a.w(), ax = a.x(), ay = a.y(), az = a.z();
   const long double bw = b.w(), bx = b.x(), by = b.y(), bz = b.z();
   // a^-1 b
@@ -91,19 +95,20 @@ hamilton::Quaternion<T> quaternion(Bytes& in) {
 
 }  // namespace fuzz
 
-#define FUZZ_CHECK(condition, value) \
-  ((condition) ? static_cast<void>(0) : ::fuzz::fail(#condition, __FILE__, __LINE__, static_cast<long double>(value)))
+#define FUZZ_CHECK(condition, value)  \
+  ((condition) ? static_cast<void>(0) \
+               : ::fuzz::fail(#condition, __FILE__, __LINE__, static_cast<long double>(value)))
 
 // The entry point: the first byte picks float or double, the rest goes to one<T>.
-#define HAMILTON_FUZZ_ENTRY(one)                                                    \
+#define HAMILTON_FUZZ_ENTRY(one)                                                      \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
-    fuzz::Bytes in(data, size);                                                     \
-    if (in.get<std::uint8_t>() & 1) {                                               \
-      one<float>(in);                                                               \
-    } else {                                                                        \
-      one<double>(in);                                                              \
-    }                                                                               \
-    return 0;                                                                       \
+    fuzz::Bytes in(data, size);                                                       \
+    if (in.get<std::uint8_t>() & 1) {                                                 \
+      one<float>(in);                                                                 \
+    } else {                                                                          \
+      one<double>(in);                                                                \
+    }                                                                                 \
+    return 0;                                                                         \
   }
 
 #endif  // HAMILTON_FUZZ_COMMON_HPP

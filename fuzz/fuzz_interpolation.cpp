@@ -7,9 +7,7 @@ namespace {
 template <class T>
 void one(fuzz::Bytes& in) {
   using U = hamilton::UnitQuaternion<T>;
-  const auto next = [&in] {
-    return fuzz::quaternion<T>(in).normalized();
-  };
+  const auto next = [&in] { return fuzz::quaternion<T>(in).normalized(); };
   const U a = next(), b = next();
   const T t = in.scalar<T>();
   const U s = hamilton::slerp(a, b, t);

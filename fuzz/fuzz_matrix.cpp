@@ -38,7 +38,8 @@ void one(fuzz::Bytes& in) {
   const U back = U::from_matrix(rm);
   // to_matrix rounds each entry (a few eps); scaling by a power of two is exact unless
   // it reaches the subnormals, where precision goes: skip those.
-  if (std::fabs(s) < T(1) && std::fabs(s) < std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() * 64)
+  if (std::fabs(s) < T(1) &&
+      std::fabs(s) < std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() * 64)
     return;
   const long double angle = fuzz::angle_between(back, r);
   FUZZ_CHECK(angle <= 16 * std::numeric_limits<T>::epsilon(), angle);

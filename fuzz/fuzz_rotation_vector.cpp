@@ -19,7 +19,8 @@ void one(fuzz::Bytes& in) {
     if (!fuzz::finite(r)) continue;
     const hamilton::Vector3<T> w = r.to_rotation_vector();
     FUZZ_CHECK(fuzz::finite(w), 0);
-    const long double len = std::sqrt((long double)w[0] * w[0] + (long double)w[1] * w[1] + (long double)w[2] * w[2]);
+    const long double len =
+        std::sqrt((long double)w[0] * w[0] + (long double)w[1] * w[1] + (long double)w[2] * w[2]);
     FUZZ_CHECK(len <= 3.14159265358979323846L * (1 + 4 * eps), len);
     const long double angle = fuzz::angle_between(U::from_rotation_vector(w), r);
     FUZZ_CHECK(angle <= 16 * eps, angle);
@@ -31,7 +32,8 @@ void one(fuzz::Bytes& in) {
   if (std::isfinite(n) && n > 1e-3L && n < 1e3L) {
     const hamilton::Quaternion<T> e = hamilton::exp(hamilton::log(p));
     long double worst = 0;
-    for (int i = 0; i < 4; ++i) worst = std::fmax(worst, std::fabs((long double)e.data()[i] - p.data()[i]));
+    for (int i = 0; i < 4; ++i)
+      worst = std::fmax(worst, std::fabs((long double)e.data()[i] - p.data()[i]));
     FUZZ_CHECK(worst <= 64 * eps * n, worst / (eps * n));
   }
 }

@@ -15,8 +15,10 @@ void one(fuzz::Bytes& in) {
   FUZZ_CHECK(fuzz::norm_error(q) <= 4, fuzz::norm_error(q));
   // Directions in long double, scaled first so nothing overflows.
   long double ua[3], ub[3];
-  const auto unit = [](const hamilton::Vector3<T>& v, long double (&u)[3]) {
-    const long double m = std::fmax(std::fabs((long double)v[0]), std::fmax(std::fabs((long double)v[1]), std::fabs((long double)v[2])));
+  const auto unit = [](const hamilton::Vector3<T>& v, long double(&u)[3]) {
+    const long double m =
+        std::fmax(std::fabs((long double)v[0]),
+                  std::fmax(std::fabs((long double)v[1]), std::fabs((long double)v[2])));
     if (m == 0) return false;
     long double s = 0;
     for (std::size_t i = 0; i < 3; ++i) s += (v[i] / m) * (v[i] / m);

@@ -61,7 +61,8 @@ std::array<double, M * N> jacobian_fd(const F& f, const Point<N>& x) {
     xm[c] -= h;
     const Out<M, long double> yp = f(xp);
     const Out<M, long double> ym = f(xm);
-    for (std::size_t r = 0; r < M; ++r) j[r * N + c] = static_cast<double>((yp[r] - ym[r]) / (2 * h));
+    for (std::size_t r = 0; r < M; ++r)
+      j[r * N + c] = static_cast<double>((yp[r] - ym[r]) / (2 * h));
   }
   return j;
 }
@@ -155,16 +156,22 @@ Point<N> random_point(std::mt19937_64& rng, double scale) {
 
 TEST_CASE("from_rotation_vector differentiates at zero, at small angles and beyond", "[autodiff]") {
   check_jacobian<4, 3>("from_rotation_vector at 0", from_rotation_vector, Point<3>{0, 0, 0});
-  check_jacobian<4, 3>("from_rotation_vector at 1e-9", from_rotation_vector, Point<3>{1e-9, -2e-9, 3e-9});
-  check_jacobian<4, 3>("from_rotation_vector at 1e-5", from_rotation_vector, Point<3>{1e-5, 2e-5, -1e-5});
+  check_jacobian<4, 3>("from_rotation_vector at 1e-9", from_rotation_vector,
+                       Point<3>{1e-9, -2e-9, 3e-9});
+  check_jacobian<4, 3>("from_rotation_vector at 1e-5", from_rotation_vector,
+                       Point<3>{1e-5, 2e-5, -1e-5});
   auto rng = test::rng(901);
-  for (int i = 0; i < 20; ++i) check_jacobian<4, 3>("from_rotation_vector random", from_rotation_vector, random_point<3>(rng, 1.0));
+  for (int i = 0; i < 20; ++i)
+    check_jacobian<4, 3>("from_rotation_vector random", from_rotation_vector,
+                         random_point<3>(rng, 1.0));
 }
 
 TEST_CASE("to_rotation_vector differentiates at the identity and near it", "[autodiff]") {
   check_jacobian<3, 4>("to_rotation_vector at 1", to_rotation_vector, Point<4>{1, 0, 0, 0});
-  check_jacobian<3, 4>("to_rotation_vector at 1 + 1e-9", to_rotation_vector, Point<4>{1, 1e-9, 2e-9, -1e-9});
-  check_jacobian<3, 4>("to_rotation_vector at 1 + 1e-5", to_rotation_vector, Point<4>{1, 1e-5, 2e-5, -1e-5});
+  check_jacobian<3, 4>("to_rotation_vector at 1 + 1e-9", to_rotation_vector,
+                       Point<4>{1, 1e-9, 2e-9, -1e-9});
+  check_jacobian<3, 4>("to_rotation_vector at 1 + 1e-5", to_rotation_vector,
+                       Point<4>{1, 1e-5, 2e-5, -1e-5});
   auto rng = test::rng(902);
   for (int i = 0; i < 20; ++i) {
     Point<4> q = random_point<4>(rng, 1.0);
@@ -173,7 +180,8 @@ TEST_CASE("to_rotation_vector differentiates at the identity and near it", "[aut
   }
 }
 
-TEST_CASE("compose, rotate and to_matrix differentiate at the identity and elsewhere", "[autodiff]") {
+TEST_CASE("compose, rotate and to_matrix differentiate at the identity and elsewhere",
+          "[autodiff]") {
   check_jacobian<4, 6>("compose at identity", compose, Point<6>{0, 0, 0, 0, 0, 0});
   check_jacobian<3, 6>("rotate at identity", rotate, Point<6>{0, 0, 0, 1, 2, 3});
   check_jacobian<9, 3>("to_matrix at identity", to_matrix, Point<3>{0, 0, 0});
@@ -202,11 +210,14 @@ TEST_CASE("quaternion exp and log differentiate at real quaternions and near the
   }
 }
 
-TEST_CASE("slerp differentiates in a, b and t, also for identical and nearby inputs", "[autodiff]") {
+TEST_CASE("slerp differentiates in a, b and t, also for identical and nearby inputs",
+          "[autodiff]") {
   check_jacobian<4, 7>("slerp a == b == 1", slerp, Point<7>{0, 0, 0, 0, 0, 0, 0.3});
   check_jacobian<4, 7>("slerp a == b", slerp, Point<7>{0.1, 0.2, 0.3, 0.1, 0.2, 0.3, 0.7});
-  check_jacobian<4, 7>("slerp 1e-9 apart", slerp, Point<7>{0.1, 0.2, 0.3, 0.1, 0.2, 0.3 + 1e-9, 0.4});
-  check_jacobian<4, 7>("slerp 1e-5 apart", slerp, Point<7>{0.1, 0.2, 0.3, 0.1, 0.2 + 1e-5, 0.3, 0.4});
+  check_jacobian<4, 7>("slerp 1e-9 apart", slerp,
+                       Point<7>{0.1, 0.2, 0.3, 0.1, 0.2, 0.3 + 1e-9, 0.4});
+  check_jacobian<4, 7>("slerp 1e-5 apart", slerp,
+                       Point<7>{0.1, 0.2, 0.3, 0.1, 0.2 + 1e-5, 0.3, 0.4});
   auto rng = test::rng(905);
   for (int i = 0; i < 20; ++i) {
     Point<7> x = random_point<7>(rng, 0.8);

@@ -13,8 +13,7 @@ using hamilton::Quaternion;
 using hamilton::UnitQuaternion;
 using hamilton::Vector3;
 
-TEST_CASE("Eigen vectors, matrices and expressions convert to hamilton's value types",
-          "[eigen]") {
+TEST_CASE("Eigen vectors, matrices and expressions convert to hamilton's value types", "[eigen]") {
   const Eigen::Vector3d e(1, 2, 3);
   const Vector3<double> v = e;
   CHECK(v == Vector3<double>{1, 2, 3});
@@ -88,7 +87,6 @@ TEST_CASE("Eigen::Map reads hamilton's storage without a copy", "[eigen]") {
   mv *= 2;
   CHECK(v == Vector3<double>{2, 4, 6});
 }
-
 
 TEST_CASE("the value types are plain arrays of scalars whatever the flags", "[eigen]") {
   // The layout static_asserts are in tests/static/constexpr_test.cpp (compiled twice, the

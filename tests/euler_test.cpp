@@ -42,9 +42,12 @@ struct M3 {
 M3 elementary(int axis, long double t) {
   const long double c = std::cos(t), s = std::sin(t);
   switch (axis) {
-    case 0: return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
-    case 1: return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
-    default: return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+    case 0:
+      return {{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+    case 1:
+      return {{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+    default:
+      return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
   }
 }
 M3 mul(const M3& a, const M3& b) {
@@ -59,7 +62,6 @@ M3 mul(const M3& a, const M3& b) {
   return r;
 }
 
-
 template <class T>
 Vector3<T> random_canonical_angles(std::mt19937_64& g, EulerAxes axes) {
   std::uniform_real_distribution<long double> outer(-pi_l, pi_l);
@@ -73,7 +75,8 @@ template <class T>
 bool in_canonical_range(const Vector3<T>& a, EulerAxes axes) {
   const T pi = static_cast<T>(pi_l);
   const bool outer = a[0] > -pi && a[0] <= pi && a[2] > -pi && a[2] <= pi;
-  const bool middle = is_proper(axes) ? (a[1] >= 0 && a[1] <= pi) : (a[1] >= -pi / 2 && a[1] <= pi / 2);
+  const bool middle =
+      is_proper(axes) ? (a[1] >= 0 && a[1] <= pi) : (a[1] >= -pi / 2 && a[1] <= pi / 2);
   return outer && middle && std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
 
@@ -88,7 +91,9 @@ constexpr ScipyCase scipy_cases[] = {
 #include "data/scipy_euler_cases.inc"
 };
 
-constexpr auto component_diff = [](const auto& a, const auto& b) { return test::rotation_diff(a, b); };
+constexpr auto component_diff = [](const auto& a, const auto& b) {
+  return test::rotation_diff(a, b);
+};
 }  // namespace
 
 TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24 conventions",
@@ -104,14 +109,16 @@ TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24
         const M3 r2 = elementary(letter(axes, 1), a[1]);
         const M3 r3 = elementary(letter(axes, 2), a[2]);
         // Intrinsic: R = R1 R2 R3; extrinsic: R = R3 R2 R1.
-        const M3 want = frame == EulerFrame::intrinsic ? mul(mul(r1, r2), r3) : mul(mul(r3, r2), r1);
+        const M3 want =
+            frame == EulerFrame::intrinsic ? mul(mul(r1, r2), r3) : mul(mul(r3, r2), r1);
         const Matrix3<T> got = UnitQuaternion<T>::from_euler(a, axes, frame).to_matrix();
         long double err = 0;
         for (std::size_t i = 0; i < 3; ++i) {
-          for (std::size_t j = 0; j < 3; ++j) err = std::fmax(err, std::fabs(got(i, j) - want.m[i][j]));
+          for (std::size_t j = 0; j < 3; ++j)
+            err = std::fmax(err, std::fabs(got(i, j) - want.m[i][j]));
         }
-        INFO(axes_name[static_cast<int>(axes)] << (frame == EulerFrame::intrinsic ? " intrinsic" : " extrinsic")
-                                              << " angles " << a);
+        INFO(axes_name[static_cast<int>(axes)]
+             << (frame == EulerFrame::intrinsic ? " intrinsic" : " extrinsic") << " angles " << a);
         CHECK(err <= 16 * test::eps<T>);
       }
     }
@@ -125,8 +132,9 @@ TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24
   CHECK(component_diff(zyx, xyz) <= 2 * test::eps<T>);
 }
 
-TEMPLATE_TEST_CASE("to_euler round-trips 10000 random rotations in every convention, in canonical ranges",
-                   "[euler]", float, double, long double) {
+TEMPLATE_TEST_CASE(
+    "to_euler round-trips 10000 random rotations in every convention, in canonical ranges",
+    "[euler]", float, double, long double) {
   using T = TestType;
   auto g = test::rng(41);
   for (const EulerAxes axes : all_axes) {
@@ -146,7 +154,8 @@ TEMPLATE_TEST_CASE("to_euler round-trips 10000 random rotations in every convent
         const T lock_distance = is_proper(axes) ? std::fmin(c[1], static_cast<T>(pi_l) - c[1])
                                                 : static_cast<T>(pi_l / 2) - std::fabs(c[1]);
         if (lock_distance > T(0.1) && std::fabs(c[0]) < T(3.1) && std::fabs(c[2]) < T(3.1)) {
-          const Vector3<T> back = UnitQuaternion<T>::from_euler(c, axes, frame).to_euler(axes, frame);
+          const Vector3<T> back =
+              UnitQuaternion<T>::from_euler(c, axes, frame).to_euler(axes, frame);
           CHECK((back - c).norm() <= 64 * test::eps<T>);
         }
       }
@@ -161,17 +170,18 @@ TEMPLATE_TEST_CASE("curated rotations round-trip in every convention", "[euler]"
   using U = UnitQuaternion<T>;
   const T h = static_cast<T>(std::sqrt(0.5L));
   const T tiny = T(1e-8);
-  const U cases[] = {
-      U::identity(),
-      U::from_wxyz(0, 1, 0, 0),                                     // pi about x
-      U::from_wxyz(0, 0, 1, 0),                                     // pi about y
-      U::from_wxyz(0, 0, 0, 1),                                     // pi about z
-      U::from_axis_angle(Vector3<T>{1, 2, 3}, tiny),                // 1e-8 rad
-      U::from_axis_angle(Vector3<T>{-1, 0, 2}, static_cast<T>(pi_l) - tiny),
-      U::from_wxyz(0, T(0.6), T(-0.8), 0),                          // w = 0
-      U::from_wxyz(T(-0.9), T(0.1), T(0.3), T(-0.2)),              // w < 0
-      U::from_wxyz(h, h, 0, 0), U::from_wxyz(h, 0, h, 0), U::from_wxyz(h, 0, 0, h),
-      U::from_wxyz(T(-1), 0, 0, 0)};
+  const U cases[] = {U::identity(),
+                     U::from_wxyz(0, 1, 0, 0),                       // pi about x
+                     U::from_wxyz(0, 0, 1, 0),                       // pi about y
+                     U::from_wxyz(0, 0, 0, 1),                       // pi about z
+                     U::from_axis_angle(Vector3<T>{1, 2, 3}, tiny),  // 1e-8 rad
+                     U::from_axis_angle(Vector3<T>{-1, 0, 2}, static_cast<T>(pi_l) - tiny),
+                     U::from_wxyz(0, T(0.6), T(-0.8), 0),             // w = 0
+                     U::from_wxyz(T(-0.9), T(0.1), T(0.3), T(-0.2)),  // w < 0
+                     U::from_wxyz(h, h, 0, 0),
+                     U::from_wxyz(h, 0, h, 0),
+                     U::from_wxyz(h, 0, 0, h),
+                     U::from_wxyz(T(-1), 0, 0, 0)};
   for (const EulerAxes axes : all_axes) {
     for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
       for (const U& q : cases) {
@@ -189,7 +199,8 @@ TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce
   using T = TestType;
   for (const EulerAxes axes : all_axes) {
     for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
-      const long double locks[] = {is_proper(axes) ? 0.0L : pi_l / 2, is_proper(axes) ? pi_l : -pi_l / 2};
+      const long double locks[] = {is_proper(axes) ? 0.0L : pi_l / 2,
+                                   is_proper(axes) ? pi_l : -pi_l / 2};
       for (const long double lock : locks) {
         for (const long double delta : {1e-3L, 1e-6L, 1e-7L, 1e-9L, 1e-12L, 1e-15L, 0.0L}) {
           for (const long double side : {-1.0L, 1.0L}) {
@@ -197,13 +208,14 @@ TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce
             const auto q = UnitQuaternion<T>::from_euler(a, axes, frame);
             const Vector3<T> e = q.to_euler(axes, frame);
             INFO(axes_name[static_cast<int>(axes)] << " lock " << static_cast<double>(lock)
-                                                  << " delta " << static_cast<double>(side * delta)
-                                                  << " angles " << e);
+                                                   << " delta " << static_cast<double>(side * delta)
+                                                   << " angles " << e);
             CHECK(std::isfinite(e[0]));
             CHECK(std::isfinite(e[1]));
             CHECK(std::isfinite(e[2]));
             // SciPy misses by up to 2e-7 rad here; the requirement is a few ulp.
-            CHECK(component_diff(UnitQuaternion<T>::from_euler(e, axes, frame), q) <= 8 * test::eps<T>);
+            CHECK(component_diff(UnitQuaternion<T>::from_euler(e, axes, frame), q) <=
+                  8 * test::eps<T>);
           }
         }
       }
@@ -224,7 +236,8 @@ TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce
     const Vector3<T> f = ql.to_euler(EulerAxes::ZYX, frame);
     CHECK(f[2] == 0);
     CHECK(std::fabs(f[1] - static_cast<T>(pi_l / 2)) <= 2 * test::eps<T>);
-    CHECK(component_diff(UnitQuaternion<T>::from_euler(f, EulerAxes::ZYX, frame), ql) <= 4 * test::eps<T>);
+    CHECK(component_diff(UnitQuaternion<T>::from_euler(f, EulerAxes::ZYX, frame), ql) <=
+          4 * test::eps<T>);
   }
 }
 
@@ -235,11 +248,12 @@ TEST_CASE("to_euler agrees with SciPy 1.10's as_euler on the committed table", "
     const auto q = UnitQuaternion<double>::from_wxyz(c.w, c.x, c.y, c.z);
     const Vector3<double> e = q.to_euler(c.axes, frame);
     const Vector3<double> s{c.a0, c.a1, c.a2};
-    INFO(axes_name[static_cast<int>(c.axes)] << (c.extrinsic ? " extrinsic" : " intrinsic")
-                                            << " q " << q << " ours " << e << " scipy " << s);
+    INFO(axes_name[static_cast<int>(c.axes)] << (c.extrinsic ? " extrinsic" : " intrinsic") << " q "
+                                             << q << " ours " << e << " scipy " << s);
     // Both triples are the rotation (SciPy's to its own accuracy, 1e-7 near the lock).
     CHECK(component_diff(UnitQuaternion<double>::from_euler(s, c.axes, frame), q) <= 2e-7);
-    CHECK(component_diff(UnitQuaternion<double>::from_euler(e, c.axes, frame), q) <= 8 * test::eps<double>);
+    CHECK(component_diff(UnitQuaternion<double>::from_euler(e, c.axes, frame), q) <=
+          8 * test::eps<double>);
     if (c.locked) {
       // Same split as SciPy (third angle 0, the first takes the coupled rotation); SciPy's
       // middle angle is itself off by up to 1e-7 there, ours is the rotation's.
@@ -272,7 +286,8 @@ TEMPLATE_TEST_CASE("small middle angles keep their relative accuracy", "[euler]"
       for (const long double tiny : {1e-6L, 1e-10L, 1e-14L, 1e-20L, 1e-30L}) {
         const Vector3<T> a{0, static_cast<T>(tiny), 0};
         const Vector3<T> e = UnitQuaternion<T>::from_euler(a, axes, frame).to_euler(axes, frame);
-        INFO(axes_name[static_cast<int>(axes)] << " middle " << static_cast<double>(tiny) << " -> " << e);
+        INFO(axes_name[static_cast<int>(axes)] << " middle " << static_cast<double>(tiny) << " -> "
+                                               << e);
         CHECK(std::fabs(e[1] - tiny) <= 4 * test::eps<T> * tiny);
         CHECK(e[0] == 0);
         CHECK(e[2] == 0);

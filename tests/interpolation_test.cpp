@@ -30,7 +30,8 @@ using test::pi_l;
 // the part of b orthogonal to a. The inputs are used exactly as given (exact in long
 // double): near b == -a the arc is fixed by a + b, which must not be perturbed.
 template <class T>
-test::RefQuat ref_slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, long double t, bool shorter) {
+test::RefQuat ref_slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, long double t,
+                        bool shorter) {
   long double av[4] = {a.w(), a.x(), a.y(), a.z()};
   long double bv[4] = {b.w(), b.x(), b.y(), b.z()};
   long double dotab = 0, aa = 0;
@@ -69,10 +70,9 @@ long double diff_ref(const UnitQuaternion<T>& q, const test::RefQuat& r) {
 // | |q| - 1 | in ulps of T next to 1: eps/2 below 1, eps above.
 template <class T>
 long double norm_error_ulps(const UnitQuaternion<T>& q) {
-  const long double n = std::sqrt(static_cast<long double>(q.w()) * q.w() +
-                                  static_cast<long double>(q.x()) * q.x() +
-                                  static_cast<long double>(q.y()) * q.y() +
-                                  static_cast<long double>(q.z()) * q.z());
+  const long double n =
+      std::sqrt(static_cast<long double>(q.w()) * q.w() + static_cast<long double>(q.x()) * q.x() +
+                static_cast<long double>(q.y()) * q.y() + static_cast<long double>(q.z()) * q.z());
   const long double ulp = n < 1 ? test::eps<T> / 2 : test::eps<T>;
   return std::fabs(n - 1) / ulp;
 }
@@ -95,8 +95,9 @@ double ks_distance_from_uniform_rotation_angles(std::vector<T> angles) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("slerp is the long-double textbook formula and (b a^-1)^t a, over the whole angle range",
-                   "[interpolation]", float, double, long double) {
+TEMPLATE_TEST_CASE(
+    "slerp is the long-double textbook formula and (b a^-1)^t a, over the whole angle range",
+    "[interpolation]", float, double, long double) {
   using T = TestType;
   auto g = test::rng(60);
   std::uniform_real_distribution<long double> tdist(0.0L, 1.0L);
@@ -104,9 +105,10 @@ TEMPLATE_TEST_CASE("slerp is the long-double textbook formula and (b a^-1)^t a, 
   for (int n = 0; n < 20000; ++n) {
     const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     // Angles between a and b spread over the whole range, not only the typical ones.
-    const auto b = n % 2 ? test::random_unit_quaternion<UnitQuaternion<T>>(g)
-                         : a * UnitQuaternion<T>::from_axis_angle(
-                                   Vector3<T>{1, -2, 3}, static_cast<T>(std::pow(10.0L, -12.0L * tdist(g))));
+    const auto b =
+        n % 2 ? test::random_unit_quaternion<UnitQuaternion<T>>(g)
+              : a * UnitQuaternion<T>::from_axis_angle(
+                        Vector3<T>{1, -2, 3}, static_cast<T>(std::pow(10.0L, -12.0L * tdist(g))));
     const long double t = tdist(g);
     const auto q = hamilton::slerp(a, b, static_cast<T>(t));
     const long double err = diff_ref(q, ref_slerp(a, b, static_cast<T>(t), true));
@@ -116,11 +118,15 @@ TEMPLATE_TEST_CASE("slerp is the long-double textbook formula and (b a^-1)^t a, 
     CHECK(norm_error_ulps(q) <= 2);
     // The seed's form with hamilton's pow: (b a^-1)^t a, b on a's side.
     const auto bb = hamilton::dot(a, b) < 0 ? -b : b;
-    CHECK(rotation_diff(hamilton::pow(bb * a.inverse(), static_cast<T>(t)) * a, q) <= 16 * test::eps<T>);
+    CHECK(rotation_diff(hamilton::pow(bb * a.inverse(), static_cast<T>(t)) * a, q) <=
+          16 * test::eps<T>);
   }
-  std::printf("slerp %-11s worst component error vs long double: %.3Lf eps, worst |q| - 1: %.3Lf ulp\n",
-              std::is_same_v<T, float> ? "float" : std::is_same_v<T, double> ? "double" : "long double",
-              worst / test::eps<T>, worst_norm);
+  std::printf(
+      "slerp %-11s worst component error vs long double: %.3Lf eps, worst |q| - 1: %.3Lf ulp\n",
+      std::is_same_v<T, float>    ? "float"
+      : std::is_same_v<T, double> ? "double"
+                                  : "long double",
+      worst / test::eps<T>, worst_norm);
 }
 
 TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -q, nearby inputs",
@@ -129,15 +135,18 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
   using U = UnitQuaternion<T>;
   auto g = test::rng(61);
   for (int n = 0; n < 2000; ++n) {
-    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g),
+               b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     CHECK(hamilton::slerp(a, b, T(0)) == a);
     CHECK(hamilton::slerp(a, b, T(1)) == b);
     for (const long double t : {-1.0L, -0.25L, 1.5L, 3.0L}) {
-      CHECK(diff_ref(hamilton::slerp(a, b, static_cast<T>(t)), ref_slerp(a, b, static_cast<T>(t), true)) <=
+      CHECK(diff_ref(hamilton::slerp(a, b, static_cast<T>(t)),
+                     ref_slerp(a, b, static_cast<T>(t), true)) <=
             8 * test::eps<T> * std::fabs(t) + 4 * test::eps<T>);
     }
     // a and -a are the same rotation: slerp stays there.
-    for (const T t : {T(0.3), T(0.5), T(2)}) CHECK(rotation_diff(hamilton::slerp(a, -a, t), a) <= 2 * test::eps<T>);
+    for (const T t : {T(0.3), T(0.5), T(2)})
+      CHECK(rotation_diff(hamilton::slerp(a, -a, t), a) <= 2 * test::eps<T>);
   }
   // Nearly equal inputs: unit to 2 ulp and at the right fraction of the (tiny) angle.
   for (const long double gap : {1e-6L, 1e-9L, 1e-12L, 1e-15L, 1e-20L}) {
@@ -168,10 +177,13 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
     }
   }
   // Equal steps in t give equal angles: constant angular velocity.
-  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-  const T step = hamilton::angular_distance(hamilton::slerp(a, b, T(0)), hamilton::slerp(a, b, T(1) / T(10)));
+  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g),
+          b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+  const T step =
+      hamilton::angular_distance(hamilton::slerp(a, b, T(0)), hamilton::slerp(a, b, T(1) / T(10)));
   for (int i = 1; i < 10; ++i) {
-    const T ai = hamilton::angular_distance(hamilton::slerp(a, b, T(i) / T(10)), hamilton::slerp(a, b, T(i + 1) / T(10)));
+    const T ai = hamilton::angular_distance(hamilton::slerp(a, b, T(i) / T(10)),
+                                            hamilton::slerp(a, b, T(i + 1) / T(10)));
     CHECK(std::fabs(ai - step) <= 32 * test::eps<T>);
   }
 }
@@ -180,8 +192,9 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
 // 1.9e-42 between a and b gave NaN in float (1/(d e) overflowed), and a finite t whose
 // t theta overflows gave NaN. Both now give unit results; the first the interpolant of
 // the chord to rounding.
-TEMPLATE_TEST_CASE("slerp of subnormal gaps and of t so large that t theta overflows is finite and unit",
-                   "[interpolation]", float, double) {
+TEMPLATE_TEST_CASE(
+    "slerp of subnormal gaps and of t so large that t theta overflows is finite and unit",
+    "[interpolation]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   const T tiny = std::numeric_limits<T>::denorm_min() * T(1000);
@@ -214,7 +227,8 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
   using U = UnitQuaternion<T>;
   auto g = test::rng(62);
   for (int n = 0; n < 5000; ++n) {
-    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g),
+               b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const T t = T(0.37);
     CHECK(diff_ref(hamilton::slerp_long(a, b, t), ref_slerp(a, b, t, false)) <= 8 * test::eps<T>);
     const U m = hamilton::nlerp(a, b, t);
@@ -224,7 +238,8 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
     const Quaternion<T> c = m.quaternion() - a.quaternion() * hamilton::dot(m, a);
     const Quaternion<T> p = bb.quaternion() - a.quaternion() * hamilton::dot(bb, a);
     const T pn = p.norm();
-    if (pn > T(1e-3)) CHECK((c - p * (hamilton::dot(c, p) / (pn * pn))).norm() <= 16 * test::eps<T>);
+    if (pn > T(1e-3))
+      CHECK((c - p * (hamilton::dot(c, p) / (pn * pn))).norm() <= 16 * test::eps<T>);
     CHECK(hamilton::nlerp(a, b, T(0)) == a);
     CHECK(hamilton::nlerp(a, b, T(1)) == b);
   }
@@ -232,8 +247,9 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
   // nothing cancelling in the part of b orthogonal to a.
   for (const long double gap : {1e-4L, 1e-8L}) {
     const U a0 = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-    const U b0 = U::unchecked(-(a0 * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(gap))).quaternion());
-    const long double total = 2 * pi_l - gap;  // rotation angle swept by the long arc
+    const U b0 = U::unchecked(
+        -(a0 * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(gap))).quaternion());
+    const long double total = 2 * pi_l - gap;           // rotation angle swept by the long arc
     if (b0.quaternion() == -a0.quaternion()) continue;  // the gap rounded away (float, 1e-8)
     for (const long double t : {0.25L, 0.5L}) {
       const U q = hamilton::slerp_long(a0, b0, static_cast<T>(t));
@@ -246,7 +262,8 @@ TEMPLATE_TEST_CASE("slerp_long follows the arc given; nlerp the same path at une
   // Antipodal 4-vectors: the documented arc through a * i.
   const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
   const U h = hamilton::slerp_long(a, -a, T(0.5));
-  CHECK(rotation_diff(h, U::unchecked(a.quaternion() * Quaternion<T>{0, 1, 0, 0})) <= 4 * test::eps<T>);
+  CHECK(rotation_diff(h, U::unchecked(a.quaternion() * Quaternion<T>{0, 1, 0, 0})) <=
+        4 * test::eps<T>);
   // The lag of nlerp for a half-turn: 0.142 rad of rotation angle near t = 0.24 (closed
   // form: t pi - 2 atan(t / (1 - t))).
   const U id{};
@@ -264,11 +281,13 @@ TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate f
   using U = UnitQuaternion<T>;
   auto g = test::rng(63);
   for (int n = 0; n < 10000; ++n) {
-    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    const auto a = test::random_unit_quaternion<UnitQuaternion<T>>(g),
+               b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     // Reference: 2 atan2(|v|, |w|) of a^-1 b, in long double from the components.
     const test::RefQuat ra{a.w(), -a.x(), -a.y(), -a.z()}, rb{b.w(), b.x(), b.y(), b.z()};
     const test::RefQuat r = test::ref_mul(ra, rb);
-    const long double want = 2 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::fabs(r.w));
+    const long double want =
+        2 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::fabs(r.w));
     CHECK(std::fabs(hamilton::angular_distance(a, b) - want) <= 16 * test::eps<T>);
     CHECK(hamilton::angular_distance(a, b) == hamilton::angular_distance(a, -b));
   }
@@ -276,18 +295,22 @@ TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate f
     const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     const U b = a * U::from_axis_angle(Vector3<T>{2, -1, 1}, static_cast<T>(ang));
     INFO("angle " << static_cast<double>(ang));
-    CHECK(std::fabs(hamilton::angular_distance(a, b) - ang) <= 8 * test::eps<T> * std::fmax(ang, 1.0L));
-    if (ang < 1e-3L) CHECK(std::fabs(hamilton::angular_distance(a, b) / ang - 1) <= 1e-4L + 64 * test::eps<T> / ang);
+    CHECK(std::fabs(hamilton::angular_distance(a, b) - ang) <=
+          8 * test::eps<T> * std::fmax(ang, 1.0L));
+    if (ang < 1e-3L)
+      CHECK(std::fabs(hamilton::angular_distance(a, b) / ang - 1) <=
+            1e-4L + 64 * test::eps<T> / ang);
   }
   for (const long double ang : {1e-8L, 1e-20L, 1e-35L}) {  // from the identity: relative accuracy
     const U b = U::from_axis_angle(Vector3<T>{0, 3, 4}, static_cast<T>(ang));
-    CHECK(std::fabs(hamilton::angular_distance(U{}, b) / static_cast<T>(ang) - 1) <= 4 * test::eps<T>);
+    CHECK(std::fabs(hamilton::angular_distance(U{}, b) / static_cast<T>(ang) - 1) <=
+          4 * test::eps<T>);
   }
   CHECK(hamilton::angular_distance(U{}, U{}) == 0);
 }
 
-TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[interpolation]", float, double,
-                   long double) {
+TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[interpolation]", float,
+                   double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(64);
@@ -298,7 +321,8 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
     std::vector<T> ws;
     const int count = 2 + n % 30;
     for (int i = 0; i < count; ++i) {
-      U q = centre * U::from_rotation_vector(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
+      U q = centre *
+            U::from_rotation_vector(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
       if (i % 3 == 0) q = -q;  // signs must not matter
       qs.push_back(q);
       ws.push_back(wdist(g));
@@ -312,8 +336,8 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<long double, 4, 4>> es(m);
     const Eigen::Matrix<long double, 4, 1> top = es.eigenvectors().col(3);
-    const U want = U::from_wxyz(static_cast<T>(top(0)), static_cast<T>(top(1)), static_cast<T>(top(2)),
-                                static_cast<T>(top(3)));
+    const U want = U::from_wxyz(static_cast<T>(top(0)), static_cast<T>(top(1)),
+                                static_cast<T>(top(2)), static_cast<T>(top(3)));
     CHECK(rotation_diff(avg, want) <= 64 * test::eps<T>);
     CHECK(avg.w() >= 0);
     // Flipping every sign changes nothing.
@@ -323,13 +347,16 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
   }
   // Closed forms: one rotation; two rotations average to slerp's midpoint (the chordal
   // mean of two is the normalised sum); equal weights == no weights.
-  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g), b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g),
+          b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
   const std::array<U, 1> one{a};
   CHECK(rotation_diff(hamilton::average<T>(one), a) <= 2 * test::eps<T>);
   const std::array<U, 2> two{a, b};
-  CHECK(rotation_diff(hamilton::average<T>(two), hamilton::slerp(a, b, T(0.5))) <= 16 * test::eps<T>);
+  CHECK(rotation_diff(hamilton::average<T>(two), hamilton::slerp(a, b, T(0.5))) <=
+        16 * test::eps<T>);
   const std::array<T, 2> w2{T(3), T(3)};
-  CHECK(rotation_diff(hamilton::average<T>(two, w2), hamilton::average<T>(two)) <= 8 * test::eps<T>);
+  CHECK(rotation_diff(hamilton::average<T>(two, w2), hamilton::average<T>(two)) <=
+        8 * test::eps<T>);
   const std::array<T, 2> w10{T(1), T(0)};
   CHECK(rotation_diff(hamilton::average<T>(two, w10), a) <= 4 * test::eps<T>);
   CHECK(hamilton::average<T>(std::span<const U>{}) == U::identity());  // documented
@@ -337,7 +364,8 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
   CHECK(hamilton::average<T>(two, w00) == U::identity());
 }
 
-TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi", "[interpolation]") {
+TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi",
+          "[interpolation]") {
   // Kolmogorov-Smirnov against F(t) = (t - sin t) / pi with N = 100000 draws from a fixed
   // seed; the 1% critical value of D is 1.628 / sqrt(N) = 0.00515.
   std::mt19937_64 g(test::seed());
@@ -352,13 +380,15 @@ TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi"
     CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<double>);
   }
   const double d = ks_distance_from_uniform_rotation_angles(angles);
-  std::printf("random rotations: KS distance of the angle distribution %.5f (1%% critical 0.00515)\n", d);
+  std::printf(
+      "random rotations: KS distance of the angle distribution %.5f (1%% critical 0.00515)\n", d);
   CHECK(d < 1.628 / std::sqrt(static_cast<double>(n)));
   // Components have mean 0 (standard error 1 / (2 sqrt(N)) = 0.0016; 5 sigma).
   for (const double m : mean) CHECK(std::fabs(m) < 0.008);
   // Reproducible: the same seed gives the same rotations.
   std::mt19937_64 g1(7), g2(7);
-  for (int i = 0; i < 100; ++i) CHECK(UnitQuaternion<double>::random(g1) == UnitQuaternion<double>::random(g2));
+  for (int i = 0; i < 100; ++i)
+    CHECK(UnitQuaternion<double>::random(g1) == UnitQuaternion<double>::random(g2));
   // float, and a generator with an odd range (minstd_rand: [1, 2^31 - 2]), pass the same
   // Kolmogorov-Smirnov test.
   std::minstd_rand small(test::seed() % 2147483647u);
@@ -369,21 +399,23 @@ TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi"
   CHECK(df < 1.628 / std::sqrt(static_cast<double>(n)));
 }
 
-TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular velocity", "[interpolation]",
-                   float, double, long double) {
+TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular velocity",
+                   "[interpolation]", float, double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(65);
   std::vector<U> keys;
   for (int i = 0; i < 6; ++i) {
     U k = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-    if (i > 0) k = keys.back() * U::from_rotation_vector(Vector3<T>{T(0.4) * T(i % 3), T(-0.3), T(0.5)});
+    if (i > 0)
+      k = keys.back() * U::from_rotation_vector(Vector3<T>{T(0.4) * T(i % 3), T(-0.3), T(0.5)});
     if (i % 2) k = -k;  // the spline takes the shorter way regardless
     keys.push_back(k);
   }
   const std::span<const U> ks(keys);
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    CHECK(rotation_diff(hamilton::squad_spline(ks, static_cast<T>(i)), keys[i]) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(hamilton::squad_spline(ks, static_cast<T>(i)), keys[i]) <=
+          8 * test::eps<T>);
   }
   // Angular velocity by central differences on each side of each inner key: the one-sided
   // estimates agree to O(h) (a kink would show as an O(1) jump).
@@ -396,7 +428,8 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
   for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
     const Vector3<T> before = omega(static_cast<T>(i) - h), after = omega(static_cast<T>(i) + h);
     INFO("key " << i << ": omega before " << before << " after " << after);
-    CHECK((before - after).norm() <= T(50) * h * std::fmax(T(1), before.norm()) + (std::is_same_v<T, float> ? T(0.02) : T(0)));
+    CHECK((before - after).norm() <=
+          T(50) * h * std::fmax(T(1), before.norm()) + (std::is_same_v<T, float> ? T(0.02) : T(0)));
   }
   CHECK(hamilton::squad_spline(std::span<const U>{}, T(1)) == U::identity());
   CHECK(hamilton::squad_spline(ks, T(-1)) == keys[0]);
@@ -407,8 +440,8 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
 // no multiple of any register width, with every input the vector kernel hands back to
 // slerp mixed in at random positions: the ends, t outside [0, 1], NaN t, b = a, b = -a,
 // gaps too small for the plain norm, NaN components.
-TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs included", "[interpolation][batch]",
-                   float, double, long double) {
+TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs included",
+                   "[interpolation][batch]", float, double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(70);
@@ -423,16 +456,35 @@ TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs includ
     b[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     t[i] = static_cast<T>(tdist(g));
     switch (kind(g)) {
-      case 0: t[i] = T(0); break;
-      case 1: t[i] = T(1); break;
-      case 2: t[i] = T(-0.5); break;
-      case 3: t[i] = T(1.5); break;
-      case 4: t[i] = std::numeric_limits<T>::quiet_NaN(); break;
-      case 5: b[i] = a[i]; break;
-      case 6: b[i] = -a[i]; break;
-      case 7: b[i] = a[i] * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(1e-30L)); break;
-      case 8: b[i] = U::unchecked(Quaternion<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0}); break;
-      default: continue;
+      case 0:
+        t[i] = T(0);
+        break;
+      case 1:
+        t[i] = T(1);
+        break;
+      case 2:
+        t[i] = T(-0.5);
+        break;
+      case 3:
+        t[i] = T(1.5);
+        break;
+      case 4:
+        t[i] = std::numeric_limits<T>::quiet_NaN();
+        break;
+      case 5:
+        b[i] = a[i];
+        break;
+      case 6:
+        b[i] = -a[i];
+        break;
+      case 7:
+        b[i] = a[i] * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(1e-30L));
+        break;
+      case 8:
+        b[i] = U::unchecked(Quaternion<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0});
+        break;
+      default:
+        continue;
     }
     ++special;
   }
@@ -443,7 +495,8 @@ TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs includ
     const bool same = std::memcmp(&want, &out[i], sizeof want) == 0;
     if (!same) {
       ++mismatches;
-      INFO("element " << i << ": a " << a[i] << " b " << b[i] << " t " << t[i] << " batch " << out[i] << " slerp " << want);
+      INFO("element " << i << ": a " << a[i] << " b " << b[i] << " t " << t[i] << " batch "
+                      << out[i] << " slerp " << want);
       CHECK(same);
     }
   }

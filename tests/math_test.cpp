@@ -35,7 +35,9 @@ struct MaxError {
   long long count = 0;
   long long identical = 0;
   // Percentage of results bit-identical to std:: (the rest differ by the reported ulps).
-  [[nodiscard]] double same() const { return count ? 100.0 * static_cast<double>(identical) / static_cast<double>(count) : 0.0; }
+  [[nodiscard]] double same() const {
+    return count ? 100.0 * static_cast<double>(identical) / static_cast<double>(count) : 0.0;
+  }
   void add(long double err, long double x) {
     ++count;
     if (err == 0) ++identical;
@@ -100,12 +102,14 @@ TEMPLATE_TEST_CASE("constexpr sin and cos are within 1 ulp of std for every fini
     es_wide.add(test::ulp_distance(hd::sin_ce(b), std::sin(b)), b);
     ec_wide.add(test::ulp_distance(hd::cos_ce(b), std::cos(b)), b);
   }
-  std::printf("sin   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all"
-              " (identical: %.2f%%, %.2f%%)\n",
-              type_name<T>(), es_small.ulps, es_wide.ulps, es_small.same(), es_wide.same());
-  std::printf("cos   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all"
-              " (identical: %.2f%%, %.2f%%)\n",
-              type_name<T>(), ec_small.ulps, ec_wide.ulps, ec_small.same(), ec_wide.same());
+  std::printf(
+      "sin   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all"
+      " (identical: %.2f%%, %.2f%%)\n",
+      type_name<T>(), es_small.ulps, es_wide.ulps, es_small.same(), es_wide.same());
+  std::printf(
+      "cos   %-11s max error vs std: %.3Lf ulp for |x| < 2^20, %.3Lf ulp over all"
+      " (identical: %.2f%%, %.2f%%)\n",
+      type_name<T>(), ec_small.ulps, ec_wide.ulps, ec_small.same(), ec_wide.same());
   CHECK(es_small.ulps <= 1.0L);
   CHECK(ec_small.ulps <= 1.0L);
   CHECK(es_wide.ulps <= 1.0L);
@@ -158,17 +162,26 @@ TEMPLATE_TEST_CASE("constexpr atan2 is within 1 ulp of std and follows its rules
     const T yw = log_uniform<T>(g, lo, hi), xw = log_uniform<T>(g, lo, hi);
     wide.add(test::ulp_distance(hd::atan2_ce(yw, xw), std::atan2(yw, xw)), yw / xw);
   }
-  std::printf("atan2 %-11s max error vs std: %.3Lf ulp for |x|,|y| in [2^-20, 2^20], %.3Lf ulp"
-              " over all (identical: %.2f%%, %.2f%%)\n",
-              type_name<T>(), near.ulps, wide.ulps, near.same(), wide.same());
+  std::printf(
+      "atan2 %-11s max error vs std: %.3Lf ulp for |x|,|y| in [2^-20, 2^20], %.3Lf ulp"
+      " over all (identical: %.2f%%, %.2f%%)\n",
+      type_name<T>(), near.ulps, wide.ulps, near.same(), wide.same());
   CHECK(near.ulps <= 1.0L);
   CHECK(wide.ulps <= 1.0L);
 
   // Every combination of signed zeros, infinities and ordinary values: same value and
   // same sign as std::atan2.
   const T inf = std::numeric_limits<T>::infinity();
-  const T specials[] = {T(0), T(-0.0), T(1), T(-1), T(3), T(-3), inf, -inf,
-                        std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::max()};
+  const T specials[] = {T(0),
+                        T(-0.0),
+                        T(1),
+                        T(-1),
+                        T(3),
+                        T(-3),
+                        inf,
+                        -inf,
+                        std::numeric_limits<T>::denorm_min(),
+                        std::numeric_limits<T>::max()};
   for (const T y : specials) {
     for (const T x : specials) {
       const T got = hd::atan2_ce(y, x);
@@ -182,8 +195,8 @@ TEMPLATE_TEST_CASE("constexpr atan2 is within 1 ulp of std and follows its rules
   CHECK(std::isnan(hd::atan2_ce(T(1), std::numeric_limits<T>::quiet_NaN())));
 }
 
-TEMPLATE_TEST_CASE("constexpr exp and log are within 1 ulp of std over their whole range",
-                   "[math]", float, double, long double) {
+TEMPLATE_TEST_CASE("constexpr exp and log are within 1 ulp of std over their whole range", "[math]",
+                   float, double, long double) {
   using T = TestType;
   auto g = test::rng(4);
   MaxError ee, el;
@@ -228,9 +241,18 @@ TEMPLATE_TEST_CASE("constexpr exp and log are within 1 ulp of std over their who
 namespace {
 // Inputs evaluated both at compile time and at run time, for each scalar type.
 template <class T>
-constexpr std::array<T, 12> probe = {
-    T(0), T(1e-30), T(1e-8), T(0.5), T(0.7853981633974483), T(1), T(2.5), T(-3.141592653589793),
-    T(10), T(12345.678), T(-1e22), T(1e30)};
+constexpr std::array<T, 12> probe = {T(0),
+                                     T(1e-30),
+                                     T(1e-8),
+                                     T(0.5),
+                                     T(0.7853981633974483),
+                                     T(1),
+                                     T(2.5),
+                                     T(-3.141592653589793),
+                                     T(10),
+                                     T(12345.678),
+                                     T(-1e22),
+                                     T(1e30)};
 
 template <class T>
 constexpr auto probe_results = [] {

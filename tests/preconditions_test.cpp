@@ -62,7 +62,8 @@ TEST_CASE("indices past the dimension are reported and read the last entry", "[p
   CHECK(got == 3);  // column 2
 }
 
-TEST_CASE("average reports bad weights and still returns its documented result", "[preconditions]") {
+TEST_CASE("average reports bad weights and still returns its documented result",
+          "[preconditions]") {
   using U = UnitQuaternion<double>;
   const U a = U::from_axis_angle(Vector3<double>{0, 0, 1}, 0.2);
   const U b = U::from_axis_angle(Vector3<double>{0, 0, 1}, 1.0);

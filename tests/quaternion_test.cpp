@@ -28,8 +28,7 @@ template <class T>
 Quaternion<T> random_integer_quaternion(std::mt19937_64& g) {
   constexpr int limit = std::is_same_v<T, float> ? 20 : 50;
   std::uniform_int_distribution<int> d(-limit, limit);
-  return {static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g)),
-          static_cast<T>(d(g))};
+  return {static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g))};
 }
 
 template <class T>
@@ -65,8 +64,8 @@ TEMPLATE_TEST_CASE("Hamilton's multiplication table holds: i^2 = j^2 = k^2 = ijk
   CHECK(k * one == k);
 }
 
-TEMPLATE_TEST_CASE("the product is associative but not commutative", "[quaternion]", float,
-                   double, long double) {
+TEMPLATE_TEST_CASE("the product is associative but not commutative", "[quaternion]", float, double,
+                   long double) {
   using T = TestType;
   auto g = test::rng(10);
   for (int n = 0; n < 1000; ++n) {
@@ -87,8 +86,8 @@ TEMPLATE_TEST_CASE("the product is associative but not commutative", "[quaternio
   }
 }
 
-TEMPLATE_TEST_CASE("conj(ab) = conj(b) conj(a) and |ab| = |a||b|", "[quaternion]", float,
-                   double, long double) {
+TEMPLATE_TEST_CASE("conj(ab) = conj(b) conj(a) and |ab| = |a||b|", "[quaternion]", float, double,
+                   long double) {
   using T = TestType;
   auto g = test::rng(11);
   for (int n = 0; n < 1000; ++n) {

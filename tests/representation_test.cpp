@@ -21,7 +21,6 @@ namespace {
 
 using test::pi_l;
 
-
 template <class T>
 long double component_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
   long double m = 0;
@@ -56,8 +55,9 @@ Vector3<T> random_unit(std::mt19937_64& g) {
 using test::rotation_diff;
 }  // namespace
 
-TEMPLATE_TEST_CASE("from_rotation_vector is exp of v/2 for every length, on both sides of the series threshold",
-                   "[representation]", float, double, long double) {
+TEMPLATE_TEST_CASE(
+    "from_rotation_vector is exp of v/2 for every length, on both sides of the series threshold",
+    "[representation]", float, double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(30);
@@ -92,7 +92,8 @@ TEMPLATE_TEST_CASE("from_rotation_vector is exp of v/2 for every length, on both
 // angular velocity) then drifts in norm like a random walk, sqrt(n), not like n. An extra
 // normalisation of the already unit (cos, v sin/|v|), which this once had, left a mean of
 // +0.13 eps (measured over the same inputs), and this test fails on it.
-TEMPLATE_TEST_CASE("from_rotation_vector's norm error has no bias", "[representation]", float, double) {
+TEMPLATE_TEST_CASE("from_rotation_vector's norm error has no bias", "[representation]", float,
+                   double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(31);
@@ -119,12 +120,14 @@ TEMPLATE_TEST_CASE("from_rotation_vector's norm error has no bias", "[representa
 // Found by the fuzzer (fuzz/corpus/rotation_vector/regression-*): finite components whose
 // length overflows, (-2.45e38, -2.45e38, 0) in float, gave NaN. The rotation is about the
 // direction of v by |v| (computed as 2 |v / 2|): unit, and about that axis.
-TEMPLATE_TEST_CASE("from_rotation_vector of a vector whose length overflows is unit about its direction",
-                   "[representation]", float, double) {
+TEMPLATE_TEST_CASE(
+    "from_rotation_vector of a vector whose length overflows is unit about its direction",
+    "[representation]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   const T big = std::numeric_limits<T>::max() / T(1.4);
-  for (const Vector3<T>& v : {Vector3<T>{-big, -big, 0}, Vector3<T>{big, big, big}, Vector3<T>{big, 0, 0}}) {
+  for (const Vector3<T>& v :
+       {Vector3<T>{-big, -big, 0}, Vector3<T>{big, big, big}, Vector3<T>{big, 0, 0}}) {
     const U q = U::from_rotation_vector(v);
     INFO(q);
     const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
@@ -132,7 +135,8 @@ TEMPLATE_TEST_CASE("from_rotation_vector of a vector whose length overflows is u
     // The vector part is parallel to v: its cross product with v/|v| vanishes.
     const long double m = std::fabs((long double)big);
     const long double vx = v[0] / m, vy = v[1] / m, vz = v[2] / m;
-    CHECK(std::fabs(y * vz - z * vy) + std::fabs(z * vx - x * vz) + std::fabs(x * vy - y * vx) <= 8 * test::eps<T>);
+    CHECK(std::fabs(y * vz - z * vy) + std::fabs(z * vx - x * vz) + std::fabs(x * vy - y * vx) <=
+          8 * test::eps<T>);
   }
 }
 
@@ -171,8 +175,9 @@ TEMPLATE_TEST_CASE("to_rotation_vector inverts from_rotation_vector and returns 
   CHECK(U::identity().to_rotation_vector() == Vector3<T>{});
 }
 
-TEMPLATE_TEST_CASE("pow follows q^t = cos(t theta) + u sin(t theta) and pow(q, 1/2)^2 = q for every q",
-                   "[representation]", float, double, long double) {
+TEMPLATE_TEST_CASE(
+    "pow follows q^t = cos(t theta) + u sin(t theta) and pow(q, 1/2)^2 = q for every q",
+    "[representation]", float, double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(32);
@@ -192,7 +197,8 @@ TEMPLATE_TEST_CASE("pow follows q^t = cos(t theta) + u sin(t theta) and pow(q, 1
     CHECK(diff_to_ref(hamilton::pow(q, static_cast<T>(t)), want) <= 16 * test::eps<T>);
   }
   // w < -cos(1/2): the case where taking the shorter of q and -q first breaks the identity.
-  const U q = U::from_wxyz(T(-0.95), T(0.1), T(-0.2), std::sqrt(T(1) - T(0.95) * T(0.95) - T(0.05)));
+  const U q =
+      U::from_wxyz(T(-0.95), T(0.1), T(-0.2), std::sqrt(T(1) - T(0.95) * T(0.95) - T(0.05)));
   const U h = hamilton::pow(q, T(0.5));
   CHECK(component_diff(h * h, q) <= 8 * test::eps<T>);
   CHECK(component_diff(hamilton::pow(q, T(1)), q) <= 4 * test::eps<T>);
@@ -222,14 +228,15 @@ long double qdiff(const Quaternion<T>& a, const Quaternion<T>& b) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other", "[representation]",
-                   float, double, long double) {
+TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other",
+                   "[representation]", float, double, long double) {
   using T = TestType;
   using Q = Quaternion<T>;
   auto g = test::rng(33);
   std::uniform_real_distribution<long double> d(-2.0L, 2.0L);
   for (int n = 0; n < 10000; ++n) {
-    const Q q{static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g))};
+    const Q q{static_cast<T>(d(g)), static_cast<T>(d(g)), static_cast<T>(d(g)),
+              static_cast<T>(d(g))};
     // e^q = e^w (cos|v| + v sin|v|/|v|), in long double.
     const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
     const long double nv = std::sqrt(x * x + y * y + z * z);
@@ -240,7 +247,8 @@ TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other"
     CHECK(qdiff(e, want) <= 8 * test::eps<T> * ew * std::fmax(1.0L, nv));
     // log(exp(q)) == q while |v| < pi (the principal branch); exp(log(q)) == q always.
     if (nv < 3) CHECK(qdiff(hamilton::log(e), q) <= 16 * test::eps<T> * std::fmax(1.0L, nv));
-    CHECK(qdiff(hamilton::exp(hamilton::log(q)), q) <= 16 * test::eps<T> * std::fmax(T(1), q.norm()));
+    CHECK(qdiff(hamilton::exp(hamilton::log(q)), q) <=
+          16 * test::eps<T> * std::fmax(T(1), q.norm()));
   }
   // exp of a pure quaternion v/2 is the rotation by v.
   const Vector3<T> v{T(0.3), T(-1.2), T(0.4)};
@@ -257,7 +265,8 @@ TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other"
     CHECK(std::fabs(e.w() - std::cos(static_cast<long double>(s))) <= test::eps<T>);
   }
   // Large w: components that fit stay finite, zero components stay zero (no 0 * inf).
-  const T wbig = static_cast<T>(std::log(static_cast<long double>(std::numeric_limits<T>::max())) + 0.1L);
+  const T wbig =
+      static_cast<T>(std::log(static_cast<long double>(std::numeric_limits<T>::max())) + 0.1L);
   const Q big = hamilton::exp(Q{wbig, T(1.5), 0, 0});  // e^w overflows, e^w cos 1.5 does not
   CHECK(std::isfinite(big.w()));
   const long double eh = std::exp(static_cast<long double>(wbig) / 2);  // e^w itself overflows
@@ -275,7 +284,8 @@ TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other"
   CHECK(std::isnan(hamilton::log(Q{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0}).w()));
 }
 
-TEMPLATE_TEST_CASE("pow(q, t) equals exp(t log q)", "[representation]", float, double, long double) {
+TEMPLATE_TEST_CASE("pow(q, t) equals exp(t log q)", "[representation]", float, double,
+                   long double) {
   using T = TestType;
   auto g = test::rng(34);
   std::uniform_real_distribution<long double> tdist(-3.0L, 3.0L);
@@ -319,7 +329,8 @@ TEMPLATE_TEST_CASE("from_matrix is exact for scaled rotations and unit for every
   inf_m(0, 0) = std::numeric_limits<T>::infinity();
   CHECK(std::isnan(U::from_matrix(inf_m).w()));
   // diag(1, 1, -1), a mirror: the rotation of -M = diag(-1, -1, 1), pi about z.
-  CHECK(rotation_diff(U::from_matrix(Matrix3<T>{1, 0, 0, 0, 1, 0, 0, 0, -1}), U::from_wxyz(0, 0, 0, 1)) == 0);
+  CHECK(rotation_diff(U::from_matrix(Matrix3<T>{1, 0, 0, 0, 1, 0, 0, 0, -1}),
+                      U::from_wxyz(0, 0, 0, 1)) == 0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -338,15 +349,17 @@ TEMPLATE_TEST_CASE("from_two_vectors rotates a onto b to a few ulp, antiparallel
     CHECK(std::fabs(q.quaternion().norm() - 1) <= 2 * test::eps<T>);
     CHECK((q * a.normalized() - b.normalized()).norm() <= 8 * test::eps<T>);
     // The smallest rotation: its angle is the angle between a and b, its axis normal to both.
-    const long double ang = std::atan2(static_cast<long double>(a.normalized().cross(b.normalized()).norm()),
-                                       static_cast<long double>(a.normalized().dot(b.normalized())));
+    const long double ang =
+        std::atan2(static_cast<long double>(a.normalized().cross(b.normalized()).norm()),
+                   static_cast<long double>(a.normalized().dot(b.normalized())));
     CHECK(std::fabs(q.angle() - ang) <= 16 * test::eps<T>);
   }
   // b = -a + e p for e down to 0 (Eigen loses 1.8e-5 at e = 1e-5 in double).
   for (int n = 0; n < 200; ++n) {
     const Vector3<T> a = random_unit<T>(g);
     const Vector3<T> p = random_unit<T>(g);
-    for (const long double e : {1e-1L, 1e-3L, 1e-5L, 1e-7L, 1e-9L, 1e-12L, 1e-15L, 1e-20L, 1e-30L, 0.0L}) {
+    for (const long double e :
+         {1e-1L, 1e-3L, 1e-5L, 1e-7L, 1e-9L, 1e-12L, 1e-15L, 1e-20L, 1e-30L, 0.0L}) {
       const Vector3<T> b = -a + p * static_cast<T>(e);
       const U q = U::from_two_vectors(a, b);
       INFO("e = " << static_cast<double>(e));
@@ -380,7 +393,8 @@ TEMPLATE_TEST_CASE("from_two_vectors rotates a onto b to a few ulp, antiparallel
 // subnormal perpendicular part. The cross product lived in the subnormals and lost its
 // direction, giving a half-turn about an axis not perpendicular to a. It is now treated
 // as antiparallel (the perpendicular part is 1e-44 of |b|): a goes onto -a.
-TEST_CASE("from_two_vectors with a subnormal cross product is a half-turn perpendicular to a", "[representation]") {
+TEST_CASE("from_two_vectors with a subnormal cross product is a half-turn perpendicular to a",
+          "[representation]") {
   const Vector3<float> a{2.0f, 0.0078125f, 0.0f};
   const Vector3<float> b{-29.5f, -0.115234375f, 3.57331108e-43f};
   const UnitQuaternion<float> q = UnitQuaternion<float>::from_two_vectors(a, b);
@@ -420,7 +434,7 @@ TEMPLATE_TEST_CASE("swing_twist splits q = swing * twist about the given axis", 
     const auto st = hamilton::swing_twist(q, axis);
     CHECK(component_diff(st.swing * st.twist, q) <= 8 * test::eps<T>);
     const Vector3<T> n_hat = axis.normalized();
-    CHECK(st.twist.vec().cross(n_hat).norm() <= 4 * test::eps<T>);  // twist about the axis
+    CHECK(st.twist.vec().cross(n_hat).norm() <= 4 * test::eps<T>);    // twist about the axis
     CHECK(std::fabs(st.swing.vec().dot(n_hat)) <= 8 * test::eps<T>);  // swing normal to it
   }
   // q entirely a half-turn about x, twist axis z: no twist component, identity twist.
@@ -467,11 +481,12 @@ struct Probe {
     out[0] = e[0];
     out[1] = e[1];
     out[2] = e[2];
-    const auto f = UnitQuaternion<T>::from_euler(Vector3<T>{T(2), T(-1), T(0.5)},
-                                                 hamilton::EulerAxes::ZXZ, hamilton::EulerFrame::extrinsic);
+    const auto f = UnitQuaternion<T>::from_euler(
+        Vector3<T>{T(2), T(-1), T(0.5)}, hamilton::EulerAxes::ZXZ, hamilton::EulerFrame::extrinsic);
     out[3] = f.w();
     out[4] = f.x();
-    const auto tv = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 2, 3}, Vector3<T>{-1, T(-2.001), -3});
+    const auto tv =
+        UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 2, 3}, Vector3<T>{-1, T(-2.001), -3});
     out[5] = tv.w();
     out[6] = tv.y();
     const Quaternion<T> ex = hamilton::exp(Quaternion<T>{T(0.2), T(0.4), T(-0.1), T(1.5)});
@@ -510,7 +525,8 @@ struct Probe {
     out[43] = hamilton::squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0.6)).y();
     for (std::size_t i = 0; i < 12; ++i) {
       const auto axes = static_cast<hamilton::EulerAxes>(i);
-      out[25 + i] = q.to_euler(axes, i % 2 ? hamilton::EulerFrame::intrinsic : hamilton::EulerFrame::extrinsic)[i % 3];
+      out[25 + i] = q.to_euler(
+          axes, i % 2 ? hamilton::EulerFrame::intrinsic : hamilton::EulerFrame::extrinsic)[i % 3];
     }
     return out;
   };
@@ -523,7 +539,8 @@ TEMPLATE_TEST_CASE("the new functions give the same at compile time as at run ti
   using T = TestType;
   const auto runtime = Probe<T>::compute();
   for (std::size_t i = 0; i < Probe<T>::n; ++i) {
-    INFO("probe " << i << ": compile time " << Probe<T>::at_compile_time[i] << ", run time " << runtime[i]);
+    INFO("probe " << i << ": compile time " << Probe<T>::at_compile_time[i] << ", run time "
+                  << runtime[i]);
     CHECK(std::fabs(Probe<T>::at_compile_time[i] - runtime[i]) <=
           8 * test::eps<T> * std::fmax(T(1), std::fabs(runtime[i])));
   }
@@ -554,7 +571,8 @@ TEMPLATE_TEST_CASE("curated rotations survive every conversion", "[representatio
     CHECK(rotation_diff(U::from_matrix(T(7) * q.to_matrix()), q) <= 8 * test::eps<T>);
     CHECK(rotation_diff(U::from_rotation_vector(q.to_rotation_vector()), q) <= 8 * test::eps<T>);
     CHECK(rotation_diff(U::from_axis_angle(q.axis(), q.angle()), q) <= 8 * test::eps<T>);
-    CHECK(rotation_diff(hamilton::exp(hamilton::log(q.quaternion())).normalized(), q) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(hamilton::exp(hamilton::log(q.quaternion())).normalized(), q) <=
+          8 * test::eps<T>);
     const auto half = hamilton::pow(q, T(0.5));
     CHECK(test::rotation_diff(half * half, q) <= 8 * test::eps<T>);
     const Vector3<T> p{T(0.3), T(-1), T(2)};

@@ -3,13 +3,13 @@
 // Eigen::Quaternion, and hand-derived values.
 #include <algorithm>
 #include <array>
-#include <cstring>
-#include <span>
-#include <vector>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <span>
 #include <sstream>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <hamilton/hamilton.hpp>
@@ -49,7 +49,6 @@ long double max_abs_diff(const Vector3<T>& a, const long double (&b)[3]) {
   return std::fmax(std::fabs(a[0] - b[0]),
                    std::fmax(std::fabs(a[1] - b[1]), std::fabs(a[2] - b[2])));
 }
-
 
 template <class T>
 Vector3<T> random_point(std::mt19937_64& g) {
@@ -220,8 +219,8 @@ TEMPLATE_TEST_CASE("from_axis_angle normalises the axis and treats a zero axis a
   CHECK(std::fabs(q.z() - h) <= test::eps<T>);
   CHECK(q.x() == 0);
   CHECK(max_abs_diff(q * Vector3<T>::unit_x(), {0.0L, 1.0L, 0.0L}) <= 2 * test::eps<T>);
-  for (const T len : {std::numeric_limits<T>::max() / 2, std::numeric_limits<T>::denorm_min(),
-                      T(1e-30), T(3)}) {
+  for (const T len :
+       {std::numeric_limits<T>::max() / 2, std::numeric_limits<T>::denorm_min(), T(1e-30), T(3)}) {
     const U r = U::from_axis_angle(Vector3<T>{0, 0, len}, T(pi_l / 2));
     INFO("axis length " << len);
     CHECK(rotation_diff(r, q) <= 2 * test::eps<T>);
@@ -233,8 +232,8 @@ TEMPLATE_TEST_CASE("from_axis_angle normalises the axis and treats a zero axis a
   const T sub = std::numeric_limits<T>::min() / T(1024);  // subnormal with 13+ bits
   const U diag = U::from_axis_angle(Vector3<T>{1, 1, 1}, T(2));
   const U diag2 = U::from_axis_angle(Vector3<T>{1, 1, 0}, T(2));
-  for (const Vector3<T>& axis : {Vector3<T>{mx, mx, mx}, Vector3<T>{mx / 2, mx / 2, mx / 2},
-                                 Vector3<T>{sub, sub, sub}}) {
+  for (const Vector3<T>& axis :
+       {Vector3<T>{mx, mx, mx}, Vector3<T>{mx / 2, mx / 2, mx / 2}, Vector3<T>{sub, sub, sub}}) {
     const U r = U::from_axis_angle(axis, T(2));
     INFO("axis " << axis);
     CHECK(std::fabs(r.quaternion().norm() - 1) <= 2 * test::eps<T>);
@@ -247,8 +246,10 @@ TEMPLATE_TEST_CASE("from_axis_angle normalises the axis and treats a zero axis a
   CHECK(std::isnan(inf_axis.w()));
   CHECK(std::isnan(inf_axis.x()));
   CHECK(U::from_axis_angle(Vector3<T>{}, T(1)) == U::identity());
-  CHECK(std::isnan(U::from_axis_angle(Vector3<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0}, T(1)).w()));
-  CHECK(std::isnan(U::from_axis_angle(Vector3<T>::unit_x(), std::numeric_limits<T>::quiet_NaN()).w()));
+  CHECK(std::isnan(
+      U::from_axis_angle(Vector3<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0}, T(1)).w()));
+  CHECK(std::isnan(
+      U::from_axis_angle(Vector3<T>::unit_x(), std::numeric_limits<T>::quiet_NaN()).w()));
 }
 
 TEMPLATE_TEST_CASE("angle and axis recover the axis-angle pair, angle in [0, pi]", "[rotation]",
@@ -259,8 +260,8 @@ TEMPLATE_TEST_CASE("angle and axis recover the axis-angle pair, angle in [0, pi]
   std::uniform_real_distribution<long double> ang(0.0L, pi_l);
   for (int n = 0; n < 10000; ++n) {
     const test::RefQuat d = test::random_ref_rotation(g);
-    const Vector3<T> axis = Vector3<T>{static_cast<T>(d.x), static_cast<T>(d.y),
-                                       static_cast<T>(d.z)}.normalized();
+    const Vector3<T> axis =
+        Vector3<T>{static_cast<T>(d.x), static_cast<T>(d.y), static_cast<T>(d.z)}.normalized();
     const long double a = ang(g);
     const U q = U::from_axis_angle(axis, static_cast<T>(a));
     CHECK(std::fabs(q.angle() - a) <= 8 * test::eps<T>);
@@ -350,8 +351,8 @@ TEST_CASE("rotations, vectors and matrices print labelled", "[rotation]") {
 // batch::compose and batch::rotate over structure-of-arrays views run the per-element
 // operations' arithmetic in SIMD lanes: equal bit for bit (this target is built with
 // -ffp-contract=off). 1037 elements: whole registers plus a scalar tail at every width.
-TEMPLATE_TEST_CASE("batch::compose and batch::rotate on arrays equal the per-element operations", "[rotation][batch]",
-                   float, double, long double) {
+TEMPLATE_TEST_CASE("batch::compose and batch::rotate on arrays equal the per-element operations",
+                   "[rotation][batch]", float, double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(501);
@@ -387,7 +388,8 @@ TEMPLATE_TEST_CASE("batch::compose and batch::rotate on arrays equal the per-ele
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const U want = a[i] * b[i];
-    if (!(same(rw[i], want.w()) && same(rx[i], want.x()) && same(ry[i], want.y()) && same(rz[i], want.z()))) {
+    if (!(same(rw[i], want.w()) && same(rx[i], want.x()) && same(ry[i], want.y()) &&
+          same(rz[i], want.z()))) {
       ++mismatches;
       UNSCOPED_INFO("compose element " << i);
     }
@@ -413,24 +415,26 @@ TEMPLATE_TEST_CASE("batch::compose and batch::rotate on arrays equal the per-ele
   // In place (out = a, out = p), and only the common length is written.
   hamilton::batch::compose<T>(av, bv, av);
   CHECK((same(aw[100], rw[100]) && same(az[1036], rz[1036])));
-  hamilton::batch::rotate<T>(hamilton::batch::QuaternionArrays<const T>{rv.w, rv.x, rv.y, rv.z, n}, pv, pv);
+  hamilton::batch::rotate<T>(hamilton::batch::QuaternionArrays<const T>{rv.w, rv.x, rv.y, rv.z, n},
+                             pv, pv);
   const Vector3<T> want = (a[100] * b[100]).rotate(p[100]);
   CHECK((same(px[100], want[0]) && same(pz[100], want[2])));
   std::vector<T> sw(n, T(7)), sx(n, T(7)), sy(n, T(7)), sz(n, T(7));
-  hamilton::batch::compose<T>(bv, bv, hamilton::batch::QuaternionArrays<T>{sw.data(), sx.data(), sy.data(), sz.data(), 0});
+  hamilton::batch::compose<T>(
+      bv, bv, hamilton::batch::QuaternionArrays<T>{sw.data(), sx.data(), sy.data(), sz.data(), 0});
   CHECK((sw[0] == T(7) && sz[0] == T(7)));
 }
 
 // One rotation, many points: quaternion form below the threshold, matrix form from it on.
 // Both against the long-double reference, within a few ulp of the point's scale.
-TEMPLATE_TEST_CASE("batch::rotate of many points by one rotation, either form, is accurate", "[rotation][batch]",
-                   float, double, long double) {
+TEMPLATE_TEST_CASE("batch::rotate of many points by one rotation, either form, is accurate",
+                   "[rotation][batch]", float, double, long double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   auto g = test::rng(502);
   std::uniform_real_distribution<double> u(-1, 1);
-  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{17},
-                              std::size_t{1000}}) {
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3},
+                              std::size_t{17}, std::size_t{1000}}) {
     const U q = test::random_unit_quaternion<U>(g);
     std::vector<Vector3<T>> p(n), out(n + 1, Vector3<T>{T(9), T(9), T(9)});
     for (auto& v : p) v = Vector3<T>{T(u(g)), T(u(g)), T(u(g))};

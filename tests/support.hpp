@@ -29,7 +29,9 @@ inline std::uint64_t seed() {
 }
 
 /// A generator seeded from seed() and a per-test salt, so tests do not share streams.
-inline std::mt19937_64 rng(std::uint64_t salt) { return std::mt19937_64(seed() ^ (salt * 0x9E3779B97F4A7C15ull)); }
+inline std::mt19937_64 rng(std::uint64_t salt) {
+  return std::mt19937_64(seed() ^ (salt * 0x9E3779B97F4A7C15ull));
+}
 
 template <class T>
 constexpr T eps = std::numeric_limits<T>::epsilon();
@@ -44,8 +46,8 @@ long double ulp_distance(T a, T b) {
   if (std::isnan(a) || std::isnan(b)) return (std::isnan(a) && std::isnan(b)) ? 0.0L : INFINITY;
   if (a == b) return 0.0L;
   if (std::isinf(a) || std::isinf(b)) return INFINITY;
-  const long double m = std::fmax(std::fabs(static_cast<long double>(a)),
-                                  std::fabs(static_cast<long double>(b)));
+  const long double m =
+      std::fmax(std::fabs(static_cast<long double>(a)), std::fabs(static_cast<long double>(b)));
   int e = 0;
   std::frexp(m, &e);
   const int min_e = std::numeric_limits<T>::min_exponent;
@@ -61,7 +63,8 @@ long double max_abs_diff_3x3(const A& a, const B& b) {
   long double m = 0;
   for (std::size_t r = 0; r < 3; ++r) {
     for (std::size_t c = 0; c < 3; ++c) {
-      m = std::fmax(m, std::fabs(static_cast<long double>(a(r, c)) - static_cast<long double>(b(r, c))));
+      m = std::fmax(
+          m, std::fabs(static_cast<long double>(a(r, c)) - static_cast<long double>(b(r, c))));
     }
   }
   return m;

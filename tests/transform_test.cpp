@@ -81,7 +81,7 @@ TEMPLATE_TEST_CASE("Rotation2D composes by the complex product and matches its m
   CHECK(R::from_complex(0, 0) == R::identity());  // documented
   CHECK(R::from_complex(0, 5).imag() == 1);
   CHECK(R::from_matrix(Matrix2<T>{1, 0, 0, -1}) == R::identity());  // a mirror: no rotation part
-  CHECK(R::from_complex(-1, 0).angle() == static_cast<T>(pi_l));  // pi, not -pi
+  CHECK(R::from_complex(-1, 0).angle() == static_cast<T>(pi_l));    // pi, not -pi
 }
 
 TEMPLATE_TEST_CASE("Rotation2D interpolation moves at constant speed along the shorter arc",
@@ -94,7 +94,8 @@ TEMPLATE_TEST_CASE("Rotation2D interpolation moves at constant speed along the s
   const long double gap = 2 * pi_l - 6;  // the shorter arc, counter-clockwise through pi
   for (const long double t : {0.25L, 0.5L, 0.75L, 2.0L, -1.0L}) {
     const R m = hamilton::interpolate(a, b, static_cast<T>(t));
-    CHECK(std::fabs(std::remainder((a.inverse() * m).angle() - t * gap, 2 * pi_l)) <= 16 * test::eps<T>);
+    CHECK(std::fabs(std::remainder((a.inverse() * m).angle() - t * gap, 2 * pi_l)) <=
+          16 * test::eps<T>);
   }
 }
 
@@ -121,8 +122,8 @@ TEST_CASE("Rotation2D converts to and from Eigen", "[rotation2d]") {
   CHECK((m - e.toRotationMatrix()).norm() <= 4 * test::eps<double>);
 }
 
-TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matrix",
-                   "[transform]", float, double, long double) {
+TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matrix", "[transform]",
+                   float, double, long double) {
   using T = TestType;
   using X = Transform<T>;
   auto g = test::rng(51);
@@ -138,7 +139,8 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
     const Matrix4<T> mab = a.to_matrix() * b.to_matrix();
     const Matrix4<T> ab = (a * b).to_matrix();
     for (std::size_t i = 0; i < 4; ++i) {
-      for (std::size_t j = 0; j < 4; ++j) CHECK(std::fabs(mab(i, j) - ab(i, j)) <= 64 * test::eps<T>);
+      for (std::size_t j = 0; j < 4; ++j)
+        CHECK(std::fabs(mab(i, j) - ab(i, j)) <= 64 * test::eps<T>);
     }
     // Homogeneous application: [R t; 0 1] [p; 1].
     const Matrix4<T> ma = a.to_matrix();
@@ -150,7 +152,8 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
     CHECK(ma(3, 3) == 1);
     // Inverse; points translate, directions do not.
     CHECK((a.inverse() * (a * p) - p).norm() <= 64 * test::eps<T>);
-    CHECK((a.apply_to_point(p) - a.apply_to_direction(p) - a.translation()).norm() <= 16 * test::eps<T>);
+    CHECK((a.apply_to_point(p) - a.apply_to_direction(p) - a.translation()).norm() <=
+          16 * test::eps<T>);
     const X back = X::from_matrix(a.to_matrix());
     CHECK((back * p - a * p).norm() <= 64 * test::eps<T>);
   }
@@ -161,13 +164,15 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
 TEST_CASE("Transform converts to and from Eigen::Isometry3", "[transform]") {
   auto g = test::rng(52);
   for (int n = 0; n < 10000; ++n) {
-    const Transform<double> t{test::random_unit_quaternion<UnitQuaternion<double>>(g), Vector3<double>{1.0, -2.0, 0.5 * n}};
+    const Transform<double> t{test::random_unit_quaternion<UnitQuaternion<double>>(g),
+                              Vector3<double>{1.0, -2.0, 0.5 * n}};
     const Eigen::Isometry3d iso = t.to_isometry();
     const Eigen::Vector3d p(0.3, 0.2, -0.9);
     const double scale = 1 + 0.5 * n;
     CHECK((iso * p - (t * Vector3<double>(p)).to_eigen()).norm() <= 32 * test::eps<double> * scale);
     const Transform<double> back(iso);
-    CHECK((back * Vector3<double>(p) - t * Vector3<double>(p)).norm() <= 32 * test::eps<double> * scale);
+    CHECK((back * Vector3<double>(p) - t * Vector3<double>(p)).norm() <=
+          32 * test::eps<double> * scale);
     const Eigen::Matrix4d m = t.to_matrix();
     CHECK((m - iso.matrix()).norm() <= 8 * test::eps<double> * scale);
   }
@@ -190,9 +195,11 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
       for (const T s : {T(1e-30), T(1e30), std::numeric_limits<T>::min() * T(64),
                         std::numeric_limits<T>::max() / T(64)}) {
         const Matrix3<T> ms = s * m;
-        CHECK(hamilton::orthogonality_error(orthonormalize(ms, Orthonormalization::newton_higham)) <= 8 * test::eps<T>);
+        CHECK(hamilton::orthogonality_error(
+                  orthonormalize(ms, Orthonormalization::newton_higham)) <= 8 * test::eps<T>);
         CHECK(max_abs_diff_3x3(orthonormalize(ms, Orthonormalization::newton_higham),
-                       orthonormalize(m, Orthonormalization::newton_higham)) <= 16 * test::eps<T>);
+                               orthonormalize(m, Orthonormalization::newton_higham)) <=
+              16 * test::eps<T>);
       }
     }
     const Matrix3<T> gs = orthonormalize(m, Orthonormalization::gram_schmidt);
@@ -223,18 +230,22 @@ TEMPLATE_TEST_CASE("orthonormalize brings drifted matrices back, each method as 
   const Matrix3<T> nm = orthonormalize(mirror, Orthonormalization::nearest);
   CHECK(std::fabs(nm.determinant() - 1) <= 4 * test::eps<T>);
   CHECK(std::fabs(hamilton::detail::frobenius(nm - mirror) - 2) <= 8 * test::eps<T>);
-  constexpr Matrix3<T> nm_ce = orthonormalize(Matrix3<T>{1, 0, 0, 0, 1, 0, 0, 0, -1}, Orthonormalization::nearest);
+  constexpr Matrix3<T> nm_ce =
+      orthonormalize(Matrix3<T>{1, 0, 0, 0, 1, 0, 0, 0, -1}, Orthonormalization::nearest);
   CHECK(std::fabs(nm_ce.determinant() - 1) <= 4 * test::eps<T>);
   CHECK(std::fabs(hamilton::detail::frobenius(nm_ce - mirror) - 2) <= 8 * test::eps<T>);
   // A generic improper matrix: the compile-time path finds the same rotation as the SVD.
   constexpr Matrix3<T> improper{T(-1), T(0.1), 0, T(0.05), 1, T(0.2), 0, 0, T(0.9)};
   constexpr Matrix3<T> ni_ce = orthonormalize(improper, Orthonormalization::nearest);
-  CHECK(max_abs_diff_3x3(ni_ce, orthonormalize(improper, Orthonormalization::nearest)) <= 16 * test::eps<T>);
+  CHECK(max_abs_diff_3x3(ni_ce, orthonormalize(improper, Orthonormalization::nearest)) <=
+        16 * test::eps<T>);
   CHECK(std::isnan(orthonormalize(Matrix3<T>{}, Orthonormalization::newton_higham)(0, 0)));
   CHECK(hamilton::orthogonality_error(Matrix3<T>::identity()) == 0);
-  CHECK(std::fabs(hamilton::orthogonality_error(T(2) * Matrix3<T>::identity()) - std::sqrt(T(27))) <= 8 * test::eps<T>);
+  CHECK(std::fabs(hamilton::orthogonality_error(T(2) * Matrix3<T>::identity()) -
+                  std::sqrt(T(27))) <= 8 * test::eps<T>);
   // Gram-Schmidt of a rank-1 matrix still gives a rotation.
-  const Matrix3<T> rank1 = Matrix3<T>::from_columns(Vector3<T>{1, 2, 3}, Vector3<T>{2, 4, 6}, Vector3<T>{});
+  const Matrix3<T> rank1 =
+      Matrix3<T>::from_columns(Vector3<T>{1, 2, 3}, Vector3<T>{2, 4, 6}, Vector3<T>{});
   const Matrix3<T> gr = orthonormalize(rank1, Orthonormalization::gram_schmidt);
   CHECK(hamilton::orthogonality_error(gr) <= 8 * test::eps<T>);
 }

@@ -132,7 +132,8 @@ struct SplatPolys {
 template <class T>
 inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, const T* t,
                         UnitQuaternion<T>* out) noexcept {
-  static_assert(sizeof(UnitQuaternion<T>) == 4 * sizeof(T) && std::is_trivially_copyable_v<UnitQuaternion<T>>);
+  static_assert(sizeof(UnitQuaternion<T>) == 4 * sizeof(T) &&
+                std::is_trivially_copyable_v<UnitQuaternion<T>>);
   using P = Pack<T>;
   using V = typename P::V;
   using M = typename P::M;
@@ -151,7 +152,8 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
   const V ab = av[3] * bv[3] + av[0] * bv[0] + av[1] * bv[1] + av[2] * bv[2];
   const M flip = (ab < T(0)) & (M{} + std::numeric_limits<typename P::I>::min());
   V dv[4];
-  for (int i = 0; i < 4; ++i) dv[i] = reinterpret_cast<V>(reinterpret_cast<M>(bv[i]) ^ flip) - av[i];
+  for (int i = 0; i < 4; ++i)
+    dv[i] = reinterpret_cast<V>(reinterpret_cast<M>(bv[i]) ^ flip) - av[i];
   const V d2 = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2] + dv[3] * dv[3];  // as squared_norm()
   V q[4];
   slerp_poly_core<T>(av, dv, P::sqrt(d2), d2, tv, *polys, P::sqrt, q);
@@ -161,8 +163,10 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
                (d2 <= std::numeric_limits<T>::max());
   for (std::size_t l = 0; l < P::width; ++l) {
     if (ok[l] == 0) {
-      out[l] = slerp(UnitQuaternion<T>::unchecked(Quaternion<T>{av[3][l], av[0][l], av[1][l], av[2][l]}),
-                     UnitQuaternion<T>::unchecked(Quaternion<T>{bv[3][l], bv[0][l], bv[1][l], bv[2][l]}), tv[l]);
+      out[l] =
+          slerp(UnitQuaternion<T>::unchecked(Quaternion<T>{av[3][l], av[0][l], av[1][l], av[2][l]}),
+                UnitQuaternion<T>::unchecked(Quaternion<T>{bv[3][l], bv[0][l], bv[1][l], bv[2][l]}),
+                tv[l]);
     }
   }
 }
@@ -186,7 +190,7 @@ template <class T, class F>
 constexpr void soa_loop(std::size_t n, F&& f) {
   std::size_t i = 0;
 #if HAMILTON_SIMD
-  if constexpr (soa_width<T> > 1) {
+  if constexpr (soa_width < T >> 1) {
     if (!std::is_constant_evaluated()) {
       constexpr std::size_t w = soa_width<T>;
       for (; i + w <= n; i += w) f.template operator()<Vec<T, w>>(i);
@@ -232,9 +236,9 @@ struct QuaternionArrays {
   T* y = nullptr;
   T* z = nullptr;
   std::size_t size = 0;
-  constexpr operator QuaternionArrays<const T>() const noexcept  // NOLINT(google-explicit-constructor)
-    requires(!std::is_const_v<T>)
-  {
+  constexpr operator QuaternionArrays<const T>()
+      const noexcept  // NOLINT(google-explicit-constructor)
+      requires(!std::is_const_v<T>) {
     return {w, x, y, z, size};
   }
 };
@@ -247,8 +251,7 @@ struct Vector3Arrays {
   T* z = nullptr;
   std::size_t size = 0;
   constexpr operator Vector3Arrays<const T>() const noexcept  // NOLINT(google-explicit-constructor)
-    requires(!std::is_const_v<T>)
-  {
+      requires(!std::is_const_v<T>) {
     return {x, y, z, size};
   }
 };
@@ -279,12 +282,15 @@ constexpr void from_arrays(std::type_identity_t<QuaternionArrays<const T>> q,
 /// with an offset. Nothing is renormalised.
 template <class T>
 constexpr void compose(std::type_identity_t<QuaternionArrays<const T>> a,
-                       std::type_identity_t<QuaternionArrays<const T>> b, QuaternionArrays<T> out) noexcept {
+                       std::type_identity_t<QuaternionArrays<const T>> b,
+                       QuaternionArrays<T> out) noexcept {
   const std::size_t n = std::min({a.size, b.size, out.size});
   detail::soa_loop<T>(n, [&]<class U>(std::size_t i) {
     using detail::soa_load;
-    const U aw = soa_load<U>(a.w, i), ax = soa_load<U>(a.x, i), ay = soa_load<U>(a.y, i), az = soa_load<U>(a.z, i);
-    const U bw = soa_load<U>(b.w, i), bx = soa_load<U>(b.x, i), by = soa_load<U>(b.y, i), bz = soa_load<U>(b.z, i);
+    const U aw = soa_load<U>(a.w, i), ax = soa_load<U>(a.x, i), ay = soa_load<U>(a.y, i),
+            az = soa_load<U>(a.z, i);
+    const U bw = soa_load<U>(b.w, i), bx = soa_load<U>(b.x, i), by = soa_load<U>(b.y, i),
+            bz = soa_load<U>(b.z, i);
     detail::soa_store(out.w, i, U(aw * bw - ax * bx - ay * by - az * bz));
     detail::soa_store(out.x, i, U(aw * bx + ax * bw + ay * bz - az * by));
     detail::soa_store(out.y, i, U(aw * by - ax * bz + ay * bw + az * bx));
@@ -297,13 +303,16 @@ constexpr void compose(std::type_identity_t<QuaternionArrays<const T>> a,
 /// length, vectorised across i. The quaternions are taken as unit. out may be p.
 template <class T>
 constexpr void rotate(std::type_identity_t<QuaternionArrays<const T>> q,
-                      std::type_identity_t<Vector3Arrays<const T>> p, Vector3Arrays<T> out) noexcept {
+                      std::type_identity_t<Vector3Arrays<const T>> p,
+                      Vector3Arrays<T> out) noexcept {
   const std::size_t n = std::min({q.size, p.size, out.size});
   detail::soa_loop<T>(n, [&]<class U>(std::size_t i) {
     using detail::soa_load;
-    const U w = soa_load<U>(q.w, i), x = soa_load<U>(q.x, i), y = soa_load<U>(q.y, i), z = soa_load<U>(q.z, i);
+    const U w = soa_load<U>(q.w, i), x = soa_load<U>(q.x, i), y = soa_load<U>(q.y, i),
+            z = soa_load<U>(q.z, i);
     const U px = soa_load<U>(p.x, i), py = soa_load<U>(p.y, i), pz = soa_load<U>(p.z, i);
-    const U tx = T(2) * (y * pz - z * py), ty = T(2) * (z * px - x * pz), tz = T(2) * (x * py - y * px);
+    const U tx = T(2) * (y * pz - z * py), ty = T(2) * (z * px - x * pz),
+            tz = T(2) * (x * py - y * px);
     detail::soa_store(out.x, i, U(px + w * tx + (y * tz - z * ty)));
     detail::soa_store(out.y, i, U(py + w * ty + (z * tx - x * tz)));
     detail::soa_store(out.z, i, U(pz + w * tz + (x * ty - y * tx)));
@@ -322,7 +331,8 @@ inline constexpr std::size_t rotate_matrix_threshold = 4;
 /// (to_matrix() once, then Matrix3 * Vector3): the results differ between the two by
 /// rounding (a few ulp). out may be p.
 template <class T>
-constexpr void rotate(const UnitQuaternion<T>& q, std::span<const Vector3<T>> p, std::span<Vector3<T>> out) noexcept {
+constexpr void rotate(const UnitQuaternion<T>& q, std::span<const Vector3<T>> p,
+                      std::span<Vector3<T>> out) noexcept {
   const std::size_t n = std::min(p.size(), out.size());
   if (n < rotate_matrix_threshold) {
     for (std::size_t i = 0; i < n; ++i) out[i] = q.rotate(p[i]);
@@ -345,7 +355,8 @@ constexpr void slerp(std::span<const UnitQuaternion<T>> a, std::span<const UnitQ
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     if (!std::is_constant_evaluated()) {
       constexpr std::size_t W = detail::Pack<T>::width;
-      for (; i + W <= n; i += W) detail::slerp_lanes(a.data() + i, b.data() + i, t.data() + i, out.data() + i);
+      for (; i + W <= n; i += W)
+        detail::slerp_lanes(a.data() + i, b.data() + i, t.data() + i, out.data() + i);
     }
   }
 #endif

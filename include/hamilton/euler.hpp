@@ -43,18 +43,30 @@ struct AxisTriple {
 
 HAMILTON_HOST_DEVICE constexpr AxisTriple axes_of(EulerAxes seq) noexcept {
   switch (seq) {
-    case EulerAxes::XYZ: return {0, 1, 2};
-    case EulerAxes::XZY: return {0, 2, 1};
-    case EulerAxes::YXZ: return {1, 0, 2};
-    case EulerAxes::YZX: return {1, 2, 0};
-    case EulerAxes::ZXY: return {2, 0, 1};
-    case EulerAxes::ZYX: return {2, 1, 0};
-    case EulerAxes::XYX: return {0, 1, 0};
-    case EulerAxes::XZX: return {0, 2, 0};
-    case EulerAxes::YXY: return {1, 0, 1};
-    case EulerAxes::YZY: return {1, 2, 1};
-    case EulerAxes::ZXZ: return {2, 0, 2};
-    case EulerAxes::ZYZ: return {2, 1, 2};
+    case EulerAxes::XYZ:
+      return {0, 1, 2};
+    case EulerAxes::XZY:
+      return {0, 2, 1};
+    case EulerAxes::YXZ:
+      return {1, 0, 2};
+    case EulerAxes::YZX:
+      return {1, 2, 0};
+    case EulerAxes::ZXY:
+      return {2, 0, 1};
+    case EulerAxes::ZYX:
+      return {2, 1, 0};
+    case EulerAxes::XYX:
+      return {0, 1, 0};
+    case EulerAxes::XZX:
+      return {0, 2, 0};
+    case EulerAxes::YXY:
+      return {1, 0, 1};
+    case EulerAxes::YZY:
+      return {1, 2, 1};
+    case EulerAxes::ZXZ:
+      return {2, 0, 2};
+    case EulerAxes::ZYZ:
+      return {2, 1, 2};
   }
   return {0, 1, 2};
 }
@@ -82,10 +94,10 @@ HAMILTON_HOST_DEVICE constexpr T hypot2(T a, T b) noexcept {
   return Vector3<T>{a, b, T(0)}.norm();
 }
 
-
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles, EulerAxes seq,
-                                                EulerFrame frame) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles,
+                                                                     EulerAxes seq,
+                                                                     EulerFrame frame) noexcept {
   const detail::AxisTriple ax = detail::axes_of(seq);
   const UnitQuaternion<T> q1 = detail::elementary(ax.first, angles[0]);
   const UnitQuaternion<T> q2 = detail::elementary(ax.second, angles[1]);
@@ -97,8 +109,9 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vecto
 }
 
 template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q, EulerAxes seq,
-                                         EulerFrame frame) noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q,
+                                                              EulerAxes seq,
+                                                              EulerFrame frame) noexcept {
   const detail::AxisTriple ax = detail::axes_of(seq);
   const bool extrinsic = frame == EulerFrame::extrinsic;
   // Work on the extrinsic form: intrinsic (a1, a2, a3) with angles (x, y, z) is extrinsic
@@ -108,7 +121,7 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
   const bool proper = ax.first == ax.third;
   const int k = proper ? 3 - i - j : (extrinsic ? ax.third : ax.first);
   const int parity = (i - j) * (j - k) * (k - i) / 2;  // exact: the product is +-2
-  const T sign = static_cast<T>(parity);  // +1 cyclic, -1 not
+  const T sign = static_cast<T>(parity);               // +1 cyclic, -1 not
   const T qw = q.w();
   const T qi = q.data()[i];
   const T qj = q.data()[j];
@@ -170,13 +183,14 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
 }  // namespace detail
 
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> UnitQuaternion<T>::from_euler(const Vector3<T>& angles, EulerAxes seq,
-                                                          EulerFrame frame) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> UnitQuaternion<T>::from_euler(
+    const Vector3<T>& angles, EulerAxes seq, EulerFrame frame) noexcept {
   return detail::euler_to_quaternion(angles, seq, frame);
 }
 
 template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> UnitQuaternion<T>::to_euler(EulerAxes seq, EulerFrame frame) const noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> UnitQuaternion<T>::to_euler(
+    EulerAxes seq, EulerFrame frame) const noexcept {
   return detail::quaternion_to_euler(*this, seq, frame);
 }
 

@@ -33,6 +33,9 @@ struct FmtFormatter : fmt::formatter<T> {
 
 }  // namespace hamilton::detail
 
+// The specialisations, one per type (described in the file comment; hidden from the
+// reference, where Doxygen cannot place them).
+/// \cond
 template <class T>
 struct fmt::formatter<hamilton::Vector2<T>>
     : hamilton::detail::FmtFormatter<T, hamilton::Vector2<T>> {};
@@ -61,4 +64,5 @@ template <class T>
 struct fmt::formatter<hamilton::Transform<T>>
     : hamilton::detail::FmtFormatter<T, hamilton::Transform<T>> {};
 
+/// \endcond
 #endif  // HAMILTON_FMT_HPP

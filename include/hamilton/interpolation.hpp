@@ -21,12 +21,13 @@ namespace hamilton {
 namespace detail {
 
 // The great-circle arc from a to b (unit 4-vectors, any angle between them), at t.
-// With p the part of b orthogonal to a and theta = atan2(|p|, a.b), slerp = cos(t theta) a + sin(t theta) p / |p|: nothing cancels for
-// nearby or nearly opposite inputs, nothing divides by a vanishing sine (for a == b the
-// result is a; for b == -a there is no arc and a perpendicular one is used), and the
-// result is renormalised so that it is unit to rounding.
+// With p the part of b orthogonal to a and theta = atan2(|p|, a.b), slerp = cos(t theta) a + sin(t
+// theta) p / |p|: nothing cancels for nearby or nearly opposite inputs, nothing divides by a
+// vanishing sine (for a == b the result is a; for b == -a there is no arc and a perpendicular one
+// is used), and the result is renormalised so that it is unit to rounding.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& a,
+                                                           const Quaternion<T>& b, T t) noexcept {
   const Quaternion<T> diff = b - a;
   const Quaternion<T> sum = a + b;
   const T d = diff.norm();  // scaled: no underflow for tiny angles
@@ -80,15 +81,31 @@ template <class T>
 struct SlerpPolys;
 template <>
 struct SlerpPolys<double> {
-  static constexpr double atan[] = {9.9999999999999999962e-01, -3.3333333333333186116e-01, 1.9999999999953013432e-01, -1.4285714280194097390e-01, 1.1111110783115909221e-01, -9.0908977171899172215e-02, 7.6920588888383648992e-02, -6.6630828718621029657e-02, 5.8476993626017548509e-02, -5.0383258109415736928e-02, 3.8037416227136096702e-02, -1.7875753189628084979e-02};
-  static constexpr double sinc[] = {9.9999999999999999957e-01, -1.6666666666666664501e-01, 8.3333333333331434832e-03, -1.9841269841200594432e-04, 2.7557319210530224524e-06, -2.5052106862090310338e-08, 1.6058940476876638034e-10, -7.6430312302004505001e-13, 2.7217069079905161291e-15};
-  static constexpr double cos[] = {9.9999999999999999604e-01, -4.9999999999999973516e-01, 4.1666666666663839983e-02, -1.3888888888772122109e-03, 2.4801587277329333591e-05, -2.7557316386510558560e-07, 2.0876561709960274599e-09, -1.1462899952768789528e-11, 4.6089643962727173722e-14};
+  static constexpr double atan[] = {
+      9.9999999999999999962e-01,  -3.3333333333333186116e-01, 1.9999999999953013432e-01,
+      -1.4285714280194097390e-01, 1.1111110783115909221e-01,  -9.0908977171899172215e-02,
+      7.6920588888383648992e-02,  -6.6630828718621029657e-02, 5.8476993626017548509e-02,
+      -5.0383258109415736928e-02, 3.8037416227136096702e-02,  -1.7875753189628084979e-02};
+  static constexpr double sinc[] = {
+      9.9999999999999999957e-01,  -1.6666666666666664501e-01, 8.3333333333331434832e-03,
+      -1.9841269841200594432e-04, 2.7557319210530224524e-06,  -2.5052106862090310338e-08,
+      1.6058940476876638034e-10,  -7.6430312302004505001e-13, 2.7217069079905161291e-15};
+  static constexpr double cos[] = {
+      9.9999999999999999604e-01,  -4.9999999999999973516e-01, 4.1666666666663839983e-02,
+      -1.3888888888772122109e-03, 2.4801587277329333591e-05,  -2.7557316386510558560e-07,
+      2.0876561709960274599e-09,  -1.1462899952768789528e-11, 4.6089643962727173722e-14};
 };
 template <>
 struct SlerpPolys<float> {
-  static constexpr float atan[] = {9.9999999937122815562e-01f, -3.3333306893048511948e-01f, 1.9998183041083138054e-01f, -1.4239532669647758837e-01f, 1.0569828806406349698e-01f, -6.0263052276402893748e-02f};
-  static constexpr float sinc[] = {9.9999999569880901985e-01f, -1.6666657947846012027e-01f, 8.3330501706717830807e-03f, -1.9809017408678554540e-04f, 2.6051076353357842526e-06f};
-  static constexpr float cos[] = {9.9999999977915403197e-01f, -4.9999999355437856484e-01f, 4.1666636159723188839e-02f, -1.3888360284402972168e-03f, 2.4760109673158089582e-05f, -2.6050657493696640274e-07f};
+  static constexpr float atan[] = {9.9999999937122815562e-01f, -3.3333306893048511948e-01f,
+                                   1.9998183041083138054e-01f, -1.4239532669647758837e-01f,
+                                   1.0569828806406349698e-01f, -6.0263052276402893748e-02f};
+  static constexpr float sinc[] = {9.9999999569880901985e-01f, -1.6666657947846012027e-01f,
+                                   8.3330501706717830807e-03f, -1.9809017408678554540e-04f,
+                                   2.6051076353357842526e-06f};
+  static constexpr float cos[] = {9.9999999977915403197e-01f, -4.9999999355437856484e-01f,
+                                  4.1666636159723188839e-02f, -1.3888360284402972168e-03f,
+                                  2.4760109673158089582e-05f, -2.6050657493696640274e-07f};
 };
 
 // The same tables as data members, for CUDA device code (see slerp_short_poly).
@@ -139,15 +156,16 @@ HAMILTON_HOST_DEVICE constexpr V poly(const std::array<V, N>& c, V u) noexcept {
 }
 
 // The arithmetic of the shorter-arc slerp without trigonometric calls, on components in
-// storage order (x, y, z, w), for U = T or a SIMD register of T (the scalar type) (batch.hpp, one element
-// per lane, so that both give the same bits). Given a, diff = b' - a (b' on a's side),
-// d = |diff| > 0, n2 = the plain sum of squares of diff, t in (0, 1), the polynomial
-// tables and a square root: theta = 4 atan(d / (2 + e)) with e = |a + b'| (tan(theta/4)
-// by the half-angle formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for
-// t theta in [0, pi/2] from the polynomials; q receives the renormalised result.
+// storage order (x, y, z, w), for U = T or a SIMD register of T (the scalar type) (batch.hpp, one
+// element per lane, so that both give the same bits). Given a, diff = b' - a (b' on a's side), d =
+// |diff| > 0, n2 = the plain sum of squares of diff, t in (0, 1), the polynomial tables and a
+// square root: theta = 4 atan(d / (2 + e)) with e = |a + b'| (tan(theta/4) by the half-angle
+// formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for t theta in [0, pi/2] from the
+// polynomials; q receives the renormalised result.
 template <class T, class U, class Polys, class Sqrt>
-HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2, U t, const Polys& p, Sqrt sqrt,
-                               U (&q)[4]) noexcept {
+HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2,
+                                                    U t, const Polys& p, Sqrt sqrt,
+                                                    U (&q)[4]) noexcept {
   // |a + b'| from |a + b'|^2 + |b' - a|^2 = 2 |a|^2 + 2 |b'|^2 = 4: at least sqrt(2) on
   // the shorter arc, so the subtraction loses nothing; independent of d's square root.
   const U e = sqrt(T(4) - n2);
@@ -181,7 +199,9 @@ HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&d
 // not fuse multiply-adds (-ffp-contract=off; with contraction the two differ by a few
 // ulp).
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a, const Quaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a,
+                                                                  const Quaternion<T>& b,
+                                                                  T t) noexcept {
   const Quaternion<T> diff = b - a;
   const T d = diff.norm();
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
@@ -196,13 +216,15 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaterni
 #else
   constexpr SlerpPolys<T> polys{};
 #endif
-  slerp_poly_core<T>(av, dv, d, diff.squared_norm(), t, polys, [](T v) { return math::sqrt(v); }, q);
+  slerp_poly_core<T>(
+      av, dv, d, diff.squared_norm(), t, polys, [](T v) { return math::sqrt(v); }, q);
   return UnitQuaternion<T>::unchecked(Quaternion<T>{q[3], q[0], q[1], q[2]});
 }
 
 // q or -q, whichever is on ref's side of the double cover (ref.q >= 0).
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion<T>& ref, const UnitQuaternion<T>& q) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion<T>& ref,
+                                                            const UnitQuaternion<T>& q) noexcept {
   return dot(ref, q) < T(0) ? -q : q;
 }
 
@@ -215,7 +237,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion
 /// circle. For b = -a (the same rotation as a) every t gives that rotation (a itself
 /// for t < 1, b = -a at t = 1). Unit to rounding.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a,
+                                                       const UnitQuaternion<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   const Quaternion<T> qa = a.quaternion();
@@ -235,8 +258,9 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& 
 /// (which for a.b < 0 is the longer way round as rotations). For b = -a the arc is the
 /// one through a * i (a turn about a's own x axis), documented because it is a choice.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
-                                       T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a,
+                                                            const UnitQuaternion<T>& b,
+                                                            T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   return detail::slerp_arc(a.quaternion(), b.quaternion(), t);
@@ -248,7 +272,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion
 /// 0.142 rad (8.1 degrees), near t = 0.24.
 /// t = 0 and 1 give a and b exactly; b = -a gives a for every t.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a,
+                                                       const UnitQuaternion<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
@@ -260,7 +285,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& 
 /// The rotation angle of a^-1 b, in [0, pi]: 4 atan2(|a - b'|, |a + b'|) with b' = +-b on
 /// a's side, accurate at 1e-8 rad and at pi, the same for b and -b.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T angular_distance(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr T angular_distance(const UnitQuaternion<T>& a,
+                                                  const UnitQuaternion<T>& b) noexcept {
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   return T(4) * math::atan2((a.quaternion() - qb).norm(), (a.quaternion() + qb).norm());
 }
@@ -334,12 +360,14 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) 
 /// that no average is defined) one of its eigenvectors is returned.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
-                                    std::span<const T> weights) noexcept {
-  HAMILTON_ASSERT(weights.empty() || weights.size() == qs.size(), "average: as many weights as rotations");
+                                                         std::span<const T> weights) noexcept {
+  HAMILTON_ASSERT(weights.empty() || weights.size() == qs.size(),
+                  "average: as many weights as rotations");
   T m[4][4] = {};
   T total = T(0);
   T wmax = T(0);  // weights are divided by the largest, so no sum can overflow
-  for (std::size_t n = 0; n < weights.size(); ++n) HAMILTON_ASSERT(!(weights[n] < T(0)), "average: negative weight");
+  for (std::size_t n = 0; n < weights.size(); ++n)
+    HAMILTON_ASSERT(!(weights[n] < T(0)), "average: negative weight");
   for (std::size_t n = 0; n < qs.size(); ++n) {
     const T wgt = n < weights.size() ? weights[n] : T(1);
     wmax = wgt > wmax ? wgt : wmax;
@@ -363,7 +391,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
 
 /// The unweighted average (all weights 1).
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(
+    std::span<const UnitQuaternion<T>> qs) noexcept {
   return average(qs, std::span<const T>{});
 }
 
@@ -371,8 +400,9 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
 /// s = q exp(-(log(q^-1 next) + log(q^-1 prev)) / 4), with the neighbours taken on q's
 /// side of the double cover.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_control(const UnitQuaternion<T>& prev, const UnitQuaternion<T>& q,
-                                          const UnitQuaternion<T>& next) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_control(
+    const UnitQuaternion<T>& prev, const UnitQuaternion<T>& q,
+    const UnitQuaternion<T>& next) noexcept {
   const UnitQuaternion<T> p = detail::on_side_of(q, prev);
   const UnitQuaternion<T> n = detail::on_side_of(q, next);
   const UnitQuaternion<T> qi = q.inverse();
@@ -385,8 +415,10 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_control(const UnitQuatern
 /// points s0 and s1 (from squad_control):
 /// slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 t (1 - t)). q0 at t = 0, q1 at t = 1.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1,
-                                  const UnitQuaternion<T>& s0, const UnitQuaternion<T>& s1, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0,
+                                                       const UnitQuaternion<T>& q1,
+                                                       const UnitQuaternion<T>& s0,
+                                                       const UnitQuaternion<T>& s1, T t) noexcept {
   const UnitQuaternion<T> outer = slerp_long(q0, q1, t);
   const UnitQuaternion<T> inner = slerp_long(s0, s1, t);
   return slerp_long(outer, inner, T(2) * t * (T(1) - t));
@@ -399,7 +431,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& 
 /// the key itself. u is clamped to [0, n - 1]; one key gives that key; no keys the
 /// identity. Cost: the sign chain is walked from key 0, O(floor(u)) per call.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(std::span<const UnitQuaternion<T>> keys, T u) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(
+    std::span<const UnitQuaternion<T>> keys, T u) noexcept {
   const std::size_t n = keys.size();
   if (n == 0) return {};
   if (n == 1 || !(u > T(0))) return keys[0];

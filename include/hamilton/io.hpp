@@ -133,6 +133,9 @@ struct StdFormatter : std::formatter<T, char> {
 
 }  // namespace hamilton::detail
 
+// The specialisations, one per type (described in the file comment; hidden from the
+// reference, where Doxygen cannot place them).
+/// \cond
 template <class T>
 struct std::formatter<hamilton::Vector2<T>, char>
     : hamilton::detail::StdFormatter<T, hamilton::Vector2<T>> {};
@@ -160,6 +163,7 @@ struct std::formatter<hamilton::Matrix4<T>, char>
 template <class T>
 struct std::formatter<hamilton::Transform<T>, char>
     : hamilton::detail::StdFormatter<T, hamilton::Transform<T>> {};
+/// \endcond
 #endif  // HAMILTON_HAS_STD_FORMAT
 
 #endif  // HAMILTON_IO_HPP

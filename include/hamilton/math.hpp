@@ -56,7 +56,7 @@ struct plain_of {
 // An autodiff scalar whose derivatives are an Eigen expression (what AutoDiffScalar's
 // operators return) stands for the scalar with the evaluated derivative type.
 template <template <class> class S, class D>
-  requires requires { typename std::remove_cvref_t<D>::PlainObject; }
+requires requires { typename std::remove_cvref_t<D>::PlainObject; }
 struct plain_of<S<D>> {
   using type = S<typename std::remove_cvref_t<D>::PlainObject>;
 };
@@ -139,7 +139,8 @@ HAMILTON_HOST_DEVICE constexpr dd<T> two_sum(T a, T b) noexcept {
 }
 
 template <class T>
-HAMILTON_HOST_DEVICE constexpr dd<T> quick_two_sum(T a, T b) noexcept {  // requires |a| >= |b| or a == 0
+HAMILTON_HOST_DEVICE constexpr dd<T> quick_two_sum(T a,
+                                                   T b) noexcept {  // requires |a| >= |b| or a == 0
   const T s = a + b;
   return {s, b - (s - a)};
 }
@@ -262,7 +263,8 @@ HAMILTON_HOST_DEVICE constexpr int binade_exponent(T m) noexcept {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T scale2_any(T x, int k) noexcept {
   constexpr T big = pow2_small<T>(30);
-  while (k > 30 && (x < std::numeric_limits<T>::max() / big && x > -std::numeric_limits<T>::max() / big)) {
+  while (k > 30 &&
+         (x < std::numeric_limits<T>::max() / big && x > -std::numeric_limits<T>::max() / big)) {
     x *= big;
     k -= 30;
   }
@@ -354,9 +356,8 @@ HAMILTON_HOST_DEVICE constexpr dd<T> sqrt_dd(dd<T> a) noexcept {  // requires a 
 // k < 2^(digits - 24), which the moderate-range reduction below relies on. Summed from the
 // smallest they give pi/2 in dd<long double> to full dd precision, on every format.
 inline constexpr L half_pi_pieces[11] = {
-    0xc90fdap-23L,  0xa22168p-47L,  0xc234c4p-71L,  0xc6628bp-95L,
-    0x80dc1cp-119L, 0xd12902p-143L, 0x4e088ap-167L, 0x67cc74p-191L,
-    0x020bbep-215L, 0xa63b13p-239L, 0x9b2251p-263L};
+    0xc90fdap-23L,  0xa22168p-47L,  0xc234c4p-71L,  0xc6628bp-95L,  0x80dc1cp-119L, 0xd12902p-143L,
+    0x4e088ap-167L, 0x67cc74p-191L, 0x020bbep-215L, 0xa63b13p-239L, 0x9b2251p-263L};
 
 inline constexpr dd<L> half_pi_dd = [] {
   dd<L> sum{L(0), L(0)};
@@ -501,9 +502,10 @@ constexpr int moderate_reduction_bits =
 
 // k may be off by one where 2/pi in 64 bits is not enough (113-bit formats near 2^62);
 // r is then up to 3pi/4 and the series still converge, with the quadrant matching r.
-HAMILTON_HOST_DEVICE constexpr reduced reduce_half_pi_moderate(L ax) noexcept {  // pi/4 < ax < 2^bits
-  constexpr L two_over_pi = static_cast<L>(0xA2F9836E4E441529ull) / pow2_small<L>(32) /
-                            pow2_small<L>(32);
+HAMILTON_HOST_DEVICE constexpr reduced reduce_half_pi_moderate(
+    L ax) noexcept {  // pi/4 < ax < 2^bits
+  constexpr L two_over_pi =
+      static_cast<L>(0xA2F9836E4E441529ull) / pow2_small<L>(32) / pow2_small<L>(32);
   const auto k = static_cast<std::uint64_t>(ax * two_over_pi + L(0.5));
   const L kl = static_cast<L>(k);
   dd<L> r{ax - kl * half_pi_pieces[0], L(0)};  // exact (Sterbenz)
@@ -549,10 +551,14 @@ HAMILTON_HOST_DEVICE constexpr reduced reduce_any(L ax) noexcept {  // ax finite
 // quadrants 0..3; cos(x) is sin shifted by one quadrant.
 HAMILTON_HOST_DEVICE constexpr dd<L> sin_of_reduced(const reduced& red) noexcept {
   switch (red.quadrant) {
-    case 1: return cos_series(red.r);
-    case 2: return -sin_series(red.r);
-    case 3: return -cos_series(red.r);
-    default: return sin_series(red.r);
+    case 1:
+      return cos_series(red.r);
+    case 2:
+      return -sin_series(red.r);
+    case 3:
+      return -cos_series(red.r);
+    default:
+      return sin_series(red.r);
   }
 }
 
@@ -584,10 +590,20 @@ HAMILTON_HOST_DEVICE constexpr SinCos<T> sin_cos_ce(T x) noexcept {
   const dd<L> c = cos_series(red.r);
   L sv = s.hi, cv = c.hi;
   switch (red.quadrant) {
-    case 1: sv = c.hi; cv = -s.hi; break;
-    case 2: sv = -s.hi; cv = -c.hi; break;
-    case 3: sv = -c.hi; cv = s.hi; break;
-    default: break;
+    case 1:
+      sv = c.hi;
+      cv = -s.hi;
+      break;
+    case 2:
+      sv = -s.hi;
+      cv = -c.hi;
+      break;
+    case 3:
+      sv = -c.hi;
+      cv = s.hi;
+      break;
+    default:
+      break;
   }
   return {static_cast<T>(neg ? -sv : sv), static_cast<T>(cv)};
 }
@@ -659,10 +675,9 @@ HAMILTON_HOST_DEVICE constexpr T atan2_ce(T y, T x) noexcept {
 // ---------------------------------------------------------------------------------------
 // exp and log in dd. ln 2 as eleven 24-bit pieces (tools/gen_math_constants.py), exact in
 // every long double format; k * piece is exact for |k| < 2^(digits - 24).
-inline constexpr L ln2_pieces[11] = {
-    0xb17217p-24L,  0xf7d1cfp-48L,  0x79abc9p-72L,  0xe3b398p-96L,
-    0x03f2f6p-120L, 0xaf40f3p-144L, 0x432672p-168L, 0x98b62dp-192L,
-    0x8a0d17p-216L, 0x5b8baap-240L, 0xfa2be7p-264L};
+inline constexpr L ln2_pieces[11] = {0xb17217p-24L,  0xf7d1cfp-48L,  0x79abc9p-72L,  0xe3b398p-96L,
+                                     0x03f2f6p-120L, 0xaf40f3p-144L, 0x432672p-168L, 0x98b62dp-192L,
+                                     0x8a0d17p-216L, 0x5b8baap-240L, 0xfa2be7p-264L};
 
 inline constexpr dd<L> ln2_dd = [] {
   dd<L> sum{L(0), L(0)};
@@ -872,12 +887,12 @@ struct real_of {
   using type = T;
 };
 template <class T>
-  requires(!StandardFloat<T>) && requires { typename T::Real; }
+requires(!StandardFloat<T>) && requires { typename T::Real; }
 struct real_of<T> {
   using type = typename real_of<typename T::Real>::type;
 };
 template <class T>
-  requires(!StandardFloat<T>) && (!requires { typename T::Real; }) && requires { typename T::Scalar; }
+requires(!StandardFloat<T>) && (!requires { typename T::Real; }) && requires { typename T::Scalar; }
 struct real_of<T> {
   using type = typename real_of<typename T::Scalar>::type;
 };
@@ -895,11 +910,21 @@ using RealOf = typename detail::real_of<T>::type;
 template <class T>
 struct constants {
   using R = RealOf<T>;
-  HAMILTON_HOST_DEVICE static constexpr T epsilon() noexcept { return T(std::numeric_limits<R>::epsilon()); }
-  HAMILTON_HOST_DEVICE static constexpr T min() noexcept { return T(std::numeric_limits<R>::min()); }
-  HAMILTON_HOST_DEVICE static constexpr T max() noexcept { return T(std::numeric_limits<R>::max()); }
-  HAMILTON_HOST_DEVICE static constexpr T infinity() noexcept { return T(std::numeric_limits<R>::infinity()); }
-  HAMILTON_HOST_DEVICE static constexpr T quiet_nan() noexcept { return T(std::numeric_limits<R>::quiet_NaN()); }
+  HAMILTON_HOST_DEVICE static constexpr T epsilon() noexcept {
+    return T(std::numeric_limits<R>::epsilon());
+  }
+  HAMILTON_HOST_DEVICE static constexpr T min() noexcept {
+    return T(std::numeric_limits<R>::min());
+  }
+  HAMILTON_HOST_DEVICE static constexpr T max() noexcept {
+    return T(std::numeric_limits<R>::max());
+  }
+  HAMILTON_HOST_DEVICE static constexpr T infinity() noexcept {
+    return T(std::numeric_limits<R>::infinity());
+  }
+  HAMILTON_HOST_DEVICE static constexpr T quiet_nan() noexcept {
+    return T(std::numeric_limits<R>::quiet_NaN());
+  }
   HAMILTON_HOST_DEVICE static constexpr T pi() noexcept { return T(math::pi<R>); }
 };
 

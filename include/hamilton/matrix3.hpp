@@ -28,19 +28,20 @@ concept EigenMatrix3 = EigenShape<Derived, T, 3, 3>;
 template <class T>
 class Matrix3 {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The entry type.
 
   /// The zero matrix.
   constexpr Matrix3() noexcept = default;
 
   /// Entries in reading order: m00 m01 m02 / m10 m11 m12 / m20 m21 m22.
-  HAMILTON_HOST_DEVICE constexpr Matrix3(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept
+  HAMILTON_HOST_DEVICE constexpr Matrix3(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21,
+                                         T m22) noexcept
       : m_{m00, m10, m20, m01, m11, m21, m02, m12, m22} {}
 
   /// From any Eigen 3x3 expression of scalar T (implicit).
   template <class Derived>
-    requires EigenMatrix3<Derived, T>
-  Matrix3(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  requires EigenMatrix3<Derived, T> Matrix3(
+      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
     const auto& m = e.eval();  // an expression is evaluated once, not per coefficient
     for (Eigen::Index c = 0; c < 3; ++c) {
@@ -52,20 +53,27 @@ class Matrix3 {
   operator Eigen::Matrix<T, 3, 3>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
   }
+  /// The same entries as an Eigen 3x3 matrix.
   [[nodiscard]] Eigen::Matrix<T, 3, 3> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 3, 3>>(m_);
   }
 
+  /// The zero matrix.
   HAMILTON_HOST_DEVICE static constexpr Matrix3 zero() noexcept { return {}; }
+  /// The identity matrix.
   HAMILTON_HOST_DEVICE static constexpr Matrix3 identity() noexcept {
     return {T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)};
   }
-  HAMILTON_HOST_DEVICE static constexpr Matrix3 from_rows(const Vector3<T>& r0, const Vector3<T>& r1,
-                                     const Vector3<T>& r2) noexcept {
+  /// The matrix with rows r0, r1, r2.
+  HAMILTON_HOST_DEVICE static constexpr Matrix3 from_rows(const Vector3<T>& r0,
+                                                          const Vector3<T>& r1,
+                                                          const Vector3<T>& r2) noexcept {
     return {r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]};
   }
-  HAMILTON_HOST_DEVICE static constexpr Matrix3 from_columns(const Vector3<T>& c0, const Vector3<T>& c1,
-                                        const Vector3<T>& c2) noexcept {
+  /// The matrix with columns c0, c1, c2.
+  HAMILTON_HOST_DEVICE static constexpr Matrix3 from_columns(const Vector3<T>& c0,
+                                                             const Vector3<T>& c1,
+                                                             const Vector3<T>& c2) noexcept {
     return {c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]};
   }
 
@@ -75,20 +83,27 @@ class Matrix3 {
     HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
     return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
   }
-  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+  /// Entry (row, col), read only; precondition row, col < 3 (HAMILTON_ASSERT; past it, row or
+  /// column 2).
+  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t row,
+                                                     std::size_t col) const noexcept {
     HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
     return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
   }
+  /// Row i as a vector. Not bounds-checked: i must be below 3.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> row(std::size_t i) const noexcept {
     return {m_[i], m_[3 + i], m_[6 + i]};
   }
+  /// Column j as a vector. Not bounds-checked: j must be below 3.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> col(std::size_t j) const noexcept {
     return {m_[3 * j], m_[3 * j + 1], m_[3 * j + 2]};
   }
   /// Column-major storage.
   HAMILTON_HOST_DEVICE constexpr T* data() noexcept { return m_; }
+  /// Column-major storage (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
 
+  /// The transpose.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3 transpose() const noexcept {
     Matrix3 t;
     for (std::size_t r = 0; r < 3; ++r) {
@@ -96,32 +111,53 @@ class Matrix3 {
     }
     return t;
   }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T trace() const noexcept { return m_[0] + m_[4] + m_[8]; }
+  /// m00 + m11 + m22.
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T trace() const noexcept {
+    return m_[0] + m_[4] + m_[8];
+  }
+  /// The determinant, as the triple product col(0) . (col(1) x col(2)).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T determinant() const noexcept {
     return col(0).dot(col(1).cross(col(2)));
   }
 
+  /// Adds b entry-wise.
   constexpr Matrix3& operator+=(const Matrix3& b) noexcept {
     for (std::size_t i = 0; i < 9; ++i) m_[i] += b.m_[i];
     return *this;
   }
+  /// Subtracts b entry-wise.
   constexpr Matrix3& operator-=(const Matrix3& b) noexcept {
     for (std::size_t i = 0; i < 9; ++i) m_[i] -= b.m_[i];
     return *this;
   }
+  /// Multiplies each entry by s.
   constexpr Matrix3& operator*=(T s) noexcept {
     for (T& c : m_) c *= s;
     return *this;
   }
 
-  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator+(Matrix3 a, const Matrix3& b) noexcept { return a += b; }
-  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator-(Matrix3 a, const Matrix3& b) noexcept { return a -= b; }
+  /// Entry-wise sum.
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator+(Matrix3 a, const Matrix3& b) noexcept {
+    return a += b;
+  }
+  /// Entry-wise difference.
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator-(Matrix3 a, const Matrix3& b) noexcept {
+    return a -= b;
+  }
+  /// The negated matrix (each entry times -1).
   HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator-(Matrix3 a) noexcept { return a *= T(-1); }
-  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(Matrix3 a, T s) noexcept { return a *= s; }
-  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(T s, Matrix3 a) noexcept { return a *= s; }
+  /// Each entry times s.
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(Matrix3 a, T s) noexcept {
+    return a *= s;
+  }
+  /// Each entry times s.
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(T s, Matrix3 a) noexcept {
+    return a *= s;
+  }
 
   /// Matrix product: 27 multiplications and 18 additions.
-  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(const Matrix3& a, const Matrix3& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Matrix3 operator*(const Matrix3& a,
+                                                          const Matrix3& b) noexcept {
     Matrix3 p;
     for (std::size_t c = 0; c < 3; ++c) {
       for (std::size_t r = 0; r < 3; ++r) {
@@ -130,7 +166,9 @@ class Matrix3 {
     }
     return p;
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Matrix3& a, const Vector3<T>& v) noexcept {
+  /// Matrix times column vector: 9 multiplications and 6 additions.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Matrix3& a,
+                                                             const Vector3<T>& v) noexcept {
     return {a(0, 0) * v[0] + a(0, 1) * v[1] + a(0, 2) * v[2],
             a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
             a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]};

@@ -16,7 +16,8 @@ namespace hamilton {
 /// The classic methods. Costs are for one call on a 3x3 matrix.
 enum class Orthonormalization {
   /// Columns in order: c0 normalised, c1 made orthogonal to c0 (two passes) and
-  /// normalised, c2 = c0 x c1. About 45 flops and 3 square roots. Exactly orthonormal to rounding and always a
+  /// normalised, c2 = c0 x c1. About 45 flops and 3 square roots. Exactly orthonormal to rounding
+  /// and always a
   /// rotation (det +1), but biased: the first column keeps its direction, so the error is
   /// pushed onto the others.
   gram_schmidt,
@@ -162,7 +163,8 @@ constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization meth
       // column is nearly parallel to the first, one pass leaves mostly rounding noise.
       c1 = (c1 - c0 * c0.dot(c1)).normalized();
       if (c1 == Vector3<T>{}) {  // c1 parallel to c0 (or zero): any perpendicular
-        const Vector3<T> e = math::abs(c0[0]) < T(0.5) ? Vector3<T>::unit_x() : Vector3<T>::unit_y();
+        const Vector3<T> e =
+            math::abs(c0[0]) < T(0.5) ? Vector3<T>::unit_x() : Vector3<T>::unit_y();
         c1 = (e - c0 * c0.dot(e)).normalized();
       }
       return Matrix3<T>::from_columns(c0, c1, c0.cross(c1));
@@ -182,7 +184,8 @@ constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization meth
   // eigenvalue of H = P^T M (the direction of least stretch).
   const Matrix3<T> p = detail::newton_polar(m);
   if (!(p.determinant() < T(0))) return p;
-  const Vector3<T> v = detail::smallest_eigenvector(p.transpose() * detail::scaled_to_unit_binade(m));
+  const Vector3<T> v =
+      detail::smallest_eigenvector(p.transpose() * detail::scaled_to_unit_binade(m));
   Matrix3<T> householder = Matrix3<T>::identity();
   for (std::size_t r = 0; r < 3; ++r) {
     for (std::size_t c = 0; c < 3; ++c) householder(r, c) -= T(2) * v[r] * v[c];

@@ -53,7 +53,9 @@ class Rotation2D {
     return from_complex(s * m(0, 0) + s * m(1, 1), s * m(1, 0) - s * m(0, 1));
   }
   /// Wraps (re, im) without normalising. Precondition: re^2 + im^2 = 1 to rounding.
-  HAMILTON_HOST_DEVICE static constexpr Rotation2D unchecked(T re, T im) noexcept { return Rotation2D(re, im); }
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D unchecked(T re, T im) noexcept {
+    return Rotation2D(re, im);
+  }
 
   /// From Eigen's Rotation2D (an angle).
   explicit Rotation2D(const Eigen::Rotation2D<T>& r) : Rotation2D(from_angle(r.angle())) {}
@@ -65,19 +67,26 @@ class Rotation2D {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
     return math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi, never -pi
   }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D inverse() const noexcept { return Rotation2D(c_[0], -c_[1]); }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D conjugate() const noexcept { return inverse(); }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D inverse() const noexcept {
+    return Rotation2D(c_[0], -c_[1]);
+  }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D conjugate() const noexcept {
+    return inverse();
+  }
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix2<T> to_matrix() const noexcept {
     return {c_[0], -c_[1], c_[1], c_[0]};
   }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector2<T> rotate(const Vector2<T>& p) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector2<T> rotate(
+      const Vector2<T>& p) const noexcept {
     return {c_[0] * p[0] - c_[1] * p[1], c_[1] * p[0] + c_[0] * p[1]};
   }
 
-  HAMILTON_HOST_DEVICE friend constexpr Rotation2D operator*(const Rotation2D& a, const Rotation2D& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Rotation2D operator*(const Rotation2D& a,
+                                                             const Rotation2D& b) noexcept {
     return Rotation2D(a.c_[0] * b.c_[0] - a.c_[1] * b.c_[1], a.c_[0] * b.c_[1] + a.c_[1] * b.c_[0]);
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Rotation2D& r, const Vector2<T>& p) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Rotation2D& r,
+                                                             const Vector2<T>& p) noexcept {
     return r.rotate(p);
   }
   friend constexpr bool operator==(const Rotation2D& a, const Rotation2D& b) noexcept {
@@ -93,7 +102,8 @@ class Rotation2D {
 /// a^-1 b (in (-pi, pi]); t = 0 gives a, t = 1 gives b to rounding; any real t. For b
 /// exactly opposite a (angle pi) the arc is the counter-clockwise one.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr Rotation2D<T> interpolate(const Rotation2D<T>& a, const Rotation2D<T>& b, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr Rotation2D<T> interpolate(const Rotation2D<T>& a,
+                                                         const Rotation2D<T>& b, T t) noexcept {
   if (t == T(0)) return a;
   if (t == T(1)) return b;
   return a * Rotation2D<T>::from_angle(t * (a.inverse() * b).angle());

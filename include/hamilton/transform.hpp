@@ -25,8 +25,8 @@ class Matrix4 {
     return m;
   }
   template <class Derived>
-    requires EigenShape<Derived, T, 4, 4>
-  Matrix4(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  requires EigenShape<Derived, T, 4, 4> Matrix4(
+      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
     const auto& m = e.eval();
     for (Eigen::Index c = 0; c < 4; ++c) {
@@ -39,12 +39,15 @@ class Matrix4 {
   [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 4, 4>>(m_);
   }
-  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[4 * c + r]; }
+  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
+    return m_[4 * c + r];
+  }
   HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
     return m_[4 * c + r];
   }
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
-  HAMILTON_HOST_DEVICE friend constexpr Matrix4 operator*(const Matrix4& a, const Matrix4& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Matrix4 operator*(const Matrix4& a,
+                                                          const Matrix4& b) noexcept {
     Matrix4 p;
     for (std::size_t c = 0; c < 4; ++c) {
       for (std::size_t r = 0; r < 4; ++r) {
@@ -74,7 +77,8 @@ class Transform {
   using Scalar = T;
 
   constexpr Transform() noexcept = default;
-  HAMILTON_HOST_DEVICE constexpr Transform(const UnitQuaternion<T>& rotation, const Vector3<T>& translation) noexcept
+  HAMILTON_HOST_DEVICE constexpr Transform(const UnitQuaternion<T>& rotation,
+                                           const Vector3<T>& translation) noexcept
       : r_(rotation), t_(translation) {}
   HAMILTON_HOST_DEVICE static constexpr Transform identity() noexcept { return {}; }
 
@@ -91,21 +95,28 @@ class Transform {
       : Transform(UnitQuaternion<T>::from_matrix(Matrix3<T>(iso.linear())),
                   Vector3<T>(iso.translation())) {}
   [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> to_isometry() const {
-    Eigen::Transform<T, 3, Eigen::Isometry> iso = Eigen::Transform<T, 3, Eigen::Isometry>::Identity();
+    Eigen::Transform<T, 3, Eigen::Isometry> iso =
+        Eigen::Transform<T, 3, Eigen::Isometry>::Identity();
     iso.linear() = r_.to_matrix().to_eigen();
     iso.translation() = t_.to_eigen();
     return iso;
   }
 
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const UnitQuaternion<T>& rotation() const noexcept { return r_; }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Vector3<T>& translation() const noexcept { return t_; }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const UnitQuaternion<T>& rotation() const noexcept {
+    return r_;
+  }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Vector3<T>& translation() const noexcept {
+    return t_;
+  }
 
   /// R p + t.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_point(const Vector3<T>& p) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_point(
+      const Vector3<T>& p) const noexcept {
     return r_.rotate(p) + t_;
   }
   /// R d: directions (differences of points) are not translated.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_direction(const Vector3<T>& d) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_direction(
+      const Vector3<T>& d) const noexcept {
     return r_.rotate(d);
   }
   /// The inverse motion p -> R^-1 (p - t).
@@ -125,11 +136,13 @@ class Transform {
   }
 
   /// Composition: (a * b)(p) == a(b(p)).
-  HAMILTON_HOST_DEVICE friend constexpr Transform operator*(const Transform& a, const Transform& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Transform operator*(const Transform& a,
+                                                            const Transform& b) noexcept {
     return {a.r_ * b.r_, a.r_.rotate(b.t_) + a.t_};
   }
   /// Applies the transform to a point.
-  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Transform& a, const Vector3<T>& p) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Transform& a,
+                                                             const Vector3<T>& p) noexcept {
     return a.apply_to_point(p);
   }
   friend constexpr bool operator==(const Transform& a, const Transform& b) noexcept {

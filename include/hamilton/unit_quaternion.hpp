@@ -63,7 +63,8 @@ HAMILTON_HOST_DEVICE constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
 // with Dekker's product instead of fma), so that it is accurate to a few ulp of its own
 // size even when a and b are nearly parallel or antiparallel. Inputs of magnitude <= 1.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> accurate_cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr Vector3<T> accurate_cross(const Vector3<T>& a,
+                                                         const Vector3<T>& b) noexcept {
   return {diff_of_products(a[1], b[2], a[2], b[1]), diff_of_products(a[2], b[0], a[0], b[2]),
           diff_of_products(a[0], b[1], a[1], b[0])};
 }
@@ -121,30 +122,36 @@ HAMILTON_HOST_DEVICE constexpr bool matrix_scale_is_safe(T n2) noexcept {
 }  // namespace detail
 
 /// A unit quaternion, used as a rotation. Invariant: |q| = 1 to rounding, established by
-/// every factory (which normalise, or compute unit components directly) except unchecked(); NaN input yields NaN components,
-/// which is the one documented way to leave the invariant. The inverse is the conjugate.
-/// A default-constructed UnitQuaternion is the identity.
-/// Layout: exactly four T in the order x, y, z, w, like Quaternion<T>.
+/// every factory (which normalise, or compute unit components directly) except unchecked(); NaN
+/// input yields NaN components, which is the one documented way to leave the invariant. The inverse
+/// is the conjugate. A default-constructed UnitQuaternion is the identity. Layout: exactly four T
+/// in the order x, y, z, w, like Quaternion<T>.
 template <class T>
 class UnitQuaternion {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The component type.
 
   /// The identity rotation 1 + 0i + 0j + 0k.
   constexpr UnitQuaternion() noexcept = default;
+  /// The identity rotation.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion identity() noexcept { return {}; }
 
   /// w + xi + yj + zk divided by its norm (see Quaternion::normalized for zero and NaN).
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(T w, T x, T y, T z) noexcept {
     return Quaternion<T>{w, x, y, z}.normalized();
   }
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(std::span<const T, 4> wxyz) noexcept {
+  /// From four components in a span, scalar first, normalised as from_wxyz(w, x, y, z).
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(
+      std::span<const T, 4> wxyz) noexcept {
     return Quaternion<T>::from_wxyz(wxyz).normalized();
   }
+  /// xi + yj + zk + w (components listed scalar last) divided by its norm, as from_wxyz.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(T x, T y, T z, T w) noexcept {
     return Quaternion<T>{w, x, y, z}.normalized();
   }
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(std::span<const T, 4> xyzw) noexcept {
+  /// From four components in a span, scalar last (Eigen's storage order), normalised.
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(
+      std::span<const T, 4> xyzw) noexcept {
     return Quaternion<T>::from_xyzw(xyzw).normalized();
   }
   /// Wraps q without normalising. Precondition (not checked): |q| = 1 to rounding.
@@ -156,7 +163,8 @@ class UnitQuaternion {
   /// unit: it is normalised here, without overflow or underflow for any finite length. A
   /// zero axis gives the identity (for every angle); NaN in either argument, or an
   /// infinite axis component, gives all NaN.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis, T angle) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis,
+                                                                       T angle) noexcept {
     const Vector3<T> u = axis.normalized();
     if (u == Vector3<T>{}) return {};
     if (math::detail::is_nan(u[0]) || math::detail::is_nan(angle)) {
@@ -172,7 +180,8 @@ class UnitQuaternion {
   /// sin(|v|/2)/|v| comes from its Taylor series 1/2 (1 - h^2/6 + h^4/120), h = |v|/2: the
   /// threshold h < eps^(1/4) keeps the dropped term h^6/5040 below eps^1.5/5040, and the
   /// series keeps derivatives right for automatic differentiation at and near zero.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_rotation_vector(const Vector3<T>& v) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_rotation_vector(
+      const Vector3<T>& v) noexcept {
     const T theta = v.norm();
     const T half = theta / T(2);
     T factor;  // sin(theta/2) / theta
@@ -236,7 +245,8 @@ class UnitQuaternion {
  private:
   // The rest of from_matrix: huge, tiny, zero, NaN and inf entries, and constant
   // evaluation (where GCC allows no overflow, not even on the way).
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_any_matrix(const Matrix3<T>& m_in) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_any_matrix(
+      const Matrix3<T>& m_in) noexcept {
     Matrix3<T> r = m_in;
     bool plain = true;
     if (std::is_constant_evaluated()) {
@@ -260,7 +270,8 @@ class UnitQuaternion {
   }
 
   // from_matrix for entries in the safe range, n2 = |M|_F^2.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_safe_matrix(const Matrix3<T>& m_in, T n2) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_safe_matrix(const Matrix3<T>& m_in,
+                                                                        T n2) noexcept {
     Matrix3<T> r = m_in;
     if (r.determinant() < T(0)) r = -r;
     const T s = math::sqrt(n2 * (T(1) / T(3)));
@@ -288,7 +299,6 @@ class UnitQuaternion {
   }
 
  public:
-
   /// The smallest rotation taking the direction of a to the direction of b (any lengths):
   /// axis a x b, angle atan2(|a x b|, a.b). With a and b scaled by powers of two (exactly)
   /// it is (|a||b| + a.b, a x b) normalised for a.b >= 0 and (|a x b|^2 / (|a||b| - a.b),
@@ -298,8 +308,8 @@ class UnitQuaternion {
   /// a) give the identity exactly;
   /// exactly antiparallel ones a half-turn about the axis a x e_k / |a x e_k|, e_k the
   /// coordinate axis least aligned with a. A zero vector gives the identity; NaN gives NaN.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_two_vectors(const Vector3<T>& a,
-                                                   const Vector3<T>& b) noexcept {
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_two_vectors(
+      const Vector3<T>& a, const Vector3<T>& b) noexcept {
     // Scaled by powers of two only (exact), so that parallel inputs have an exactly zero
     // cross product and every product below is in range.
     const Vector3<T> as = detail::scale_to_unit_binade(a);
@@ -327,12 +337,14 @@ class UnitQuaternion {
   /// The rotation with the given Euler or fixed angles, in SciPy's conventions (see
   /// euler.hpp): intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
   /// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_euler(const Vector3<T>& angles, EulerAxes seq,
-                                             EulerFrame frame) noexcept;
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_euler(const Vector3<T>& angles,
+                                                                  EulerAxes seq,
+                                                                  EulerFrame frame) noexcept;
   /// The canonical Euler angles: first and third in (-pi, pi], middle in [-pi/2, pi/2]
   /// (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is 0.
   /// from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(EulerAxes seq, EulerFrame frame) const noexcept;
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(EulerAxes seq,
+                                                                   EulerFrame frame) const noexcept;
 
   /// A rotation drawn uniformly from SO(3) (Haar measure) with any standard uniform
   /// random bit generator, by Shoemake's method ("Uniform random rotations", Graphics
@@ -365,6 +377,7 @@ class UnitQuaternion {
   template <class Derived>
   explicit UnitQuaternion(const Eigen::QuaternionBase<Derived>& q)
       : UnitQuaternion(Quaternion<T>(q).normalized()) {}
+  /// To an Eigen quaternion with the same components (not renormalised).
   [[nodiscard]] Eigen::Quaternion<T> to_eigen() const { return q_.to_eigen(); }
   /// From an Eigen angle-axis pair (the axis is normalised here, as from_axis_angle does).
   explicit UnitQuaternion(const Eigen::AngleAxis<T>& aa)
@@ -374,16 +387,25 @@ class UnitQuaternion {
     return Eigen::AngleAxis<T>(angle(), axis().to_eigen());
   }
 
+  /// The w (scalar) component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& w() const noexcept { return q_.w(); }
+  /// The x (i) component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return q_.x(); }
+  /// The y (j) component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& y() const noexcept { return q_.y(); }
+  /// The z (k) component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& z() const noexcept { return q_.z(); }
+  /// The vector part (x, y, z).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> vec() const noexcept { return q_.vec(); }
   /// Pointer to the storage x, y, z, w (read only: writing could break the invariant).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return q_.data(); }
   /// The same four components as a general quaternion.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Quaternion<T>& quaternion() const noexcept { return q_; }
-  HAMILTON_HOST_DEVICE constexpr operator const Quaternion<T>&() const noexcept {  // NOLINT(google-explicit-constructor)
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Quaternion<T>& quaternion() const noexcept {
+    return q_;
+  }
+  /// The same four components as a general quaternion (implicit; as quaternion()).
+  HAMILTON_HOST_DEVICE constexpr operator const Quaternion<T>&()
+      const noexcept {  // NOLINT(google-explicit-constructor)
     return q_;
   }
 
@@ -391,18 +413,22 @@ class UnitQuaternion {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion conjugate() const noexcept {
     return UnitQuaternion(q_.conjugate());
   }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion inverse() const noexcept { return conjugate(); }
+  /// The inverse rotation: conjugate(), no division.
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion inverse() const noexcept {
+    return conjugate();
+  }
 
   /// p' = q (0, p) conj(q), in the form p + 2w (v x p) + 2 v x (v x p) with
   /// t = 2 (v x p): 15 multiplications and 15 additions (Rodrigues' formula, the cheap way).
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> rotate(const Vector3<T>& p) const noexcept {
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> rotate(
+      const Vector3<T>& p) const noexcept {
     const Vector3<T> v = q_.vec();
     const Vector3<T> t = T(2) * v.cross(p);
     return p + q_.w() * t + v.cross(t);
   }
   /// Rotates an Eigen 3-vector expression; returns an Eigen vector.
   template <class Derived>
-    requires EigenVector3<Derived, T>
+  requires EigenVector3<Derived, T>
   [[nodiscard]] Eigen::Matrix<T, 3, 1> rotate(const Eigen::MatrixBase<Derived>& p) const {
     return rotate(Vector3<T>(p)).to_eigen();
   }
@@ -429,24 +455,27 @@ class UnitQuaternion {
     const T xx = x * x2, yy = y * y2, zz = z * z2;
     const T xy = x * y2, xz = x * z2, yz = y * z2;
     const T wx = w * x2, wy = w * y2, wz = w * z2;
-    return {T(1) - (yy + zz), xy - wz,           xz + wy,
-            xy + wz,           T(1) - (xx + zz), yz - wx,
-            xz - wy,           yz + wx,           T(1) - (xx + yy)};
+    return {T(1) - (yy + zz), xy - wz, xz + wy, xy + wz,         T(1) - (xx + zz),
+            yz - wx,          xz - wy, yz + wx, T(1) - (xx + yy)};
   }
 
   /// Composition: (a * b) applies b first, then a.
   HAMILTON_HOST_DEVICE friend constexpr UnitQuaternion operator*(const UnitQuaternion& a,
-                                            const UnitQuaternion& b) noexcept {
+                                                                 const UnitQuaternion& b) noexcept {
     return UnitQuaternion(a.q_ * b.q_);
   }
+  /// *this = *this * b: b is applied first, then the previous *this.
   constexpr UnitQuaternion& operator*=(const UnitQuaternion& b) noexcept {
     return *this = *this * b;
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const UnitQuaternion& q, const Vector3<T>& p) noexcept {
+  /// Rotates p: q.rotate(p).
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const UnitQuaternion& q,
+                                                             const Vector3<T>& p) noexcept {
     return q.rotate(p);
   }
+  /// Rotates an Eigen 3-vector expression: q.rotate(p), an Eigen vector.
   template <class Derived>
-    requires EigenVector3<Derived, T>
+  requires EigenVector3<Derived, T>
   friend Eigen::Matrix<T, 3, 1> operator*(const UnitQuaternion& q,
                                           const Eigen::MatrixBase<Derived>& p) {
     return q.rotate(p);
@@ -456,21 +485,29 @@ class UnitQuaternion {
     return UnitQuaternion(-a.q_);
   }
   // Arithmetic that leaves the unit sphere gives a general Quaternion.
+  /// Component-wise sum, as a general Quaternion.
   HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator+(const UnitQuaternion& a,
-                                           const UnitQuaternion& b) noexcept {
+                                                                const UnitQuaternion& b) noexcept {
     return a.q_ + b.q_;
   }
+  /// Component-wise difference, as a general Quaternion.
   HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator-(const UnitQuaternion& a,
-                                           const UnitQuaternion& b) noexcept {
+                                                                const UnitQuaternion& b) noexcept {
     return a.q_ - b.q_;
   }
-  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator*(const UnitQuaternion& a, T s) noexcept {
+  /// Each component times s, as a general Quaternion.
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator*(const UnitQuaternion& a,
+                                                                T s) noexcept {
     return a.q_ * s;
   }
-  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator*(T s, const UnitQuaternion& a) noexcept {
+  /// Each component times s, as a general Quaternion.
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator*(T s,
+                                                                const UnitQuaternion& a) noexcept {
     return s * a.q_;
   }
-  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator/(const UnitQuaternion& a, T s) noexcept {
+  /// Each component divided by s, as a general Quaternion.
+  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator/(const UnitQuaternion& a,
+                                                                T s) noexcept {
     return a.q_ / s;
   }
   /// Exact component-wise equality: q != -q although both are the same rotation.
@@ -486,7 +523,8 @@ class UnitQuaternion {
 };
 
 template <class T>
-HAMILTON_HOST_DEVICE constexpr T dot(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+HAMILTON_HOST_DEVICE constexpr T dot(const UnitQuaternion<T>& a,
+                                     const UnitQuaternion<T>& b) noexcept {
   return dot(a.quaternion(), b.quaternion());
 }
 
@@ -494,7 +532,8 @@ namespace detail {
 // Quaternion::normalized() for the inputs the plain sum of squares cannot take (huge,
 // tiny, zero, NaN, inf), out of the common path so that the common path inlines.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept;
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> normalized_by_scaling(const Quaternion<T>& q,
+                                                                       const T (&c)[4]) noexcept;
 }  // namespace detail
 
 template <class T>
@@ -505,7 +544,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> Quaternion<T>::normalized() con
 }
 
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(const Quaternion<T>& q, const T (&c)[4]) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(
+    const Quaternion<T>& q, const T (&c)[4]) noexcept {
   const T m = detail::max_abs(c);
   if (m == T(0)) return UnitQuaternion<T>{};
   if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
@@ -519,11 +559,13 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(c
 /// True when a and b are the same rotation to within `tolerance` radians: the angle of
 /// a^-1 b, from atan2 (so q and -q are the same rotation). NaN gives false.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr bool is_same_rotation(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
-                                T tolerance = T(8) * math::constants<T>::epsilon()) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool is_same_rotation(
+    const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
+    T tolerance = T(8) * math::constants<T>::epsilon()) noexcept {
   return (a.conjugate() * b).angle() <= tolerance;
 }
 
+/// The result of swing_twist: q = swing * twist.
 template <class T>
 struct SwingTwist {
   UnitQuaternion<T> swing;  ///< a rotation about an axis perpendicular to the twist axis
@@ -536,7 +578,8 @@ struct SwingTwist {
 /// perpendicular to n) the twist is undefined and the identity is returned, so swing = q;
 /// a zero axis gives the same.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q, const Vector3<T>& axis) noexcept {
+HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q,
+                                                         const Vector3<T>& axis) noexcept {
   const Vector3<T> n = axis.normalized();
   if (n == Vector3<T>{}) return {q, UnitQuaternion<T>{}};
   const Vector3<T> p = n * q.vec().dot(n);

@@ -18,20 +18,24 @@ namespace hamilton {
 template <class T>
 class Vector2 {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The component type.
   constexpr Vector2() noexcept = default;
+  /// (x, y).
   HAMILTON_HOST_DEVICE constexpr Vector2(T x, T y) noexcept : v_{x, y} {}
+  /// From any Eigen 2x1 expression of scalar T (implicit; evaluated once).
   template <class Derived>
-    requires EigenShape<Derived, T, 2, 1>
-  Vector2(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  requires EigenShape<Derived, T, 2, 1> Vector2(
+      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
     const auto& v = e.eval();
     v_[0] = v.coeff(0);
     v_[1] = v.coeff(1);
   }
+  /// To an Eigen 2-vector (implicit).
   operator Eigen::Matrix<T, 2, 1>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
   }
+  /// The same components as an Eigen 2-vector.
   [[nodiscard]] Eigen::Matrix<T, 2, 1> to_eigen() const {
     return Eigen::Matrix<T, 2, 1>(v_[0], v_[1]);
   }
@@ -40,25 +44,36 @@ class Vector2 {
     HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
     return v_[i < 2 ? i : 1];
   }
+  /// Component i, read only; precondition i < 2 (HAMILTON_ASSERT; past it, the last component).
   HAMILTON_HOST_DEVICE constexpr const T& operator[](std::size_t i) const noexcept {
     HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
     return v_[i < 2 ? i : 1];
   }
+  /// The x component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return v_[0]; }
+  /// The y component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& y() const noexcept { return v_[1]; }
+  /// Pointer to the storage x, y (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return v_; }
+  /// The dot product x1 x2 + y1 y2.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T dot(const Vector2& b) const noexcept {
     return v_[0] * b.v_[0] + v_[1] * b.v_[1];
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator+(const Vector2& a, const Vector2& b) noexcept {
+  /// Component-wise sum.
+  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator+(const Vector2& a,
+                                                          const Vector2& b) noexcept {
     return {a.v_[0] + b.v_[0], a.v_[1] + b.v_[1]};
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator-(const Vector2& a, const Vector2& b) noexcept {
+  /// Component-wise difference.
+  HAMILTON_HOST_DEVICE friend constexpr Vector2 operator-(const Vector2& a,
+                                                          const Vector2& b) noexcept {
     return {a.v_[0] - b.v_[0], a.v_[1] - b.v_[1]};
   }
+  /// Each component times s (the scalar on the left only).
   HAMILTON_HOST_DEVICE friend constexpr Vector2 operator*(T s, const Vector2& a) noexcept {
     return {s * a.v_[0], s * a.v_[1]};
   }
+  /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
   friend constexpr bool operator==(const Vector2& a, const Vector2& b) noexcept {
     return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1];
   }
@@ -71,12 +86,15 @@ class Vector2 {
 template <class T>
 class Matrix2 {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The entry type.
   constexpr Matrix2() noexcept = default;
-  HAMILTON_HOST_DEVICE constexpr Matrix2(T m00, T m01, T m10, T m11) noexcept : m_{m00, m10, m01, m11} {}
+  /// Entries in reading order: m00 m01 / m10 m11.
+  HAMILTON_HOST_DEVICE constexpr Matrix2(T m00, T m01, T m10, T m11) noexcept
+      : m_{m00, m10, m01, m11} {}
+  /// From any Eigen 2x2 expression of scalar T (implicit; evaluated once).
   template <class Derived>
-    requires EigenShape<Derived, T, 2, 2>
-  Matrix2(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  requires EigenShape<Derived, T, 2, 2> Matrix2(
+      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
     const auto& m = e.eval();
     m_[0] = m.coeff(0, 0);
@@ -84,24 +102,36 @@ class Matrix2 {
     m_[2] = m.coeff(0, 1);
     m_[3] = m.coeff(1, 1);
   }
+  /// To an Eigen 2x2 matrix (implicit).
   operator Eigen::Matrix<T, 2, 2>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
   }
+  /// The same entries as an Eigen 2x2 matrix.
   [[nodiscard]] Eigen::Matrix<T, 2, 2> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 2, 2>>(m_);
   }
-  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return m_[2 * c + r]; }
+  /// Entry (r, c). Not bounds-checked: r and c must be below 2.
+  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
+    return m_[2 * c + r];
+  }
+  /// Entry (r, c), read only. Not bounds-checked: r and c must be below 2.
   HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
     return m_[2 * c + r];
   }
+  /// Pointer to the column-major storage m00, m10, m01, m11 (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
-  HAMILTON_HOST_DEVICE friend constexpr Matrix2 operator*(const Matrix2& a, const Matrix2& b) noexcept {
+  /// Matrix product: 8 multiplications and 4 additions.
+  HAMILTON_HOST_DEVICE friend constexpr Matrix2 operator*(const Matrix2& a,
+                                                          const Matrix2& b) noexcept {
     return {a(0, 0) * b(0, 0) + a(0, 1) * b(1, 0), a(0, 0) * b(0, 1) + a(0, 1) * b(1, 1),
             a(1, 0) * b(0, 0) + a(1, 1) * b(1, 0), a(1, 0) * b(0, 1) + a(1, 1) * b(1, 1)};
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Matrix2& a, const Vector2<T>& v) noexcept {
+  /// Matrix times column vector: 4 multiplications and 2 additions.
+  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Matrix2& a,
+                                                             const Vector2<T>& v) noexcept {
     return {a(0, 0) * v[0] + a(0, 1) * v[1], a(1, 0) * v[0] + a(1, 1) * v[1]};
   }
+  /// Exact entry-wise equality.
   friend constexpr bool operator==(const Matrix2& a, const Matrix2& b) noexcept {
     return a.m_[0] == b.m_[0] && a.m_[1] == b.m_[1] && a.m_[2] == b.m_[2] && a.m_[3] == b.m_[3];
   }

@@ -31,17 +31,18 @@ concept EigenVector3 = EigenShape<Derived, T, 3, 1>;
 template <class T>
 class Vector3 {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The component type.
 
   /// The zero vector.
   constexpr Vector3() noexcept = default;
+  /// (x, y, z).
   HAMILTON_HOST_DEVICE constexpr Vector3(T x, T y, T z) noexcept : v_{x, y, z} {}
 
   /// From any Eigen 3x1 expression of scalar T (implicit, so Eigen vectors can be passed
   /// wherever a Vector3 is taken).
   template <class Derived>
-    requires EigenVector3<Derived, T>
-  Vector3(const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
+  requires EigenVector3<Derived, T> Vector3(
+      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
   {
     // eval() is a reference for plain vectors and evaluates an expression (a product,
     // say) once, instead of once per coefficient.
@@ -55,13 +56,18 @@ class Vector3 {
   operator Eigen::Matrix<T, 3, 1>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
   }
+  /// The same components as an Eigen column vector.
   [[nodiscard]] Eigen::Matrix<T, 3, 1> to_eigen() const {
     return Eigen::Matrix<T, 3, 1>(v_[0], v_[1], v_[2]);
   }
 
+  /// The zero vector.
   HAMILTON_HOST_DEVICE static constexpr Vector3 zero() noexcept { return {}; }
+  /// (1, 0, 0).
   HAMILTON_HOST_DEVICE static constexpr Vector3 unit_x() noexcept { return {T(1), T(0), T(0)}; }
+  /// (0, 1, 0).
   HAMILTON_HOST_DEVICE static constexpr Vector3 unit_y() noexcept { return {T(0), T(1), T(0)}; }
+  /// (0, 0, 1).
   HAMILTON_HOST_DEVICE static constexpr Vector3 unit_z() noexcept { return {T(0), T(0), T(1)}; }
 
   /// Component i; precondition i < 3 (HAMILTON_ASSERT; past it, the last component).
@@ -69,27 +75,42 @@ class Vector3 {
     HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
     return v_[i < 3 ? i : 2];
   }
+  /// Component i, read only; precondition i < 3 (HAMILTON_ASSERT; past it, the last component).
   HAMILTON_HOST_DEVICE constexpr const T& operator[](std::size_t i) const noexcept {
     HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
     return v_[i < 3 ? i : 2];
   }
+  /// The x component (writable).
   HAMILTON_HOST_DEVICE constexpr T& x() noexcept { return v_[0]; }
+  /// The y component (writable).
   HAMILTON_HOST_DEVICE constexpr T& y() noexcept { return v_[1]; }
+  /// The z component (writable).
   HAMILTON_HOST_DEVICE constexpr T& z() noexcept { return v_[2]; }
+  /// The x component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return v_[0]; }
+  /// The y component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& y() const noexcept { return v_[1]; }
+  /// The z component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& z() const noexcept { return v_[2]; }
+  /// Pointer to the storage x, y, z.
   HAMILTON_HOST_DEVICE constexpr T* data() noexcept { return v_; }
+  /// Pointer to the storage x, y, z (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return v_; }
 
+  /// The dot product x1 x2 + y1 y2 + z1 z2.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T dot(const Vector3& b) const noexcept {
     return v_[0] * b.v_[0] + v_[1] * b.v_[1] + v_[2] * b.v_[2];
   }
+  /// The cross product this x b, right-handed: unit_x().cross(unit_y()) == unit_z().
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3 cross(const Vector3& b) const noexcept {
     return {v_[1] * b.v_[2] - v_[2] * b.v_[1], v_[2] * b.v_[0] - v_[0] * b.v_[2],
             v_[0] * b.v_[1] - v_[1] * b.v_[0]};
   }
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T squared_norm() const noexcept { return dot(*this); }
+  /// x^2 + y^2 + z^2, the plain sum (may overflow or underflow for extreme components; norm() does
+  /// not).
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T squared_norm() const noexcept {
+    return dot(*this);
+  }
 
   /// Euclidean length, without overflow or underflow for any finite components (scaled
   /// by the largest one when the plain sum of squares is out of range). NaN propagates.
@@ -116,31 +137,51 @@ class Vector3 {
     return s / math::sqrt(s.squared_norm());
   }
 
+  /// Adds b component-wise.
   constexpr Vector3& operator+=(const Vector3& b) noexcept {
     for (std::size_t i = 0; i < 3; ++i) v_[i] += b.v_[i];
     return *this;
   }
+  /// Subtracts b component-wise.
   constexpr Vector3& operator-=(const Vector3& b) noexcept {
     for (std::size_t i = 0; i < 3; ++i) v_[i] -= b.v_[i];
     return *this;
   }
+  /// Multiplies each component by s.
   constexpr Vector3& operator*=(T s) noexcept {
     for (T& c : v_) c *= s;
     return *this;
   }
+  /// Divides each component by s (s = 0 is not checked: IEEE inf or NaN).
   constexpr Vector3& operator/=(T s) noexcept {
     for (T& c : v_) c /= s;
     return *this;
   }
 
-  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator+(Vector3 a, const Vector3& b) noexcept { return a += b; }
-  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator-(Vector3 a, const Vector3& b) noexcept { return a -= b; }
+  /// Component-wise sum.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator+(Vector3 a, const Vector3& b) noexcept {
+    return a += b;
+  }
+  /// Component-wise difference.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator-(Vector3 a, const Vector3& b) noexcept {
+    return a -= b;
+  }
+  /// The negated vector (-x, -y, -z).
   HAMILTON_HOST_DEVICE friend constexpr Vector3 operator-(const Vector3& a) noexcept {
     return {-a.v_[0], -a.v_[1], -a.v_[2]};
   }
-  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator*(Vector3 a, T s) noexcept { return a *= s; }
-  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator*(T s, Vector3 a) noexcept { return a *= s; }
-  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator/(Vector3 a, T s) noexcept { return a /= s; }
+  /// Each component times s.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator*(Vector3 a, T s) noexcept {
+    return a *= s;
+  }
+  /// Each component times s.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator*(T s, Vector3 a) noexcept {
+    return a *= s;
+  }
+  /// Each component divided by s.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3 operator/(Vector3 a, T s) noexcept {
+    return a /= s;
+  }
   /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
   friend constexpr bool operator==(const Vector3& a, const Vector3& b) noexcept {
     return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1] && a.v_[2] == b.v_[2];

@@ -16,10 +16,10 @@ __device__ T exercise(const T* in) {
   const Vector3<T> p(in[3], in[4], in[5]);
   const auto a = UnitQuaternion<T>::from_rotation_vector(v);
   const auto b = UnitQuaternion<T>::from_axis_angle(p, in[6]);
-  const auto c = a * b.inverse();                       // composition
-  const Vector3<T> r = c.rotate(p) + (c * v);           // p' = q p q̄
+  const auto c = a * b.inverse();              // composition
+  const Vector3<T> r = c.rotate(p) + (c * v);  // p' = q p q̄
   const Matrix3<T> m = c.to_matrix();
-  const auto d = UnitQuaternion<T>::from_matrix(m);     // both ways
+  const auto d = UnitQuaternion<T>::from_matrix(m);  // both ways
   const auto e = UnitQuaternion<T>::from_two_vectors(v, p);
   const auto f = UnitQuaternion<T>::from_euler(p, EulerAxes::ZYX, EulerFrame::intrinsic);
   const Vector3<T> angles = f.to_euler(EulerAxes::XYX, EulerFrame::extrinsic);
@@ -35,9 +35,9 @@ __device__ T exercise(const T* in) {
   const Vector3<T> tp = t * p;
   const auto tm = Transform<T>::from_matrix(t.to_matrix());
   const auto st = swing_twist(c, v);
-  return r.x() + m(1, 2) + d.w() + angles.y() + l.z() + dist + rv.x() + r2.angle() +
-         tp.z() + tm.translation().y() + st.twist.w() + math::atan2(in[0], in[1]) +
-         math::exp(in[2]) + math::log(in[3]) + math::sqrt(in[4]);
+  return r.x() + m(1, 2) + d.w() + angles.y() + l.z() + dist + rv.x() + r2.angle() + tp.z() +
+         tm.translation().y() + st.twist.w() + math::atan2(in[0], in[1]) + math::exp(in[2]) +
+         math::log(in[3]) + math::sqrt(in[4]);
 }
 
 template <class T>
@@ -50,12 +50,11 @@ __global__ void kernel(const T* in, T* out) {
 // The host side keeps its constant expressions when nvcc compiles the same headers (the
 // device pass has no constexpr sin and cos: see HAMILTON_IF_CONSTANT_EVALUATED).
 #ifndef __CUDA_ARCH__
-static_assert((UnitQuaternion<double>::from_axis_angle(Vector3<double>(0, 0, 1),
-                                                       math::pi<double> / 2) *
-               UnitQuaternion<double>::from_axis_angle(Vector3<double>(0, 0, 1),
-                                                       math::pi<double> / 2))
-                      .rotate(Vector3<double>(1, 0, 0))
-                      .x() < -0.999999);
+static_assert(
+    (UnitQuaternion<double>::from_axis_angle(Vector3<double>(0, 0, 1), math::pi<double> / 2) *
+     UnitQuaternion<double>::from_axis_angle(Vector3<double>(0, 0, 1), math::pi<double> / 2))
+        .rotate(Vector3<double>(1, 0, 0))
+        .x() < -0.999999);
 #endif
 static_assert(UnitQuaternion<float>::from_matrix(Matrix3<float>::identity()).w() == 1.0f);
 

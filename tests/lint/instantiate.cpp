@@ -46,7 +46,8 @@ T use_free_functions() {
   const auto st = swing_twist(p, Vector3<T>(0, 0, 1));
   const Quaternion<T> e = exp(log(p.quaternion()));
   const Matrix3<T> m = orthonormalize(p.to_matrix(), Orthonormalization::newton_higham);
-  const Rotation2D<T> r = interpolate(Rotation2D<T>::from_angle(T(1)), Rotation2D<T>::identity(), T(0.5));
+  const Rotation2D<T> r =
+      interpolate(Rotation2D<T>::from_angle(T(1)), Rotation2D<T>::identity(), T(0.5));
   std::array<Vector3<T>, 8> points{};
   std::array<Vector3<T>, 8> out{};
   batch::rotate(p, std::span<const Vector3<T>>(points), std::span<Vector3<T>>(out));

@@ -24,8 +24,8 @@ std::vector<Case> default_cases(const Print& print) {
   const Quaternion<double> q(0.5, -0.5, 0.25, 1);
   const auto u = UnitQuaternion<float>::from_wxyz(0.5f, 0.5f, -0.5f, 0.5f);
   Matrix2<double> m2(1, 2, 3, 4);
-  const Matrix3<double> m3 = Matrix3<double>::from_rows(Vector3<double>(1, 2, 3), Vector3<double>(4, 5, 6),
-                                                        Vector3<double>(7, 8, 9));
+  const Matrix3<double> m3 = Matrix3<double>::from_rows(
+      Vector3<double>(1, 2, 3), Vector3<double>(4, 5, 6), Vector3<double>(7, 8, 9));
   const Transform<double> t(UnitQuaternion<double>::identity(), Vector3<double>(1, -2, 0.5));
   return {
       {print(Vector2<double>(1, -0.5)), "(x=1, y=-0.5)"},

@@ -29,7 +29,8 @@ TEST_CASE("operator<< follows the stream's own formatting flags", "[io]") {
 
 #if defined(HAMILTON_TEST_FMT)
 TEST_CASE("fmt::format prints every type as operator<< does", "[io][fmt]") {
-  for (const auto& c : print_test::default_cases([](const auto& v) { return fmt::format("{}", v); })) {
+  for (const auto& c :
+       print_test::default_cases([](const auto& v) { return fmt::format("{}", v); })) {
     CHECK(c.got == c.expected);
   }
 }

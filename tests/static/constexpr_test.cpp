@@ -161,16 +161,16 @@ constexpr bool representations() {
   constexpr Vector3<T> back = qe.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic);
   static_assert(near(back[0], ang[0], T(16)) && near(back[1], ang[1], T(16)) &&
                 near(back[2], ang[2], T(16)));
-  constexpr Vector3<T> zxz =
-      UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(1)).to_euler(EulerAxes::ZXZ,
-                                                                            EulerFrame::extrinsic);
+  constexpr Vector3<T> zxz = UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(1))
+                                 .to_euler(EulerAxes::ZXZ, EulerFrame::extrinsic);
   static_assert(near(zxz[0], T(1)) && zxz[1] == 0 && zxz[2] == 0);  // the lock: third is 0
   // two vectors, canonical, same rotation, swing-twist
   constexpr auto tv = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 0, 0}, Vector3<T>{0, 3, 0});
   static_assert(near(tv.z(), math::sqrt(T(0.5))) && near(tv.w(), math::sqrt(T(0.5))));
   static_assert(UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 2, 3}, Vector3<T>{2, 4, 6}) ==
                 UnitQuaternion<T>{});
-  constexpr auto anti = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 0, 0}, Vector3<T>{-1, 0, 0});
+  constexpr auto anti =
+      UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 0, 0}, Vector3<T>{-1, 0, 0});
   static_assert(anti.w() == 0 && anti.x() == 0);
   static_assert((-tv).canonical() == tv);
   static_assert(is_same_rotation(tv, -tv));
@@ -184,7 +184,8 @@ constexpr bool representations() {
   // Rotation2D
   constexpr auto r2 = Rotation2D<T>::from_angle(T(1)) * Rotation2D<T>::from_angle(T(0.5));
   static_assert(near(r2.angle(), T(1.5)));
-  static_assert(near(interpolate(Rotation2D<T>{}, Rotation2D<T>::from_angle(T(3)), T(0.5)).angle(), T(1.5)));
+  static_assert(
+      near(interpolate(Rotation2D<T>{}, Rotation2D<T>::from_angle(T(3)), T(0.5)).angle(), T(1.5)));
   static_assert(near(Rotation2D<T>::from_matrix(r2.to_matrix()).imag(), r2.imag()));
   // Transform
   constexpr Transform<T> tf{UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, pi / 2),
@@ -202,7 +203,8 @@ constexpr bool representations() {
                 8 * std::numeric_limits<T>::epsilon());
   static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::nearest)) <=
                 8 * std::numeric_limits<T>::epsilon());
-  static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::first_order)) < T(1e-3));
+  static_assert(orthogonality_error(orthonormalize(drift, Orthonormalization::first_order)) <
+                T(1e-3));
   return true;
 }
 
@@ -213,22 +215,25 @@ constexpr bool interpolation() {
   constexpr auto b = UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(7) / T(5));
   static_assert(slerp(a, b, T(0)) == a && slerp(a, b, T(1)) == b);
   static_assert(near(slerp(a, b, T(0.5)).angle(), T(4) / T(5)));
-  static_assert(near(slerp(a, b, T(2)).angle(), T(13) / T(5)));            // extrapolation
-  static_assert(near(slerp(a, -b, T(0.25)).angle(), T(1) / T(2)));         // shorter arc
+  static_assert(near(slerp(a, b, T(2)).angle(), T(13) / T(5)));     // extrapolation
+  static_assert(near(slerp(a, -b, T(0.25)).angle(), T(1) / T(2)));  // shorter arc
   // The arc given: the 4-vectors at half-angles 0.1 and 0.7 + pi meet halfway at 0.8 - pi,
   // the rotation by pi - 0.8 about -z (derived by hand).
   static_assert(near(slerp_long(a, -b, T(0.5)).angle(), pi - T(4) / T(5)));
   static_assert(near(slerp_long(a, -b, T(0.5)).axis().z(), T(-1)));
-  static_assert(near(nlerp(a, b, T(0.5)).angle(), T(4) / T(5)));           // the midpoint
+  static_assert(near(nlerp(a, b, T(0.5)).angle(), T(4) / T(5)));  // the midpoint
   static_assert(near(angular_distance(a, b), T(6) / T(5)));
   static_assert(near(angular_distance(a, -b), T(6) / T(5)));
   static_assert(angular_distance(a, a) == 0);
   constexpr UnitQuaternion<T> keys[] = {a, b};
   static_assert(near(average<T>(std::span<const UnitQuaternion<T>>(keys)).angle(), T(4) / T(5)));
   static_assert(average<T>(std::span<const UnitQuaternion<T>>{}) == UnitQuaternion<T>{});
-  constexpr UnitQuaternion<T> three[] = {a, b, UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, pi / 2)};
-  static_assert(near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(1)).angle(), T(7) / T(5)));
-  static_assert(near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0)).angle(), T(1) / T(5)));
+  constexpr UnitQuaternion<T> three[] = {
+      a, b, UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, pi / 2)};
+  static_assert(
+      near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(1)).angle(), T(7) / T(5)));
+  static_assert(
+      near(squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0)).angle(), T(1) / T(5)));
   // batch::slerp in constant evaluation: the per-element slerp, element for element.
   static_assert([=] {
     const UnitQuaternion<T> as[] = {a, a, b}, bs[] = {b, -b, a};
@@ -254,7 +259,8 @@ constexpr bool interpolation() {
     const batch::Vector3Arrays<T> p{px, py, pz, 3};
     batch::rotate<T>(v, p, p);
     static_assert(batch::rotate_matrix_threshold > 1 && batch::rotate_matrix_threshold <= 4);
-    const Vector3<T> pts[] = {Vector3<T>{1, 0, 2}, Vector3<T>{2, -1, 0}, Vector3<T>{0, 3, 1}, Vector3<T>{-1, 1, 1}};
+    const Vector3<T> pts[] = {Vector3<T>{1, 0, 2}, Vector3<T>{2, -1, 0}, Vector3<T>{0, 3, 1},
+                              Vector3<T>{-1, 1, 1}};
     Vector3<T> one[1], many[4];
     batch::rotate<T>(a, std::span<const Vector3<T>>(pts).first(1), one);
     batch::rotate<T>(a, pts, many);
@@ -262,8 +268,15 @@ constexpr bool interpolation() {
     for (int i = 0; i < 3; ++i) {
       const UnitQuaternion<T> sq = qs[i] * qs[i];
       if (!(back[i] == sq)) return false;
-      const Vector3<T> r = sq.rotate(Vector3<T>{i == 0 ? T(1) : i == 1 ? T(2) : T(3), i == 0 ? T(0) : i == 1 ? T(-1) : T(4),
-                                                i == 0 ? T(2) : i == 1 ? T(0) : T(-1)});
+      const Vector3<T> r = sq.rotate(Vector3<T>{i == 0   ? T(1)
+                                                : i == 1 ? T(2)
+                                                         : T(3),
+                                                i == 0   ? T(0)
+                                                : i == 1 ? T(-1)
+                                                         : T(4),
+                                                i == 0   ? T(2)
+                                                : i == 1 ? T(0)
+                                                         : T(-1)});
       if (!(px[i] == r[0] && py[i] == r[1] && pz[i] == r[2])) return false;
     }
     return true;

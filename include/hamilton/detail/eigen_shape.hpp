@@ -11,9 +11,9 @@ namespace hamilton {
 
 /// Eigen expressions (matrices, Maps, blocks, products, ...) of shape R x C and scalar T.
 template <class Derived, class T, int R, int C>
-concept EigenShape = std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> &&
-                     Derived::RowsAtCompileTime == R && Derived::ColsAtCompileTime == C &&
-                     std::is_same_v<typename Derived::Scalar, T>;
+concept EigenShape =
+    std::is_base_of_v<Eigen::MatrixBase<Derived>, Derived> && Derived::RowsAtCompileTime ==
+    R&& Derived::ColsAtCompileTime == C&& std::is_same_v<typename Derived::Scalar, T>;
 
 }  // namespace hamilton
 

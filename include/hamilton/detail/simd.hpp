@@ -7,8 +7,9 @@
 
 #include <cstddef>
 
-#if !defined(HAMILTON_NO_SIMD) && !defined(__CUDACC__) && (defined(__GNUC__) || defined(__clang__)) && \
-    (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+#if !defined(HAMILTON_NO_SIMD) && !defined(__CUDACC__) &&                                      \
+    (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__)) && \
+    defined(__SSE2__)
 #define HAMILTON_SIMD 1
 #include <immintrin.h>
 #else
