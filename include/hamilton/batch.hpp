@@ -231,11 +231,12 @@ namespace batch {
 /// rows of an Eigen::Array<T, 4, Eigen::Dynamic, Eigen::RowMajor>, ...
 template <class T>
 struct QuaternionArrays {
-  T* w = nullptr;
-  T* x = nullptr;
-  T* y = nullptr;
-  T* z = nullptr;
-  std::size_t size = 0;
+  T* w = nullptr;        ///< The w (scalar) components, `size` of them.
+  T* x = nullptr;        ///< The x components, `size` of them.
+  T* y = nullptr;        ///< The y components, `size` of them.
+  T* z = nullptr;        ///< The z components, `size` of them.
+  std::size_t size = 0;  ///< The number of quaternions.
+  /// The read-only view of the same arrays (implicit).
   constexpr operator QuaternionArrays<const T>()
       const noexcept  // NOLINT(google-explicit-constructor)
       requires(!std::is_const_v<T>) {
@@ -246,10 +247,11 @@ struct QuaternionArrays {
 /// A view of `size` 3-vectors held as three arrays, as QuaternionArrays.
 template <class T>
 struct Vector3Arrays {
-  T* x = nullptr;
-  T* y = nullptr;
-  T* z = nullptr;
-  std::size_t size = 0;
+  T* x = nullptr;        ///< The x components, `size` of them.
+  T* y = nullptr;        ///< The y components, `size` of them.
+  T* z = nullptr;        ///< The z components, `size` of them.
+  std::size_t size = 0;  ///< The number of vectors.
+  /// The read-only view of the same arrays (implicit).
   constexpr operator Vector3Arrays<const T>() const noexcept  // NOLINT(google-explicit-constructor)
       requires(!std::is_const_v<T>) {
     return {x, y, z, size};

@@ -44,8 +44,8 @@ concept StandardFloat =
 /// The result of sin_cos: sin(x) and cos(x).
 template <class T>
 struct SinCos {
-  T sin;
-  T cos;
+  T sin;  ///< sin(x).
+  T cos;  ///< cos(x).
 };
 
 namespace detail {
@@ -909,22 +909,28 @@ using RealOf = typename detail::real_of<T>::type;
 /// scalars they are values with zero derivatives.
 template <class T>
 struct constants {
-  using R = RealOf<T>;
+  using R = RealOf<T>;  ///< The floating type the values are taken from.
+  /// The machine epsilon of R, as T.
   HAMILTON_HOST_DEVICE static constexpr T epsilon() noexcept {
     return T(std::numeric_limits<R>::epsilon());
   }
+  /// The smallest positive normal value of R, as T.
   HAMILTON_HOST_DEVICE static constexpr T min() noexcept {
     return T(std::numeric_limits<R>::min());
   }
+  /// The largest finite value of R, as T.
   HAMILTON_HOST_DEVICE static constexpr T max() noexcept {
     return T(std::numeric_limits<R>::max());
   }
+  /// Positive infinity of R, as T.
   HAMILTON_HOST_DEVICE static constexpr T infinity() noexcept {
     return T(std::numeric_limits<R>::infinity());
   }
+  /// A quiet NaN of R, as T.
   HAMILTON_HOST_DEVICE static constexpr T quiet_nan() noexcept {
     return T(std::numeric_limits<R>::quiet_NaN());
   }
+  /// pi rounded to R, as T.
   HAMILTON_HOST_DEVICE static constexpr T pi() noexcept { return T(math::pi<R>); }
 };
 

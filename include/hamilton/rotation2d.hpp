@@ -19,9 +19,10 @@ namespace hamilton {
 template <class T>
 class Rotation2D {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The scalar type.
 
   constexpr Rotation2D() noexcept = default;
+  /// The identity rotation (angle 0).
   HAMILTON_HOST_DEVICE static constexpr Rotation2D identity() noexcept { return {}; }
   /// The rotation by `angle` radians (counter-clockwise).
   HAMILTON_HOST_DEVICE static constexpr Rotation2D from_angle(T angle) noexcept {
@@ -59,36 +60,46 @@ class Rotation2D {
 
   /// From Eigen's Rotation2D (an angle).
   explicit Rotation2D(const Eigen::Rotation2D<T>& r) : Rotation2D(from_angle(r.angle())) {}
+  /// To Eigen's Rotation2D, by angle().
   [[nodiscard]] Eigen::Rotation2D<T> to_eigen() const { return Eigen::Rotation2D<T>(angle()); }
 
+  /// The real part (the cosine of the angle).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T real() const noexcept { return c_[0]; }
+  /// The imaginary part (the sine of the angle).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T imag() const noexcept { return c_[1]; }
   /// The angle in (-pi, pi], from atan2.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
     return math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi, never -pi
   }
+  /// The inverse rotation, the conjugate re - i im.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D inverse() const noexcept {
     return Rotation2D(c_[0], -c_[1]);
   }
+  /// re - i im, the same as inverse().
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D conjugate() const noexcept {
     return inverse();
   }
+  /// The rotation matrix [re -im; im re].
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix2<T> to_matrix() const noexcept {
     return {c_[0], -c_[1], c_[1], c_[0]};
   }
+  /// z p: (re x - im y, im x + re y).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector2<T> rotate(
       const Vector2<T>& p) const noexcept {
     return {c_[0] * p[0] - c_[1] * p[1], c_[1] * p[0] + c_[0] * p[1]};
   }
 
+  /// Composition: the complex product a b (commutative); not renormalised.
   HAMILTON_HOST_DEVICE friend constexpr Rotation2D operator*(const Rotation2D& a,
                                                              const Rotation2D& b) noexcept {
     return Rotation2D(a.c_[0] * b.c_[0] - a.c_[1] * b.c_[1], a.c_[0] * b.c_[1] + a.c_[1] * b.c_[0]);
   }
+  /// Rotates p: r.rotate(p).
   HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Rotation2D& r,
                                                              const Vector2<T>& p) noexcept {
     return r.rotate(p);
   }
+  /// Exact component-wise equality.
   friend constexpr bool operator==(const Rotation2D& a, const Rotation2D& b) noexcept {
     return a.c_[0] == b.c_[0] && a.c_[1] == b.c_[1];
   }

@@ -17,13 +17,15 @@ namespace hamilton {
 template <class T>
 class Matrix4 {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The entry type.
   constexpr Matrix4() noexcept = default;
+  /// The identity matrix.
   HAMILTON_HOST_DEVICE static constexpr Matrix4 identity() noexcept {
     Matrix4 m;
     for (std::size_t i = 0; i < 4; ++i) m(i, i) = T(1);
     return m;
   }
+  /// From any Eigen 4x4 expression of scalar T (implicit; evaluated once).
   template <class Derived>
   requires EigenShape<Derived, T, 4, 4> Matrix4(
       const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
@@ -33,19 +35,25 @@ class Matrix4 {
       for (Eigen::Index r = 0; r < 4; ++r) m_[4 * c + r] = m.coeff(r, c);
     }
   }
+  /// To an Eigen 4x4 matrix (implicit).
   operator Eigen::Matrix<T, 4, 4>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
   }
+  /// The same entries as an Eigen 4x4 matrix.
   [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 4, 4>>(m_);
   }
+  /// Entry (r, c). Not bounds-checked: r and c must be below 4.
   HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
     return m_[4 * c + r];
   }
+  /// Entry (r, c), read only. Not bounds-checked: r and c must be below 4.
   HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
     return m_[4 * c + r];
   }
+  /// Column-major storage (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
+  /// Matrix product.
   HAMILTON_HOST_DEVICE friend constexpr Matrix4 operator*(const Matrix4& a,
                                                           const Matrix4& b) noexcept {
     Matrix4 p;
@@ -58,6 +66,7 @@ class Matrix4 {
     }
     return p;
   }
+  /// Exact entry-wise equality.
   friend constexpr bool operator==(const Matrix4& a, const Matrix4& b) noexcept {
     for (std::size_t i = 0; i < 16; ++i) {
       if (!(a.m_[i] == b.m_[i])) return false;
@@ -74,12 +83,14 @@ class Matrix4 {
 template <class T>
 class Transform {
  public:
-  using Scalar = T;
+  using Scalar = T;  ///< The scalar type.
 
   constexpr Transform() noexcept = default;
+  /// p -> rotation p + translation.
   HAMILTON_HOST_DEVICE constexpr Transform(const UnitQuaternion<T>& rotation,
                                            const Vector3<T>& translation) noexcept
       : r_(rotation), t_(translation) {}
+  /// The identity motion: no rotation, zero translation.
   HAMILTON_HOST_DEVICE static constexpr Transform identity() noexcept { return {}; }
 
   /// From a homogeneous matrix [R t; 0 1]: R through UnitQuaternion::from_matrix (so a
@@ -94,6 +105,7 @@ class Transform {
   explicit Transform(const Eigen::Transform<T, 3, Eigen::Isometry>& iso)
       : Transform(UnitQuaternion<T>::from_matrix(Matrix3<T>(iso.linear())),
                   Vector3<T>(iso.translation())) {}
+  /// To an Eigen isometry: linear part the rotation's to_matrix(), the same translation.
   [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> to_isometry() const {
     Eigen::Transform<T, 3, Eigen::Isometry> iso =
         Eigen::Transform<T, 3, Eigen::Isometry>::Identity();
@@ -102,9 +114,11 @@ class Transform {
     return iso;
   }
 
+  /// The rotation R.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const UnitQuaternion<T>& rotation() const noexcept {
     return r_;
   }
+  /// The translation t.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const Vector3<T>& translation() const noexcept {
     return t_;
   }
@@ -145,6 +159,8 @@ class Transform {
                                                              const Vector3<T>& p) noexcept {
     return a.apply_to_point(p);
   }
+  /// Exact component-wise equality of rotation and translation (the rotations q and -q compare
+  /// unequal).
   friend constexpr bool operator==(const Transform& a, const Transform& b) noexcept {
     return a.r_ == b.r_ && a.t_ == b.t_;
   }
