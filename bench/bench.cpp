@@ -286,13 +286,13 @@ template <class T>
 void Rotate_Hamilton(benchmark::State& s) {
   const auto& d = data<T>(n_small);
   over_array<Vector3<T>>(
-      s, d.size(), [&](std::size_t i) { return d.q[i].rotate(d.p[i]); }, 15, 15);
+      s, d.size(), [&](std::size_t i) { return d.q[i].rotate(d.p[i]); }, 18, 12);
 }
 template <class T>
 void Rotate_HamiltonEigenTyped(benchmark::State& s) {
   const auto& d = data<T>(n_small);
   over_array<EVec<T>>(
-      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.q[i] * d.ep[i]; }, 15, 15);
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.q[i] * d.ep[i]; }, 18, 12);
 }
 template <class T>
 void Rotate_HamiltonMatrix(benchmark::State& s) {
@@ -314,7 +314,7 @@ void Rotate_HamiltonBatch(benchmark::State& s) {
     hamilton::batch::rotate<T>(q, p, out);
     benchmark::ClobberMemory();
   }
-  set_ops(s, n, 15, 15);
+  set_ops(s, n, 18, 12);
 }
 template <class T>
 void Rotate_Eigen(benchmark::State& s) {
@@ -333,7 +333,7 @@ template <class T>
 void Rotate_Glm(benchmark::State& s) {
   const auto& d = data<T>(n_small);
   over_array<glm::vec<3, T>>(
-      s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gp[i]; }, 15, 15);
+      s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gp[i]; }, 18, 12);
 }
 template <class T>
 void Rotate_GlmMatrix(benchmark::State& s) {
@@ -480,7 +480,8 @@ void Slerp_Qvm(benchmark::State& s) {
 #endif
 
 // ---- RotateMany/n: n points by one rotation ----
-// Quaternion form per point: 15 mul + 15 add each. Matrix form: to_matrix once (12 mul +
+// Quaternion form per point: 18 mul + 12 add in hamilton and glm (t = 2 (v x p) by
+// multiplication), 15 mul + 15 add in Eigen (t = u + u). Matrix form: to_matrix once (12 mul +
 // 12 add, the 24 flops) then 9 mul + 6 add per point; the counters give the per-point
 // average for this n.
 template <class T>
@@ -495,7 +496,7 @@ void RotateMany_Hamilton(benchmark::State& s) {
     for (std::size_t i = 0; i < n; ++i) out[i] = q.rotate(d.p[i]);
     benchmark::ClobberMemory();
   }
-  set_ops(s, n, 15, 15);
+  set_ops(s, n, 18, 12);
 }
 template <class T>
 void RotateMany_HamiltonMatrix(benchmark::State& s) {

@@ -60,6 +60,30 @@ TEST_CASE("indices past the dimension are reported and read the last entry", "[p
   CHECK(got == 7);  // row 2
   CHECK(failures_of([&] { got = m(0, 5); }) == 1);
   CHECK(got == 3);  // column 2
+  // Rows and columns as vectors: row 2 and column 2 past the end.
+  hamilton::Vector3<double> line;
+  CHECK(failures_of([&] { line = m.row(4); }) == 1);
+  CHECK(line == hamilton::Vector3<double>{7, 8, 9});
+  CHECK(failures_of([&] { line = m.col(3); }) == 1);
+  CHECK(last == "Matrix3 index out of range");
+  CHECK(line == hamilton::Vector3<double>{3, 6, 9});
+  CHECK(failures_of([&] { line = m.row(1) + m.col(0); }) == 0);
+  CHECK(line == hamilton::Vector3<double>{5, 9, 13});
+
+  const hamilton::Matrix2<double> m2(1, 2, 3, 4);
+  CHECK(failures_of([&] { got = m2(1, 0); }) == 0);
+  CHECK(got == 3);
+  CHECK(failures_of([&] { got = m2(2, 0); }) == 1);
+  CHECK(last == "Matrix2 index out of range");
+  CHECK(got == 3);  // row 1
+
+  hamilton::Matrix4<double> m4 = hamilton::Matrix4<double>::identity();
+  CHECK(failures_of([&] { m4(0, 3) = 5; }) == 0);
+  CHECK(failures_of([&] { got = m4(0, 9); }) == 1);
+  CHECK(last == "Matrix4 index out of range");
+  CHECK(got == 5);                                 // column 3
+  CHECK(failures_of([&] { m4(7, 7) = 2; }) == 2);  // each index is checked
+  CHECK(m4(3, 3) == 2);
 }
 
 TEST_CASE("average reports bad weights and still returns its documented result",

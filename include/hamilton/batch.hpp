@@ -57,14 +57,16 @@ struct Pack {
   using M = Vec<I, width>;
   static_assert(sizeof(I) == sizeof(T));
 
+  // The compilers' builtins behind _mm_sqrt_ps/_pd and _mm256_sqrt_pd, which take these
+  // vector types directly: <immintrin.h> (36 000 preprocessed lines) is not needed.
   static V sqrt(V v) noexcept {
     if constexpr (sizeof(T) == sizeof(float)) {
-      return reinterpret_cast<V>(_mm_sqrt_ps(reinterpret_cast<__m128>(v)));
+      return __builtin_ia32_sqrtps(v);
     } else {
 #if defined(__AVX__)
-      return reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
+      return __builtin_ia32_sqrtpd256(v);
 #else
-      return reinterpret_cast<V>(_mm_sqrt_pd(reinterpret_cast<__m128d>(v)));
+      return __builtin_ia32_sqrtpd(v);
 #endif
     }
   }
@@ -301,7 +303,7 @@ constexpr void compose(std::type_identity_t<QuaternionArrays<const T>> a,
 }
 
 /// out[i] = q[i] rotating p[i] (the same operations as UnitQuaternion::rotate:
-/// t = 2 v x p, p + w t + v x t; 15 multiplications and 15 additions) for the common
+/// t = 2 v x p, p + w t + v x t; 18 multiplications and 12 additions) for the common
 /// length, vectorised across i. The quaternions are taken as unit. out may be p.
 template <class T>
 constexpr void rotate(std::type_identity_t<QuaternionArrays<const T>> q,
@@ -345,9 +347,9 @@ constexpr void rotate(const UnitQuaternion<T>& q, std::span<const Vector3<T>> p,
 }
 
 /// out[i] = hamilton::slerp(a[i], b[i], t[i]) for every i, vectorised across i (see the
-/// top of this header). The four spans have the same length (checked: only the common
-/// length is processed). out may alias a or b element for element (out.data() ==
-/// a.data()), not with an offset.
+/// top of this header). The four spans should have the same length; only the common
+/// (shortest) length is processed, the rest of out is left as it was. out may alias a or b element
+/// for element (out.data() == a.data()), not with an offset.
 template <class T>
 constexpr void slerp(std::span<const UnitQuaternion<T>> a, std::span<const UnitQuaternion<T>> b,
                      std::span<const T> t, std::span<UnitQuaternion<T>> out) noexcept {

@@ -36,4 +36,18 @@
 #endif
 #endif
 
+#include <cstddef>
+
+namespace hamilton::detail {
+// An index checked against the dimension N: HAMILTON_ASSERT with the caller's message,
+// then the index itself or, past the end, the last one (the defined result).
+template <std::size_t N>
+HAMILTON_HOST_DEVICE constexpr std::size_t checked_index(std::size_t i,
+                                                         const char* message) noexcept {
+  HAMILTON_ASSERT(i < N, message);
+  static_cast<void>(message);  // unused when the check is compiled out
+  return i < N ? i : N - 1;
+}
+}  // namespace hamilton::detail
+
 #endif  // HAMILTON_CONFIG_HPP

@@ -80,23 +80,25 @@ class Matrix3 {
   /// Entry (row, col); precondition row, col < 3 (HAMILTON_ASSERT; past it, row or column
   /// 2).
   HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
-    HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
-    return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
+    return m_[3 * detail::checked_index<3>(col, "Matrix3 index out of range") +
+              detail::checked_index<3>(row, "Matrix3 index out of range")];
   }
   /// Entry (row, col), read only; precondition row, col < 3 (HAMILTON_ASSERT; past it, row or
   /// column 2).
   HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t row,
                                                      std::size_t col) const noexcept {
-    HAMILTON_ASSERT(row < 3 && col < 3, "Matrix3 index out of range");
-    return m_[3 * (col < 3 ? col : 2) + (row < 3 ? row : 2)];
+    return m_[3 * detail::checked_index<3>(col, "Matrix3 index out of range") +
+              detail::checked_index<3>(row, "Matrix3 index out of range")];
   }
-  /// Row i as a vector. Not bounds-checked: i must be below 3.
+  /// Row i as a vector; precondition i < 3 (HAMILTON_ASSERT; past it, row 2).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> row(std::size_t i) const noexcept {
-    return {m_[i], m_[3 + i], m_[6 + i]};
+    const std::size_t r = detail::checked_index<3>(i, "Matrix3 index out of range");
+    return {m_[r], m_[3 + r], m_[6 + r]};
   }
-  /// Column j as a vector. Not bounds-checked: j must be below 3.
+  /// Column j as a vector; precondition j < 3 (HAMILTON_ASSERT; past it, column 2).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> col(std::size_t j) const noexcept {
-    return {m_[3 * j], m_[3 * j + 1], m_[3 * j + 2]};
+    const std::size_t c = detail::checked_index<3>(j, "Matrix3 index out of range");
+    return {m_[3 * c], m_[3 * c + 1], m_[3 * c + 2]};
   }
   /// Column-major storage.
   HAMILTON_HOST_DEVICE constexpr T* data() noexcept { return m_; }

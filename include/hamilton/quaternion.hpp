@@ -265,9 +265,10 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> log(const Quaternion<T>& q) noexcep
   const Vector3<T> v = q.vec();
   const T n = v.norm();
   if (n == T(0)) {
+    if (q.w() < T(0)) return {lr, math::constants<T>::pi(), T(0), T(0)};
+    if (q.w() == T(0)) return {lr, T(0), T(0), T(0)};  // zero: (-inf, 0, 0, 0)
     // For w > 0 the factor's limit 1 / w: zero, with the right derivative for autodiff.
-    return q.w() < T(0) ? Quaternion<T>{lr, math::constants<T>::pi(), T(0), T(0)}
-                        : Quaternion<T>{lr, v * (T(1) / q.w())};
+    return {lr, v * (T(1) / q.w())};
   }
   // atan2(n, w) / n; for w > 0 and n << w it is (1/w)(1 - (n/w)^2/3 + ...), which the
   // direct quotient also gives to rounding: there is no cancellation to avoid.

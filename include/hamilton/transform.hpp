@@ -43,13 +43,16 @@ class Matrix4 {
   [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 4, 4>>(m_);
   }
-  /// Entry (r, c). Not bounds-checked: r and c must be below 4.
+  /// Entry (r, c); precondition r, c < 4 (HAMILTON_ASSERT; past it, row or column 3).
   HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
-    return m_[4 * c + r];
+    return m_[4 * detail::checked_index<4>(c, "Matrix4 index out of range") +
+              detail::checked_index<4>(r, "Matrix4 index out of range")];
   }
-  /// Entry (r, c), read only. Not bounds-checked: r and c must be below 4.
+  /// Entry (r, c), read only; precondition r, c < 4 (HAMILTON_ASSERT; past it, row or
+  /// column 3).
   HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
-    return m_[4 * c + r];
+    return m_[4 * detail::checked_index<4>(c, "Matrix4 index out of range") +
+              detail::checked_index<4>(r, "Matrix4 index out of range")];
   }
   /// Column-major storage (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }

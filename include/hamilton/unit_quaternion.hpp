@@ -166,11 +166,11 @@ class UnitQuaternion {
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_axis_angle(const Vector3<T>& axis,
                                                                        T angle) noexcept {
     const Vector3<T> u = axis.normalized();
-    if (u == Vector3<T>{}) return {};
-    if (math::detail::is_nan(u[0]) || math::detail::is_nan(angle)) {
+    if (math::detail::is_nan(u[0]) || math::detail::is_nan(angle)) {  // NaN before zero
       const T nan = math::constants<T>::quiet_nan();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
+    if (u == Vector3<T>{}) return {};
     const auto sc = math::sin_cos(angle / T(2));
     return UnitQuaternion(Quaternion<T>{sc.cos, u * sc.sin});
   }
@@ -314,11 +314,11 @@ class UnitQuaternion {
     // cross product and every product below is in range.
     const Vector3<T> as = detail::scale_to_unit_binade(a);
     const Vector3<T> bs = detail::scale_to_unit_binade(b);
-    if (as == Vector3<T>{} || bs == Vector3<T>{}) return {};
-    if (math::detail::is_nan(as[0]) || math::detail::is_nan(bs[0])) {
+    if (math::detail::is_nan(as[0]) || math::detail::is_nan(bs[0])) {  // NaN before zero
       const T nan = math::constants<T>::quiet_nan();
       return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
     }
+    if (as == Vector3<T>{} || bs == Vector3<T>{}) return {};
     Vector3<T> c = detail::accurate_cross(as, bs);
     // |a x b| this small, with |a| and |b| near 1, is sin(angle) far below rounding (< 3e-16
     // for float, 1e-146 for double), and its components have lost their relative precision
@@ -419,7 +419,8 @@ class UnitQuaternion {
   }
 
   /// p' = q (0, p) conj(q), in the form p + 2w (v x p) + 2 v x (v x p) with
-  /// t = 2 (v x p): 15 multiplications and 15 additions (Rodrigues' formula, the cheap way).
+  /// t = 2 (v x p): 18 multiplications and 12 additions (Rodrigues' formula, the cheap way;
+  /// Eigen's t = u + u is 15 and 15, the same 30 operations).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> rotate(
       const Vector3<T>& p) const noexcept {
     const Vector3<T> v = q_.vec();

@@ -41,13 +41,11 @@ class Vector2 {
   }
   /// Component i; precondition i < 2 (HAMILTON_ASSERT; past it, the last component).
   HAMILTON_HOST_DEVICE constexpr T& operator[](std::size_t i) noexcept {
-    HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
-    return v_[i < 2 ? i : 1];
+    return v_[detail::checked_index<2>(i, "Vector2 index out of range")];
   }
   /// Component i, read only; precondition i < 2 (HAMILTON_ASSERT; past it, the last component).
   HAMILTON_HOST_DEVICE constexpr const T& operator[](std::size_t i) const noexcept {
-    HAMILTON_ASSERT(i < 2, "Vector2 index out of range");
-    return v_[i < 2 ? i : 1];
+    return v_[detail::checked_index<2>(i, "Vector2 index out of range")];
   }
   /// The x component.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T& x() const noexcept { return v_[0]; }
@@ -110,13 +108,16 @@ class Matrix2 {
   [[nodiscard]] Eigen::Matrix<T, 2, 2> to_eigen() const {
     return Eigen::Map<const Eigen::Matrix<T, 2, 2>>(m_);
   }
-  /// Entry (r, c). Not bounds-checked: r and c must be below 2.
+  /// Entry (r, c); precondition r, c < 2 (HAMILTON_ASSERT; past it, row or column 1).
   HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
-    return m_[2 * c + r];
+    return m_[2 * detail::checked_index<2>(c, "Matrix2 index out of range") +
+              detail::checked_index<2>(r, "Matrix2 index out of range")];
   }
-  /// Entry (r, c), read only. Not bounds-checked: r and c must be below 2.
+  /// Entry (r, c), read only; precondition r, c < 2 (HAMILTON_ASSERT; past it, row or
+  /// column 1).
   HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
-    return m_[2 * c + r];
+    return m_[2 * detail::checked_index<2>(c, "Matrix2 index out of range") +
+              detail::checked_index<2>(r, "Matrix2 index out of range")];
   }
   /// Pointer to the column-major storage m00, m10, m01, m11 (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }

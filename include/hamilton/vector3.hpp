@@ -72,13 +72,11 @@ class Vector3 {
 
   /// Component i; precondition i < 3 (HAMILTON_ASSERT; past it, the last component).
   HAMILTON_HOST_DEVICE constexpr T& operator[](std::size_t i) noexcept {
-    HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
-    return v_[i < 3 ? i : 2];
+    return v_[detail::checked_index<3>(i, "Vector3 index out of range")];
   }
   /// Component i, read only; precondition i < 3 (HAMILTON_ASSERT; past it, the last component).
   HAMILTON_HOST_DEVICE constexpr const T& operator[](std::size_t i) const noexcept {
-    HAMILTON_ASSERT(i < 3, "Vector3 index out of range");
-    return v_[i < 3 ? i : 2];
+    return v_[detail::checked_index<3>(i, "Vector3 index out of range")];
   }
   /// The x component (writable).
   HAMILTON_HOST_DEVICE constexpr T& x() noexcept { return v_[0]; }

@@ -11,7 +11,6 @@
     (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__)) && \
     defined(__SSE2__)
 #define HAMILTON_SIMD 1
-#include <immintrin.h>
 #else
 #define HAMILTON_SIMD 0
 #endif
