@@ -15,7 +15,8 @@ endif()
 # One executable per area. The math tests call the constexpr implementations at run time
 # and compare them bit for bit with compile-time results, which needs the compiler not to
 # fuse multiplications and additions (-ffp-contract=off; hamilton itself needs no flag).
-foreach(area math quaternion rotation eigen representation euler transform interpolation preconditions autodiff)
+foreach(area math quaternion rotation eigen representation euler transform interpolation
+             preconditions autodiff bad_input)
   add_executable(${area}_test ${area}_test.cpp)
   target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -38,6 +39,13 @@ add_test(NAME readme_snippets_compile
           "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
           "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.cmake")
+
+# Every row of the README's degenerate-input table has its test in bad_input_test.cpp
+# (named and tagged by the row's id), and every such test its row.
+add_test(NAME bad_input_table_matches
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+          "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.cpp"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.cmake")
 
 add_subdirectory(consumer)
 

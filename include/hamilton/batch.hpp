@@ -325,9 +325,10 @@ constexpr void rotate(std::type_identity_t<QuaternionArrays<const T>> q,
 
 /// From this many points on, batch::rotate of many points by one rotation converts the
 /// rotation to a matrix first (24 flops once, then 9 multiplications and 6 additions per
-/// point instead of 15 and 15). Measured by hamilton_bench's RotateMany family (see the
-/// README for the numbers): the quaternion form is faster for 1 and 2 points, the matrix
-/// form from 3 or 4 points on.
+/// point instead of 18 and 12). Measured by hamilton_bench's RotateMany family (see the
+/// README for the numbers; GCC 12, x86-64 baseline): the matrix form is faster from 4
+/// points on for float and from between 4 and 8 for double; 4 serves both, at a cost of
+/// at most a few per cent for 4 to 7 double points.
 inline constexpr std::size_t rotate_matrix_threshold = 4;
 
 /// out[i] = q rotating p[i] for the common length. Below rotate_matrix_threshold points

@@ -1,19 +1,22 @@
-// hamilton/hamilton.hpp - the umbrella header: everything except io.hpp.
+// hamilton/hamilton.hpp - the umbrella header: everything except io.hpp and fmt.hpp.
 //
 // Finer headers, each self-contained:
-//   math.hpp             constexpr sqrt, sin, cos, atan2, abs, copysign
+//   config.hpp           HAMILTON_ASSERT, HAMILTON_HOST_DEVICE
+//   math.hpp             constexpr sqrt, sin, cos, sin_cos, atan2, exp, log, abs, copysign
 //   vector3.hpp          Vector3<T>
 //   matrix3.hpp          Matrix3<T>
 //   quaternion.hpp       Quaternion<T> (the algebra)
 //   unit_quaternion.hpp  UnitQuaternion<T> (rotations, rotation vectors, pow, two-vector
 //                        alignment, swing-twist)
 //   interpolation.hpp    slerp, slerp_long, nlerp, squad, angular_distance, average
-//   batch.hpp            batch::slerp over arrays, vectorised across elements
+//   batch.hpp            batch::slerp, compose, rotate over arrays, vectorised
 //   euler.hpp            Euler and fixed angles (all 12 sequences, both frames)
 //   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
 //   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
 //   orthonormalize.hpp   orthonormalize, orthogonality_error
-//   io.hpp               operator<< (not included here, to keep <ostream> out)
+//   io.hpp               operator<< and std::formatter (not included here, to keep
+//                        <ostream> out)
+//   fmt.hpp              fmt::formatter (opt-in, needs {fmt})
 #ifndef HAMILTON_HAMILTON_HPP
 #define HAMILTON_HAMILTON_HPP
 

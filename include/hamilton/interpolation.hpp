@@ -235,7 +235,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> on_side_of(const UnitQuaternion
 /// constant angular velocity: q(t) = (b a^-1)^t a. t = 0 gives a and t = 1 gives b
 /// exactly (b as given, not -b); other t, also outside [0, 1], move along the same great
 /// circle. For b = -a (the same rotation as a) every t gives that rotation (a itself
-/// for t < 1, b = -a at t = 1). Unit to rounding.
+/// for every t but t = 1, which gives b = -a). Unit to rounding.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a,
                                                        const UnitQuaternion<T>& b, T t) noexcept {
@@ -353,8 +353,9 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) 
 /// Quaternions", JGCD 30(4), 2007): the unit eigenvector of the largest eigenvalue of
 /// M = sum w_i q_i q_i^T, which minimises the weighted sum of squared chordal distances
 /// |R - R_i|_F^2. q and -q count as the same rotation (q q^T does not see the sign).
-/// Weights must be >= 0 and as many as the rotations (HAMILTON_ASSERT; past it, missing
-/// weights count as 1 and negative ones are used as given); unweighted means all 1. Empty input,
+/// Weights must be finite, >= 0 and as many as the rotations (HAMILTON_ASSERT; past it,
+/// missing weights count as 1, negative ones are used as given, and a NaN or infinite one
+/// gives all NaN); unweighted means all 1. Empty input,
 /// or all weights zero, gives the identity. The result is returned with w >= 0
 /// (canonical()); when the largest eigenvalue is not unique (rotations spread so evenly
 /// that no average is defined) one of its eigenvectors is returned.
@@ -366,8 +367,17 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
   T m[4][4] = {};
   T total = T(0);
   T wmax = T(0);  // weights are divided by the largest, so no sum can overflow
-  for (std::size_t n = 0; n < weights.size(); ++n)
+  bool finite = true;
+  for (std::size_t n = 0; n < weights.size(); ++n) {
     HAMILTON_ASSERT(!(weights[n] < T(0)), "average: negative weight");
+    HAMILTON_ASSERT(math::abs(weights[n]) <= math::constants<T>::max(),
+                    "average: weights must be finite");
+    finite = finite && math::abs(weights[n]) <= math::constants<T>::max();
+  }
+  if (!finite) {  // a NaN or infinite weight: NaN (reported above)
+    const T nan = math::constants<T>::quiet_nan();
+    return UnitQuaternion<T>::unchecked(Quaternion<T>{nan, nan, nan, nan});
+  }
   for (std::size_t n = 0; n < qs.size(); ++n) {
     const T wgt = n < weights.size() ? weights[n] : T(1);
     wmax = wgt > wmax ? wgt : wmax;

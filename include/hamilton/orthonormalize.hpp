@@ -129,6 +129,9 @@ constexpr Vector3<T> smallest_eigenvector(const Matrix3<T>& h) noexcept {
 template <class T>
 Matrix3<T> nearest_rotation_svd(const Matrix3<T>& m) {
   const Eigen::Matrix<T, 3, 3> e = m.to_eigen();
+  // Eigen's SVD returns without computing U and V for NaN or infinite entries (reading
+  // them then was undefined behaviour): such input gives NaN, as newton_higham does.
+  if (!e.allFinite()) return Matrix3<T>::identity() * math::constants<T>::quiet_nan();
   const Eigen::JacobiSVD<Eigen::Matrix<T, 3, 3>> svd(e, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Matrix<T, 3, 3>& u = svd.matrixU();
   const Eigen::Matrix<T, 3, 3>& v = svd.matrixV();
@@ -151,7 +154,8 @@ constexpr T orthogonality_error(const Matrix3<T>& m) noexcept {
 /// M brought back to an orthonormal matrix by the chosen method (see Orthonormalization
 /// for cost and error behaviour of each). A zero or rank-deficient M gives NaN for
 /// newton_higham and nearest-in-constant-evaluation, and an unspecified orthonormal
-/// completion for gram_schmidt (zero columns are replaced by a perpendicular).
+/// completion for gram_schmidt (zero columns are replaced by a perpendicular). NaN or
+/// infinite entries give all NaN for newton_higham and nearest.
 template <class T>
 constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization method) noexcept {
   switch (method) {

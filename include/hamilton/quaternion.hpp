@@ -257,7 +257,8 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> exp(const Quaternion<T>& q) noexcep
 /// The principal quaternion logarithm log q = log|q| + (v/|v|) atan2(|v|, w), the inverse
 /// of exp for |v| < pi: its vector part has length in [0, pi]. Real negative q (v = 0,
 /// w < 0) gives log|w| + pi i (the x axis, as axis() documents for a missing axis); zero
-/// gives -inf; NaN propagates.
+/// gives (-inf, 0, 0, 0); subnormal components are fine (the axis is normalised by
+/// scaling); NaN propagates.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Quaternion<T> log(const Quaternion<T>& q) noexcept {
   const T r = q.norm();
@@ -267,12 +268,16 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> log(const Quaternion<T>& q) noexcep
   if (n == T(0)) {
     if (q.w() < T(0)) return {lr, math::constants<T>::pi(), T(0), T(0)};
     if (q.w() == T(0)) return {lr, T(0), T(0), T(0)};  // zero: (-inf, 0, 0, 0)
-    // For w > 0 the factor's limit 1 / w: zero, with the right derivative for autodiff.
-    return {lr, v * (T(1) / q.w())};
+    // For w > 0 the factor's limit 1 / w: zero, with the right derivative for autodiff
+    // (v / w, not v * (1 / w), which is 0 * inf for subnormal w).
+    return {lr, v / q.w()};
   }
   // atan2(n, w) / n; for w > 0 and n << w it is (1/w)(1 - (n/w)^2/3 + ...), which the
   // direct quotient also gives to rounding: there is no cancellation to avoid.
   const T theta = math::atan2(n, q.w());
+  // Below the normal range theta / n can overflow (1e-310 components): the unit axis
+  // (normalised by scaling) times theta instead.
+  if (!(n >= math::constants<T>::min())) return {lr, v.normalized() * theta};
   return {lr, v * (theta / n)};
 }
 

@@ -32,6 +32,10 @@ class Rotation2D {
   /// re + i im divided by its modulus (without overflow or underflow); zero gives the
   /// identity; NaN gives NaN.
   HAMILTON_HOST_DEVICE static constexpr Rotation2D from_complex(T re, T im) noexcept {
+    if (math::detail::is_nan(re) || math::detail::is_nan(im)) {  // NaN before zero
+      const T nan = math::constants<T>::quiet_nan();
+      return Rotation2D(nan, nan);
+    }
     const T m = math::abs(re) > math::abs(im) ? math::abs(re) : math::abs(im);
     if (m == T(0)) return {};
     if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {

@@ -13,7 +13,8 @@
 
 namespace hamilton {
 
-/// A 4x4 matrix of T; zero by default; entries in reading order, stored column-major.
+/// A 4x4 matrix of T; zero by default; entries by (row, column), stored column-major
+/// (Transform::to_matrix makes one, Transform::from_matrix reads one).
 template <class T>
 class Matrix4 {
  public:
