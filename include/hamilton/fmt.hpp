@@ -16,18 +16,7 @@ template <class T, class Value>
 struct FmtFormatter : fmt::formatter<T> {
   template <class Context>
   auto format(const Value& v, Context& ctx) const -> decltype(ctx.out()) {
-    struct Sink {
-      const fmt::formatter<T>& f;
-      Context& ctx;
-      void text(const char* s) {
-        auto out = ctx.out();
-        for (; *s != '\0'; ++s) *out++ = *s;
-        ctx.advance_to(out);
-      }
-      void value(const T& x) { ctx.advance_to(f.format(x, ctx)); }
-    } sink{*this, ctx};
-    print_to(sink, v);
-    return ctx.out();
+    return format_with<T>(static_cast<const fmt::formatter<T>&>(*this), v, ctx);
   }
 };
 

@@ -116,18 +116,7 @@ template <class T, class Value>
 struct StdFormatter : std::formatter<T, char> {
   template <class Context>
   auto format(const Value& v, Context& ctx) const {
-    struct Sink {
-      const std::formatter<T, char>& f;
-      Context& ctx;
-      void text(const char* s) {
-        auto out = ctx.out();
-        for (; *s != '\0'; ++s) *out++ = *s;
-        ctx.advance_to(out);
-      }
-      void value(const T& x) { ctx.advance_to(f.format(x, ctx)); }
-    } sink{*this, ctx};
-    print_to(sink, v);
-    return ctx.out();
+    return format_with<T>(static_cast<const std::formatter<T, char>&>(*this), v, ctx);
   }
 };
 

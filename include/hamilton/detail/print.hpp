@@ -105,6 +105,24 @@ void print_to(Sink& s, const Transform<T>& t) {
   s.text("}");
 }
 
+// The body of std::formatter and fmt::formatter alike: f is the scalar's formatter, which
+// has parsed the specification; every scalar of v goes through it, the labels are copied.
+template <class T, class Formatter, class Value, class Context>
+auto format_with(const Formatter& f, const Value& v, Context& ctx) {
+  struct Sink {
+    const Formatter& f;
+    Context& ctx;
+    void text(const char* s) {
+      auto out = ctx.out();
+      for (; *s != '\0'; ++s) *out++ = *s;
+      ctx.advance_to(out);
+    }
+    void value(const T& x) { ctx.advance_to(f.format(x, ctx)); }
+  } sink{f, ctx};
+  print_to(sink, v);
+  return ctx.out();
+}
+
 }  // namespace hamilton::detail
 
 #endif  // HAMILTON_DETAIL_PRINT_HPP
