@@ -583,3 +583,30 @@ TEMPLATE_TEST_CASE("curated rotations survive every conversion", "[representatio
     CHECK(hamilton::is_same_rotation(q.canonical(), q));
   }
 }
+
+TEMPLATE_TEST_CASE(
+    "exp of a real quaternion is std::exp of its w, and log/to_rotation_vector give +0",
+    "[representation]", float, double, long double) {
+  using T = TestType;
+  using Q = Quaternion<T>;
+  auto g = test::rng(77);
+  std::uniform_real_distribution<long double> d(-80.0L, 80.0L);
+  for (int n = 0; n < 2000; ++n) {
+    const T w = static_cast<T>(d(g));
+    const Q e = hamilton::exp(Q{w, 0, 0, 0});
+    // Bit for bit: one correctly rounded exponential, not e^(w/2) squared (1 ulp off for
+    // about half of all w).
+    REQUIRE(e.w() == std::exp(w));
+    REQUIRE((e.x() == T(0) && e.y() == T(0) && e.z() == T(0)));
+  }
+  // Beyond ln max: +inf, and no NaN in the zero components.
+  const T huge = std::log(std::numeric_limits<T>::max()) * T(1.5);
+  const Q big = hamilton::exp(Q{huge, 0, 0, 0});
+  CHECK(big.w() == std::numeric_limits<T>::infinity());
+  CHECK((big.x() == T(0) && big.y() == T(0) && big.z() == T(0)));
+  // Zero vector parts come out as +0, whatever the sign of the input's zeros.
+  const Q l = hamilton::log(Q{2, -T(0), -T(0), -T(0)});
+  CHECK((!std::signbit(l.x()) && !std::signbit(l.y()) && !std::signbit(l.z())));
+  const auto r = (-UnitQuaternion<T>::identity()).to_rotation_vector();
+  CHECK((!std::signbit(r.x()) && !std::signbit(r.y()) && !std::signbit(r.z())));
+}

@@ -25,11 +25,12 @@
 
 // HAMILTON_HOST_DEVICE marks the constexpr core (scalar math, vectors, matrices,
 // quaternions, Euler angles, interpolation, 2-D rotations, rigid transforms) as callable
-// from both host and device code when compiled by nvcc (or HIP's clang); it expands to
-// nothing elsewhere. Conversions to and from Eigen types, io.hpp, batch.hpp and
-// orthonormalize.hpp stay host-only. Define it before including hamilton to override.
+// from both host and device code when compiled by nvcc; it expands to nothing elsewhere
+// (HIP is not supported: its device pass is not told apart in math.hpp). Conversions to and from
+// Eigen types, io.hpp, batch.hpp and orthonormalize.hpp stay host-only. Define it before including
+// hamilton to override.
 #ifndef HAMILTON_HOST_DEVICE
-#if defined(__CUDACC__) || defined(__HIPCC__)
+#if defined(__CUDACC__)
 #define HAMILTON_HOST_DEVICE __host__ __device__
 #else
 #define HAMILTON_HOST_DEVICE

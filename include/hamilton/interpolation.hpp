@@ -191,7 +191,7 @@ HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&d
 }
 
 // The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls:
-// slerp_poly_core. Below |b' - a|^2 = min/eps (|b' - a| < 3e-16 for float, 1.5e-146 for
+// slerp_poly_core. Below |b' - a|^2 = min/eps (|b' - a| < 3e-16 for float, 1e-146 for
 // double) the chord itself, a + t (b' - a), normalised: sin(t theta)/sin(theta) differs
 // from t by a relative theta^2/6 < 1e-31 there, far below rounding, and the kernel's
 // 1/(d e) would overflow for subnormal d (found by fuzzing: NaN for a 1e-42 gap in float).
@@ -368,7 +368,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
   T total = T(0);
   T wmax = T(0);  // weights are divided by the largest, so no sum can overflow
   bool finite = true;
-  for (std::size_t n = 0; n < weights.size(); ++n) {
+  for (std::size_t n = 0; n < weights.size() && n < qs.size(); ++n) {  // the weights used
     HAMILTON_ASSERT(!(weights[n] < T(0)), "average: negative weight");
     HAMILTON_ASSERT(math::abs(weights[n]) <= math::constants<T>::max(),
                     "average: weights must be finite");

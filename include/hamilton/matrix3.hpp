@@ -123,17 +123,17 @@ class Matrix3 {
   }
 
   /// Adds b entry-wise.
-  constexpr Matrix3& operator+=(const Matrix3& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Matrix3& operator+=(const Matrix3& b) noexcept {
     for (std::size_t i = 0; i < 9; ++i) m_[i] += b.m_[i];
     return *this;
   }
   /// Subtracts b entry-wise.
-  constexpr Matrix3& operator-=(const Matrix3& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Matrix3& operator-=(const Matrix3& b) noexcept {
     for (std::size_t i = 0; i < 9; ++i) m_[i] -= b.m_[i];
     return *this;
   }
   /// Multiplies each entry by s.
-  constexpr Matrix3& operator*=(T s) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Matrix3& operator*=(T s) noexcept {
     for (T& c : m_) c *= s;
     return *this;
   }
@@ -176,7 +176,8 @@ class Matrix3 {
             a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]};
   }
   /// Exact entry-wise equality.
-  friend constexpr bool operator==(const Matrix3& a, const Matrix3& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Matrix3& a,
+                                                        const Matrix3& b) noexcept {
     for (std::size_t i = 0; i < 9; ++i) {
       if (!(a.m_[i] == b.m_[i])) return false;
     }

@@ -135,27 +135,29 @@ class Quaternion {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> normalized() const noexcept;
 
   /// Adds b component-wise.
-  constexpr Quaternion& operator+=(const Quaternion& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Quaternion& operator+=(const Quaternion& b) noexcept {
     for (std::size_t i = 0; i < 4; ++i) c_[i] += b.c_[i];
     return *this;
   }
   /// Subtracts b component-wise.
-  constexpr Quaternion& operator-=(const Quaternion& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Quaternion& operator-=(const Quaternion& b) noexcept {
     for (std::size_t i = 0; i < 4; ++i) c_[i] -= b.c_[i];
     return *this;
   }
   /// Multiplies each component by s.
-  constexpr Quaternion& operator*=(T s) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Quaternion& operator*=(T s) noexcept {
     for (T& c : c_) c *= s;
     return *this;
   }
   /// Divides each component by s (s = 0 is not checked: IEEE inf or NaN).
-  constexpr Quaternion& operator/=(T s) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Quaternion& operator/=(T s) noexcept {
     for (T& c : c_) c /= s;
     return *this;
   }
   /// *this = *this * b, the Hamilton product with b on the right.
-  constexpr Quaternion& operator*=(const Quaternion& b) noexcept { return *this = *this * b; }
+  HAMILTON_HOST_DEVICE constexpr Quaternion& operator*=(const Quaternion& b) noexcept {
+    return *this = *this * b;
+  }
 
   /// Component-wise sum.
   HAMILTON_HOST_DEVICE friend constexpr Quaternion operator+(Quaternion a,
@@ -194,7 +196,8 @@ class Quaternion {
   }
 
   /// Exact component-wise equality (q and -q differ; NaN != NaN).
-  friend constexpr bool operator==(const Quaternion& a, const Quaternion& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Quaternion& a,
+                                                        const Quaternion& b) noexcept {
     return a.c_[0] == b.c_[0] && a.c_[1] == b.c_[1] && a.c_[2] == b.c_[2] && a.c_[3] == b.c_[3];
   }
 
@@ -231,6 +234,11 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Quaternion<T> exp(const Quaternion<T>& q) noexcept {
   const Vector3<T> v = q.vec();
   const T n = v.norm();
+  if constexpr (math::StandardFloat<T>) {
+    // A real quaternion: e^w itself, correctly rounded as math::exp (in constant
+    // evaluation too, where the two half-steps below could overflow on the way).
+    if (n == T(0)) return {math::exp(q.w()), T(0), T(0), T(0)};
+  }
   // e^w applied as e^(w/2) twice, so that a component stays finite when its value is
   // (e^w alone overflows for w > ln max, where e^w cos|v| may still fit), and zero
   // components stay zero instead of becoming 0 * inf = NaN.
@@ -268,9 +276,10 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> log(const Quaternion<T>& q) noexcep
   if (n == T(0)) {
     if (q.w() < T(0)) return {lr, math::constants<T>::pi(), T(0), T(0)};
     if (q.w() == T(0)) return {lr, T(0), T(0), T(0)};  // zero: (-inf, 0, 0, 0)
-    // For w > 0 the factor's limit 1 / w: zero, with the right derivative for autodiff
-    // (v / w, not v * (1 / w), which is 0 * inf for subnormal w).
-    return {lr, v / q.w()};
+    // For w > 0 the factor's limit 1 / w: zero (+0: the sum with the zero vector), with
+    // the right derivative for autodiff (v / w, not v * (1 / w), which is 0 * inf for
+    // subnormal w).
+    return {lr, v / q.w() + Vector3<T>{}};
   }
   // atan2(n, w) / n; for w > 0 and n << w it is (1/w)(1 - (n/w)^2/3 + ...), which the
   // direct quotient also gives to rounding: there is no cancellation to avoid.

@@ -104,7 +104,8 @@ class Rotation2D {
     return r.rotate(p);
   }
   /// Exact component-wise equality.
-  friend constexpr bool operator==(const Rotation2D& a, const Rotation2D& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Rotation2D& a,
+                                                        const Rotation2D& b) noexcept {
     return a.c_[0] == b.c_[0] && a.c_[1] == b.c_[1];
   }
 

@@ -71,7 +71,8 @@ class Matrix4 {
     return p;
   }
   /// Exact entry-wise equality.
-  friend constexpr bool operator==(const Matrix4& a, const Matrix4& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Matrix4& a,
+                                                        const Matrix4& b) noexcept {
     for (std::size_t i = 0; i < 16; ++i) {
       if (!(a.m_[i] == b.m_[i])) return false;
     }
@@ -165,7 +166,8 @@ class Transform {
   }
   /// Exact component-wise equality of rotation and translation (the rotations q and -q compare
   /// unequal).
-  friend constexpr bool operator==(const Transform& a, const Transform& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Transform& a,
+                                                        const Transform& b) noexcept {
     return a.r_ == b.r_ && a.t_ == b.t_;
   }
 

@@ -218,7 +218,7 @@ class UnitQuaternion {
     const T n = v.norm();
     // At n = 0 the factor's limit 2 / w (w = 1 there): the zero vector, and the right
     // derivative for autodiff scalars (|v| itself has none at 0).
-    if (n == T(0)) return v * (T(2) / w);
+    if (n == T(0)) return v * (T(2) / w) + Vector3<T>{};  // + 0: no -0 components
     // 2 atan2(n, w) / n, well conditioned for every n > 0 (no cancellation).
     return v * (T(2) * math::atan2(n, w) / n);
   }
@@ -466,7 +466,7 @@ class UnitQuaternion {
     return UnitQuaternion(a.q_ * b.q_);
   }
   /// *this = *this * b: b is applied first, then the previous *this.
-  constexpr UnitQuaternion& operator*=(const UnitQuaternion& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr UnitQuaternion& operator*=(const UnitQuaternion& b) noexcept {
     return *this = *this * b;
   }
   /// Rotates p: q.rotate(p).
@@ -512,7 +512,8 @@ class UnitQuaternion {
     return a.q_ / s;
   }
   /// Exact component-wise equality: q != -q although both are the same rotation.
-  friend constexpr bool operator==(const UnitQuaternion& a, const UnitQuaternion& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const UnitQuaternion& a,
+                                                        const UnitQuaternion& b) noexcept {
     return a.q_ == b.q_;
   }
 

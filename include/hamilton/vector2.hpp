@@ -72,7 +72,8 @@ class Vector2 {
     return {s * a.v_[0], s * a.v_[1]};
   }
   /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
-  friend constexpr bool operator==(const Vector2& a, const Vector2& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Vector2& a,
+                                                        const Vector2& b) noexcept {
     return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1];
   }
 
@@ -133,7 +134,8 @@ class Matrix2 {
     return {a(0, 0) * v[0] + a(0, 1) * v[1], a(1, 0) * v[0] + a(1, 1) * v[1]};
   }
   /// Exact entry-wise equality.
-  friend constexpr bool operator==(const Matrix2& a, const Matrix2& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Matrix2& a,
+                                                        const Matrix2& b) noexcept {
     return a.m_[0] == b.m_[0] && a.m_[1] == b.m_[1] && a.m_[2] == b.m_[2] && a.m_[3] == b.m_[3];
   }
 

@@ -136,22 +136,22 @@ class Vector3 {
   }
 
   /// Adds b component-wise.
-  constexpr Vector3& operator+=(const Vector3& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Vector3& operator+=(const Vector3& b) noexcept {
     for (std::size_t i = 0; i < 3; ++i) v_[i] += b.v_[i];
     return *this;
   }
   /// Subtracts b component-wise.
-  constexpr Vector3& operator-=(const Vector3& b) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Vector3& operator-=(const Vector3& b) noexcept {
     for (std::size_t i = 0; i < 3; ++i) v_[i] -= b.v_[i];
     return *this;
   }
   /// Multiplies each component by s.
-  constexpr Vector3& operator*=(T s) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Vector3& operator*=(T s) noexcept {
     for (T& c : v_) c *= s;
     return *this;
   }
   /// Divides each component by s (s = 0 is not checked: IEEE inf or NaN).
-  constexpr Vector3& operator/=(T s) noexcept {
+  HAMILTON_HOST_DEVICE constexpr Vector3& operator/=(T s) noexcept {
     for (T& c : v_) c /= s;
     return *this;
   }
@@ -181,7 +181,8 @@ class Vector3 {
     return a /= s;
   }
   /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
-  friend constexpr bool operator==(const Vector3& a, const Vector3& b) noexcept {
+  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Vector3& a,
+                                                        const Vector3& b) noexcept {
     return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1] && a.v_[2] == b.v_[2];
   }
 

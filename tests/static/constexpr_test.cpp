@@ -152,6 +152,17 @@ constexpr bool representations() {
   static_assert(near(l.w(), math::log(T(2))) && near(l.y(), pi / 2));
   static_assert(near(math::exp(T(1)), T(2.718281828459045235360287471352662498L)));
   static_assert(near(math::log(T(10)), T(2.302585092994045684017991454684364208L)));
+  // The branches for real quaternions, the identity and identical inputs: exact results.
+  static_assert(exp(Quaternion<T>{2, 0, 0, 0}) == Quaternion<T>{math::exp(T(2)), 0, 0, 0});
+  static_assert(log(Quaternion<T>{2, 0, 0, 0}) == Quaternion<T>{math::log(T(2)), 0, 0, 0});
+  static_assert(log(Quaternion<T>{1, 0, 0, 0}) == Quaternion<T>{});
+  static_assert(UnitQuaternion<T>::identity().to_rotation_vector() == Vector3<T>{});
+  static_assert((-UnitQuaternion<T>::identity()).to_rotation_vector() == Vector3<T>{});
+  constexpr auto qs = UnitQuaternion<T>::from_axis_angle(Vector3<T>{1, 2, 2}, T(0.5));
+  static_assert(slerp_long(qs, qs, T(0.25)) == qs.quaternion().normalized());
+  // log of a subnormal vector part beside w = 1: the angle is the component itself.
+  constexpr T tiny = std::numeric_limits<T>::denorm_min() * 8;
+  static_assert(log(Quaternion<T>{1, 0, tiny, 0}) == Quaternion<T>{0, 0, tiny, 0});
   // Euler angles: intrinsic ZYX (a, b, c) == extrinsic XYZ (c, b, a), and round trips
   constexpr Vector3<T> ang{T(0.3), T(-0.2), T(1.1)};
   constexpr auto qe = UnitQuaternion<T>::from_euler(ang, EulerAxes::ZYX, EulerFrame::intrinsic);
