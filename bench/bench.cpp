@@ -389,7 +389,7 @@ void FromMatrix_Eigen(benchmark::State& s) {
 template <class T>
 void Normalize_Hamilton(benchmark::State& s) {
   const auto& d = data<T>(n_small);
-  over_array<UnitQuaternion<T>>(s, d.size(), [&](std::size_t i) { return d.raw[i].normalized(); });
+  over_array<Quaternion<T>>(s, d.size(), [&](std::size_t i) { return d.raw[i].normalized(); });
 }
 template <class T>
 void Normalize_Eigen(benchmark::State& s) {

@@ -163,7 +163,7 @@ LD angle_between(const Matrix3<LD>& a, const Matrix3<LD>& b) {
   return std::atan2(s, (c.trace() - 1) / 2);
 }
 LD angle_between(const Quaternion<LD>& a, const Quaternion<LD>& b) {
-  const Quaternion<LD> d = a.normalized().quaternion() * b.normalized().quaternion().conjugate();
+  const Quaternion<LD> d = a.normalized() * b.normalized().conjugate();
   return 2 * std::atan2(std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z()), std::fabs(d.w()));
 }
 
@@ -240,7 +240,7 @@ class StepSource {
       s_.m.clear();
       for (std::size_t i = 0; i < count; ++i) {
         const double x = n_(g_), y = n_(g_), z = n_(g_);
-        add_step(s_, UnitQuaternion<LD>::from_rotation_vector(Vector3<LD>{x, y, z}));
+        add_step(s_, from_rotation_vector<LD>(Vector3<LD>{x, y, z}));
       }
     }
     return s_;
@@ -355,8 +355,7 @@ void study(std::vector<Row>& rows, const char* precision, bool random_small,
                          Quaternion<T> q = quats[jq];
                          for (std::size_t i = 0; i < count; ++i) {
                            q = q * s->q[i];
-                           if ((k0 + i + 1) % std::uint64_t(every) == 0)
-                             q = q.normalized().quaternion();
+                           if ((k0 + i + 1) % std::uint64_t(every) == 0) q = q.normalized();
                          }
                          quats[jq] = q;
                        },

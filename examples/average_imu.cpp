@@ -21,7 +21,7 @@ int main() {
   double worst = 0;
   for (int i = 0; i < 500; ++i) {
     const Vector3d e{noise(rng), noise(rng), noise(rng)};
-    UnitQuaterniond r = truth * UnitQuaterniond::from_rotation_vector(e);
+    UnitQuaterniond r = truth * from_rotation_vector<double>(e);
     if (i % 2 == 1) r = -r;  // half of them on the other sheet of the double cover
     readings.push_back(r);
     worst = std::max(worst, hamilton::angular_distance(r, truth));

@@ -14,12 +14,12 @@ int main() {
   const int steps = 60000;               // one minute
 
   UnitQuaterniond q;  // the identity
-  const UnitQuaterniond step = UnitQuaterniond::from_rotation_vector(omega * dt);
+  const UnitQuaterniond step = from_rotation_vector<double>(omega * dt);
   for (int i = 0; i < steps; ++i) {
     q = q * step;
-    if (i % 1000 == 999) q = q.quaternion().normalized();  // renormalise once a second
+    if (i % 1000 == 999) q = UnitQuaterniond(q.quaternion());  // renormalise once a second
   }
-  const UnitQuaterniond exact = UnitQuaterniond::from_rotation_vector(omega * (dt * steps));
+  const UnitQuaterniond exact = from_rotation_vector<double>(omega * (dt * steps));
   const double error = hamilton::angular_distance(q, exact);
   std::printf("after %d steps of %g s: rotated %.6f rad, error against the closed form %.3g rad\n",
               steps, dt, q.angle(), error);

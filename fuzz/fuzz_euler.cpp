@@ -12,7 +12,7 @@ void one(fuzz::Bytes& in) {
   const auto seq = static_cast<EulerAxes>(in.get<std::uint8_t>() % 12);
   const auto frame = in.get<std::uint8_t>() & 1 ? EulerFrame::extrinsic : EulerFrame::intrinsic;
   const hamilton::Vector3<T> angles{in.scalar<T>(), in.scalar<T>(), in.scalar<T>()};
-  const U q = U::from_euler(angles, seq, frame);
+  const U q = from_euler<T>(angles, seq, frame);
   if (fuzz::finite(angles)) {
     FUZZ_CHECK(fuzz::finite(q), 0);
     FUZZ_CHECK(fuzz::norm_error(q) <= 4, fuzz::norm_error(q));
@@ -21,9 +21,9 @@ void one(fuzz::Bytes& in) {
   const hamilton::Quaternion<T> raw = fuzz::quaternion<T>(in);
   for (const U& r : {raw.normalized(), q}) {
     if (!fuzz::finite(r)) continue;
-    const hamilton::Vector3<T> back = r.to_euler(seq, frame);
+    const hamilton::Vector3<T> back = to_euler(r, seq, frame);
     FUZZ_CHECK(fuzz::finite(back), 0);
-    const U again = U::from_euler(back, seq, frame);
+    const U again = from_euler<T>(back, seq, frame);
     const long double angle = fuzz::angle_between(again, r);
     FUZZ_CHECK(angle <= 32 * std::numeric_limits<T>::epsilon(), angle);
   }

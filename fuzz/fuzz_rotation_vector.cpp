@@ -9,7 +9,7 @@ void one(fuzz::Bytes& in) {
   using U = hamilton::UnitQuaternion<T>;
   constexpr long double eps = std::numeric_limits<T>::epsilon();
   const hamilton::Vector3<T> v{in.scalar<T>(), in.scalar<T>(), in.scalar<T>()};
-  const U q = U::from_rotation_vector(v);
+  const U q = from_rotation_vector<T>(v);
   if (fuzz::finite(v)) {
     FUZZ_CHECK(fuzz::finite(q), 0);
     FUZZ_CHECK(fuzz::norm_error(q) <= 4, fuzz::norm_error(q));
@@ -17,12 +17,12 @@ void one(fuzz::Bytes& in) {
   const hamilton::Quaternion<T> raw = fuzz::quaternion<T>(in);
   for (const U& r : {raw.normalized(), q}) {
     if (!fuzz::finite(r)) continue;
-    const hamilton::Vector3<T> w = r.to_rotation_vector();
+    const hamilton::Vector3<T> w = to_rotation_vector(r);
     FUZZ_CHECK(fuzz::finite(w), 0);
     const long double len =
         std::sqrt((long double)w[0] * w[0] + (long double)w[1] * w[1] + (long double)w[2] * w[2]);
     FUZZ_CHECK(len <= 3.14159265358979323846L * (1 + 4 * eps), len);
-    const long double angle = fuzz::angle_between(U::from_rotation_vector(w), r);
+    const long double angle = fuzz::angle_between(from_rotation_vector<T>(w), r);
     FUZZ_CHECK(angle <= 16 * eps, angle);
   }
   // exp(log q) for a quaternion of moderate norm (|log| stays where exp is accurate).

@@ -104,25 +104,26 @@ Out<3, S> xyz(const Vector3<S>& v) {
 // The operations under test, each a function of a flat array of scalars.
 const auto from_rotation_vector = [](const auto& x) {
   using S = std::decay_t<decltype(x[0])>;
-  return wxyz<S>(UnitQuaternion<S>::from_rotation_vector(vec(&x[0])).quaternion());
+  return wxyz<S>(hamilton::from_rotation_vector<S>(vec(&x[0])).quaternion());
 };
 const auto to_rotation_vector = [](const auto& x) {  // of the normalised quaternion
   using S = std::decay_t<decltype(x[0])>;
-  return xyz<S>(Quaternion<S>(x[0], x[1], x[2], x[3]).normalized().to_rotation_vector());
+  return xyz<S>(
+      hamilton::to_rotation_vector(UnitQuaternion<S>(Quaternion<S>(x[0], x[1], x[2], x[3]))));
 };
 const auto compose = [](const auto& x) {
   using S = std::decay_t<decltype(x[0])>;
-  const auto a = UnitQuaternion<S>::from_rotation_vector(vec(&x[0]));
-  const auto b = UnitQuaternion<S>::from_rotation_vector(vec(&x[3]));
+  const auto a = hamilton::from_rotation_vector<S>(vec(&x[0]));
+  const auto b = hamilton::from_rotation_vector<S>(vec(&x[3]));
   return wxyz<S>((a * b).quaternion());
 };
 const auto rotate = [](const auto& x) {
   using S = std::decay_t<decltype(x[0])>;
-  return xyz<S>(UnitQuaternion<S>::from_rotation_vector(vec(&x[0])).rotate(vec(&x[3])));
+  return xyz<S>(hamilton::from_rotation_vector<S>(vec(&x[0])).rotate(vec(&x[3])));
 };
 const auto to_matrix = [](const auto& x) {
   using S = std::decay_t<decltype(x[0])>;
-  const auto m = UnitQuaternion<S>::from_rotation_vector(vec(&x[0])).to_matrix();
+  const auto m = hamilton::from_rotation_vector<S>(vec(&x[0])).to_matrix();
   Out<9, S> out;
   for (std::size_t r = 0; r < 3; ++r) {
     for (std::size_t c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
@@ -139,8 +140,8 @@ const auto quaternion_log = [](const auto& x) {
 };
 const auto slerp = [](const auto& x) {  // a, b as rotation vectors, then t
   using S = std::decay_t<decltype(x[0])>;
-  const auto a = UnitQuaternion<S>::from_rotation_vector(vec(&x[0]));
-  const auto b = UnitQuaternion<S>::from_rotation_vector(vec(&x[3]));
+  const auto a = hamilton::from_rotation_vector<S>(vec(&x[0]));
+  const auto b = hamilton::from_rotation_vector<S>(vec(&x[3]));
   return wxyz<S>(hamilton::slerp(a, b, x[6]).quaternion());
 };
 

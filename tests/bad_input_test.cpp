@@ -230,7 +230,7 @@ TEMPLATE_TEST_CASE("B3: the zero quaternion as a rotation: identity matrix, axis
   using Q = Quaternion<T>;
   using U = UnitQuaternion<T>;
   // The only path from the zero quaternion to a rotation: normalized() gives the identity.
-  CHECK(Q{}.normalized().to_matrix() == Matrix3<T>::identity());
+  CHECK(UnitQuaternion<T>(Q{}).to_matrix() == Matrix3<T>::identity());
   // unchecked() breaks its precondition |q| = 1 here; the unit-form formulas then give:
   const U z = U::unchecked(Q{});
   CHECK(z.to_matrix() == Matrix3<T>::identity());
@@ -238,7 +238,7 @@ TEMPLATE_TEST_CASE("B3: the zero quaternion as a rotation: identity matrix, axis
   CHECK(z.rotate(p) == p);
   CHECK(z.axis() == Vector3<T>::unit_x());
   CHECK(z.angle() == 0);
-  CHECK(all_nan(z.to_rotation_vector()));  // 0 * (2 / 0)
+  CHECK(all_nan(to_rotation_vector(z)));  // 0 * (2 / 0)
 }
 
 TEMPLATE_TEST_CASE("B4: axis() of the identity (and of -1) is the x axis, angle 0",
@@ -769,15 +769,15 @@ TEMPLATE_TEST_CASE(
   // Rz(a - c) Ry(pi/2), so with c = 0 the yaw is pi/2; as extrinsic XYZ (x, pi/2, z) it is
   // Rz(z - x) Ry(pi/2), so with z = 0, x = -pi/2.
   const U up = U::unchecked({T(0.5), T(-0.5), T(0.5), T(0.5)});
-  const Vector3<T> zyx = up.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic);
+  const Vector3<T> zyx = to_euler(up, EulerAxes::ZYX, EulerFrame::intrinsic);
   CHECK(vdiff(zyx, half_pi, half_pi, 0) <= eps<T>);
   CHECK(zyx[2] == 0);
-  const Vector3<T> xyz = up.to_euler(EulerAxes::XYZ, EulerFrame::extrinsic);
+  const Vector3<T> xyz = to_euler(up, EulerAxes::XYZ, EulerFrame::extrinsic);
   CHECK(vdiff(xyz, -half_pi, half_pi, 0) <= eps<T>);
   CHECK(xyz[2] == 0);
   // Rz(pi/2) Ry(-pi/2) = (1/2, 1/2, -1/2, 1/2): Rz(a + c) Ry(-pi/2), yaw pi/2.
   const U down = U::unchecked({T(0.5), T(0.5), T(-0.5), T(0.5)});
-  const Vector3<T> zyx_down = down.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic);
+  const Vector3<T> zyx_down = to_euler(down, EulerAxes::ZYX, EulerFrame::intrinsic);
   CHECK(vdiff(zyx_down, half_pi, -half_pi, 0) <= eps<T>);
   CHECK(zyx_down[2] == 0);
   // Every Tait-Bryan sequence and frame, locked in floating point (middle angle the
@@ -786,13 +786,13 @@ TEMPLATE_TEST_CASE(
     for (const EulerFrame frame : frames) {
       for (const T sign : {T(1), T(-1)}) {
         const T middle = sign * static_cast<T>(half_pi);
-        const U q = U::from_euler(Vector3<T>{T(0.7), middle, T(-0.4)}, seq, frame);
-        const Vector3<T> e = q.to_euler(seq, frame);
+        const U q = from_euler<T>(Vector3<T>{T(0.7), middle, T(-0.4)}, seq, frame);
+        const Vector3<T> e = to_euler(q, seq, frame);
         INFO("sequence " << static_cast<int>(seq) << " frame " << static_cast<int>(frame) << ": "
                          << e);
         CHECK(e[2] == 0);
         CHECK(std::fabs(e[1] - sign * half_pi) <= 2 * eps<T>);
-        CHECK(rotation_diff(U::from_euler(e, seq, frame), q) <= 8 * eps<T>);
+        CHECK(rotation_diff(from_euler<T>(e, seq, frame), q) <= 8 * eps<T>);
       }
     }
   }
@@ -806,15 +806,15 @@ TEMPLATE_TEST_CASE("B35: to_euler at gimbal lock, proper Euler (middle 0 or pi):
   const T h = static_cast<T>(h_l);
   // Rz(pi/2): ZYZ (pi/2, 0, 0) in both frames.
   const U z90 = U::unchecked({h, 0, 0, h});
-  CHECK(vdiff(z90.to_euler(EulerAxes::ZYZ, EulerFrame::intrinsic), half_pi, 0, 0) <= eps<T>);
-  CHECK(vdiff(z90.to_euler(EulerAxes::ZYZ, EulerFrame::extrinsic), half_pi, 0, 0) <= eps<T>);
-  CHECK(U::identity().to_euler(EulerAxes::ZYZ, EulerFrame::intrinsic) == Vector3<T>{});
-  CHECK(U::identity().to_euler(EulerAxes::ZYX, EulerFrame::extrinsic) == Vector3<T>{});
+  CHECK(vdiff(to_euler(z90, EulerAxes::ZYZ, EulerFrame::intrinsic), half_pi, 0, 0) <= eps<T>);
+  CHECK(vdiff(to_euler(z90, EulerAxes::ZYZ, EulerFrame::extrinsic), half_pi, 0, 0) <= eps<T>);
+  CHECK(to_euler(U::identity(), EulerAxes::ZYZ, EulerFrame::intrinsic) == Vector3<T>{});
+  CHECK(to_euler(U::identity(), EulerAxes::ZYX, EulerFrame::extrinsic) == Vector3<T>{});
   // Rz(pi/2) Ry(pi) = (0, -h, h, 0): intrinsic ZYZ (a, pi, c) = Rz(a - c) Ry(pi), so
   // (pi/2, pi, 0); extrinsic ZYZ (a, pi, c) = Rz(c - a) Ry(pi), so (-pi/2, pi, 0).
   const U flip = U::unchecked({0, -h, h, 0});
-  const Vector3<T> in = flip.to_euler(EulerAxes::ZYZ, EulerFrame::intrinsic);
-  const Vector3<T> ex = flip.to_euler(EulerAxes::ZYZ, EulerFrame::extrinsic);
+  const Vector3<T> in = to_euler(flip, EulerAxes::ZYZ, EulerFrame::intrinsic);
+  const Vector3<T> ex = to_euler(flip, EulerAxes::ZYZ, EulerFrame::extrinsic);
   CHECK(vdiff(in, half_pi, pi_l, 0) <= 2 * eps<T>);
   CHECK(vdiff(ex, -half_pi, pi_l, 0) <= 2 * eps<T>);
   CHECK(in[2] == 0);
@@ -822,13 +822,13 @@ TEMPLATE_TEST_CASE("B35: to_euler at gimbal lock, proper Euler (middle 0 or pi):
   for (const EulerAxes seq : proper_euler) {
     for (const EulerFrame frame : frames) {
       for (const L middle : {0.0L, pi_l}) {
-        const U q = U::from_euler(Vector3<T>{T(0.7), static_cast<T>(middle), T(-0.4)}, seq, frame);
-        const Vector3<T> e = q.to_euler(seq, frame);
+        const U q = from_euler<T>(Vector3<T>{T(0.7), static_cast<T>(middle), T(-0.4)}, seq, frame);
+        const Vector3<T> e = to_euler(q, seq, frame);
         INFO("sequence " << static_cast<int>(seq) << " frame " << static_cast<int>(frame) << ": "
                          << e);
         CHECK(e[2] == 0);
         CHECK(std::fabs(e[1] - middle) <= 2 * eps<T>);
-        CHECK(rotation_diff(U::from_euler(e, seq, frame), q) <= 8 * eps<T>);
+        CHECK(rotation_diff(from_euler<T>(e, seq, frame), q) <= 8 * eps<T>);
       }
     }
   }
@@ -844,12 +844,12 @@ TEMPLATE_TEST_CASE(
        {EulerAxes::XYZ, EulerAxes::ZYX, EulerAxes::YZX, EulerAxes::ZYZ, EulerAxes::XZX}) {
     for (const EulerFrame frame : frames) {
       INFO("sequence " << static_cast<int>(seq) << " frame " << static_cast<int>(frame));
-      CHECK(all_nan(nan_q.to_euler(seq, frame)));
+      CHECK(all_nan(to_euler(nan_q, seq, frame)));
       for (std::size_t i = 0; i < 3; ++i) {
         for (const T bad : {nan_v<T>(), inf_v<T>(), -inf_v<T>()}) {
           Vector3<T> angles{T(0.1), T(0.2), T(0.3)};
           angles[i] = bad;
-          CHECK(all_nan(U::from_euler(angles, seq, frame)));
+          CHECK(all_nan(from_euler<T>(angles, seq, frame)));
         }
       }
     }
@@ -859,12 +859,11 @@ TEMPLATE_TEST_CASE(
 TEMPLATE_TEST_CASE("B37: from_euler with a huge angle reduces it exactly", "[bad_input][B37]",
                    float, double) {
   using T = TestType;
-  using U = UnitQuaternion<T>;
   const T a = huge<T>();
   const T c = std::cos(a / 2), s = std::sin(a / 2);
-  CHECK(qdiff(U::from_euler(Vector3<T>{a, 0, 0}, EulerAxes::ZYX, EulerFrame::intrinsic), c, 0, 0,
+  CHECK(qdiff(from_euler<T>(Vector3<T>{a, 0, 0}, EulerAxes::ZYX, EulerFrame::intrinsic), c, 0, 0,
               s) <= 2 * eps<T>);
-  CHECK(qdiff(U::from_euler(Vector3<T>{0, 0, a}, EulerAxes::ZYX, EulerFrame::intrinsic), c, s, 0,
+  CHECK(qdiff(from_euler<T>(Vector3<T>{0, 0, a}, EulerAxes::ZYX, EulerFrame::intrinsic), c, s, 0,
               0) <= 2 * eps<T>);
 }
 
@@ -876,12 +875,12 @@ TEMPLATE_TEST_CASE(
     "[bad_input][B38]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
-  CHECK(U::from_rotation_vector(Vector3<T>{runtime(T(0)), 0, 0}) == U::identity());
-  CHECK(U::from_rotation_vector(Vector3<T>{-T(0), T(0), -T(0)}) == U::identity());
-  STATIC_REQUIRE(U::from_rotation_vector(Vector3<T>{}) == U::identity());
+  CHECK(from_rotation_vector<T>(Vector3<T>{runtime(T(0)), 0, 0}) == U::identity());
+  CHECK(from_rotation_vector<T>(Vector3<T>{-T(0), T(0), -T(0)}) == U::identity());
+  STATIC_REQUIRE(from_rotation_vector<T>(Vector3<T>{}) == U::identity());
   const T s = small_pow2<T>() * 8;
-  CHECK(U::from_rotation_vector(Vector3<T>{0, s, 0}) == U::unchecked({1, 0, s / 2, 0}));
-  CHECK(U::from_rotation_vector(Vector3<T>{-s, 0, s}) == U::unchecked({1, -s / 2, 0, s / 2}));
+  CHECK(from_rotation_vector<T>(Vector3<T>{0, s, 0}) == U::unchecked({1, 0, s / 2, 0}));
+  CHECK(from_rotation_vector<T>(Vector3<T>{-s, 0, s}) == U::unchecked({1, -s / 2, 0, s / 2}));
 }
 
 TEMPLATE_TEST_CASE("B39: from_rotation_vector whose length overflows is unit, 2 |v/2| about v/|v|",
@@ -893,14 +892,14 @@ TEMPLATE_TEST_CASE("B39: from_rotation_vector whose length overflows is unit, 2 
   const T s = runtime(std::ldexp(T(1.75), std::numeric_limits<T>::max_exponent - 3));
   REQUIRE(std::isfinite(4 * s));
   REQUIRE(std::isinf(5 * s));
-  const U q = U::from_rotation_vector(Vector3<T>{3 * s, 4 * s, 0});
+  const U q = from_rotation_vector<T>(Vector3<T>{3 * s, 4 * s, 0});
   const T half = T(2.5) * s;
   const L c = std::cos(half), sn = std::sin(half);
   CHECK(qdiff(q, c, sn * 3 / 5, sn * 4 / 5, 0) <= 2 * eps<T>);
   CHECK(unit_error(q) <= 2 * eps<T>);
   // Three equal components: the axis (1, 1, 1) / sqrt 3, unit.
   const T c3 = runtime(max_v<T> * T(0.9));
-  const U q3 = U::from_rotation_vector(Vector3<T>{c3, c3, c3});
+  const U q3 = from_rotation_vector<T>(Vector3<T>{c3, c3, c3});
   CHECK(unit_error(q3) <= 2 * eps<T>);
   CHECK(q3.x() == q3.y());
   CHECK(q3.y() == q3.z());
@@ -909,13 +908,12 @@ TEMPLATE_TEST_CASE("B39: from_rotation_vector whose length overflows is unit, 2 
 TEMPLATE_TEST_CASE("B40: from_rotation_vector with a NaN or infinite component is all NaN",
                    "[bad_input][B40]", float, double) {
   using T = TestType;
-  using U = UnitQuaternion<T>;
   for (std::size_t i = 0; i < 3; ++i) {
     for (const T bad : {nan_v<T>(), inf_v<T>(), -inf_v<T>()}) {
       Vector3<T> v{T(0.1), T(0.2), T(0.3)};
       v[i] = bad;
       INFO(v);
-      CHECK(all_nan(U::from_rotation_vector(v)));
+      CHECK(all_nan(from_rotation_vector<T>(v)));
     }
   }
 }
@@ -924,12 +922,12 @@ TEMPLATE_TEST_CASE("B41: to_rotation_vector: zero for +-1, length pi for half-tu
                    "[bad_input][B41]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
-  CHECK(U::identity().to_rotation_vector() == Vector3<T>{});
-  CHECK((-U::identity()).to_rotation_vector() == Vector3<T>{});
-  CHECK(vdiff(U::unchecked({0, 0, 0, 1}).to_rotation_vector(), 0, 0, pi_l) <= 2 * eps<T>);
-  CHECK(vdiff(U::unchecked({0, 0, 0, -1}).to_rotation_vector(), 0, 0, -pi_l) <= 2 * eps<T>);
-  CHECK(vdiff(U::unchecked({-T(0), 1, 0, 0}).to_rotation_vector(), pi_l, 0, 0) <= 2 * eps<T>);
-  CHECK(all_nan(U::from_wxyz(nan_v<T>(), 0, 0, 0).to_rotation_vector()));
+  CHECK(to_rotation_vector(U::identity()) == Vector3<T>{});
+  CHECK(to_rotation_vector(-U::identity()) == Vector3<T>{});
+  CHECK(vdiff(to_rotation_vector(U::unchecked({0, 0, 0, 1})), 0, 0, pi_l) <= 2 * eps<T>);
+  CHECK(vdiff(to_rotation_vector(U::unchecked({0, 0, 0, -1})), 0, 0, -pi_l) <= 2 * eps<T>);
+  CHECK(vdiff(to_rotation_vector(U::unchecked({-T(0), 1, 0, 0})), pi_l, 0, 0) <= 2 * eps<T>);
+  CHECK(all_nan(to_rotation_vector(U::from_wxyz(nan_v<T>(), 0, 0, 0))));
 }
 
 // ---------------------------------------------------------------------------------------

@@ -111,7 +111,7 @@ TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24
         // Intrinsic: R = R1 R2 R3; extrinsic: R = R3 R2 R1.
         const M3 want =
             frame == EulerFrame::intrinsic ? mul(mul(r1, r2), r3) : mul(mul(r3, r2), r1);
-        const Matrix3<T> got = UnitQuaternion<T>::from_euler(a, axes, frame).to_matrix();
+        const Matrix3<T> got = from_euler<T>(a, axes, frame).to_matrix();
         long double err = 0;
         for (std::size_t i = 0; i < 3; ++i) {
           for (std::size_t j = 0; j < 3; ++j)
@@ -126,9 +126,9 @@ TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations for all 24
   // The issue's two worked conventions, by hand: intrinsic ZYX (a, b, c) = Rz(a) Ry(b) Rx(c)
   // and extrinsic XYZ (a, b, c) = Rz(c) Ry(b) Rx(a) are the same rotation.
   const Vector3<T> a{T(0.3), T(-0.2), T(1.1)};
-  const auto zyx = UnitQuaternion<T>::from_euler(a, EulerAxes::ZYX, EulerFrame::intrinsic);
-  const auto xyz = UnitQuaternion<T>::from_euler(Vector3<T>{a[2], a[1], a[0]}, EulerAxes::XYZ,
-                                                 EulerFrame::extrinsic);
+  const auto zyx = from_euler<T>(a, EulerAxes::ZYX, EulerFrame::intrinsic);
+  const auto xyz =
+      from_euler<T>(Vector3<T>{a[2], a[1], a[0]}, EulerAxes::XYZ, EulerFrame::extrinsic);
   CHECK(component_diff(zyx, xyz) <= 2 * test::eps<T>);
 }
 
@@ -142,10 +142,10 @@ TEMPLATE_TEST_CASE(
       long double worst = 0;
       for (int n = 0; n < 10000; ++n) {
         const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-        const Vector3<T> e = q.to_euler(axes, frame);
+        const Vector3<T> e = to_euler(q, axes, frame);
         INFO(axes_name[static_cast<int>(axes)] << " q " << q << " angles " << e);
         CHECK(in_canonical_range(e, axes));
-        const long double d = component_diff(UnitQuaternion<T>::from_euler(e, axes, frame), q);
+        const long double d = component_diff(from_euler<T>(e, axes, frame), q);
         worst = std::fmax(worst, d);
         CHECK(d <= 8 * test::eps<T>);
         // Canonical angles come back as themselves (away from the lock, where the split
@@ -154,8 +154,7 @@ TEMPLATE_TEST_CASE(
         const T lock_distance = is_proper(axes) ? std::fmin(c[1], static_cast<T>(pi_l) - c[1])
                                                 : static_cast<T>(pi_l / 2) - std::fabs(c[1]);
         if (lock_distance > T(0.1) && std::fabs(c[0]) < T(3.1) && std::fabs(c[2]) < T(3.1)) {
-          const Vector3<T> back =
-              UnitQuaternion<T>::from_euler(c, axes, frame).to_euler(axes, frame);
+          const Vector3<T> back = to_euler(from_euler<T>(c, axes, frame), axes, frame);
           CHECK((back - c).norm() <= 64 * test::eps<T>);
         }
       }
@@ -185,10 +184,10 @@ TEMPLATE_TEST_CASE("curated rotations round-trip in every convention", "[euler]"
   for (const EulerAxes axes : all_axes) {
     for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
       for (const U& q : cases) {
-        const Vector3<T> e = q.to_euler(axes, frame);
+        const Vector3<T> e = to_euler(q, axes, frame);
         INFO(axes_name[static_cast<int>(axes)] << " q " << q << " angles " << e);
         CHECK(in_canonical_range(e, axes));
-        CHECK(component_diff(U::from_euler(e, axes, frame), q) <= 8 * test::eps<T>);
+        CHECK(component_diff(from_euler<T>(e, axes, frame), q) <= 8 * test::eps<T>);
       }
     }
   }
@@ -205,8 +204,8 @@ TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce
         for (const long double delta : {1e-3L, 1e-6L, 1e-7L, 1e-9L, 1e-12L, 1e-15L, 0.0L}) {
           for (const long double side : {-1.0L, 1.0L}) {
             const Vector3<T> a{T(0.7), static_cast<T>(lock + side * delta), T(-0.4)};
-            const auto q = UnitQuaternion<T>::from_euler(a, axes, frame);
-            const Vector3<T> e = q.to_euler(axes, frame);
+            const auto q = from_euler<T>(a, axes, frame);
+            const Vector3<T> e = to_euler(q, axes, frame);
             INFO(axes_name[static_cast<int>(axes)] << " lock " << static_cast<double>(lock)
                                                    << " delta " << static_cast<double>(side * delta)
                                                    << " angles " << e);
@@ -214,8 +213,7 @@ TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce
             CHECK(std::isfinite(e[1]));
             CHECK(std::isfinite(e[2]));
             // SciPy misses by up to 2e-7 rad here; the requirement is a few ulp.
-            CHECK(component_diff(UnitQuaternion<T>::from_euler(e, axes, frame), q) <=
-                  8 * test::eps<T>);
+            CHECK(component_diff(from_euler<T>(e, axes, frame), q) <= 8 * test::eps<T>);
           }
         }
       }
@@ -226,18 +224,17 @@ TEMPLATE_TEST_CASE("near and at gimbal lock the angles stay finite and reproduce
   // it all in the first angle and sets the third to 0.
   for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
     const auto q = UnitQuaternion<T>::from_axis_angle(Vector3<T>::unit_z(), T(1));
-    const Vector3<T> e = q.to_euler(EulerAxes::ZXZ, frame);
+    const Vector3<T> e = to_euler(q, EulerAxes::ZXZ, frame);
     CHECK(e[2] == 0);
     CHECK(e[1] == 0);
     CHECK(std::fabs(e[0] - T(1)) <= 2 * test::eps<T>);
     // Tait-Bryan ZYX at +pi/2: exactly locked quaternion built from products with zeros.
     const T h = static_cast<T>(std::sqrt(0.5L));
     const auto ql = UnitQuaternion<T>::from_wxyz(h, 0, h, 0);  // pi/2 about y
-    const Vector3<T> f = ql.to_euler(EulerAxes::ZYX, frame);
+    const Vector3<T> f = to_euler(ql, EulerAxes::ZYX, frame);
     CHECK(f[2] == 0);
     CHECK(std::fabs(f[1] - static_cast<T>(pi_l / 2)) <= 2 * test::eps<T>);
-    CHECK(component_diff(UnitQuaternion<T>::from_euler(f, EulerAxes::ZYX, frame), ql) <=
-          4 * test::eps<T>);
+    CHECK(component_diff(from_euler<T>(f, EulerAxes::ZYX, frame), ql) <= 4 * test::eps<T>);
   }
 }
 
@@ -246,14 +243,13 @@ TEST_CASE("to_euler agrees with SciPy 1.10's as_euler on the committed table", "
   for (const ScipyCase& c : scipy_cases) {
     const EulerFrame frame = c.extrinsic ? EulerFrame::extrinsic : EulerFrame::intrinsic;
     const auto q = UnitQuaternion<double>::from_wxyz(c.w, c.x, c.y, c.z);
-    const Vector3<double> e = q.to_euler(c.axes, frame);
+    const Vector3<double> e = to_euler(q, c.axes, frame);
     const Vector3<double> s{c.a0, c.a1, c.a2};
     INFO(axes_name[static_cast<int>(c.axes)] << (c.extrinsic ? " extrinsic" : " intrinsic") << " q "
                                              << q << " ours " << e << " scipy " << s);
     // Both triples are the rotation (SciPy's to its own accuracy, 1e-7 near the lock).
-    CHECK(component_diff(UnitQuaternion<double>::from_euler(s, c.axes, frame), q) <= 2e-7);
-    CHECK(component_diff(UnitQuaternion<double>::from_euler(e, c.axes, frame), q) <=
-          8 * test::eps<double>);
+    CHECK(component_diff(from_euler<double>(s, c.axes, frame), q) <= 2e-7);
+    CHECK(component_diff(from_euler<double>(e, c.axes, frame), q) <= 8 * test::eps<double>);
     if (c.locked) {
       // Same split as SciPy (third angle 0, the first takes the coupled rotation); SciPy's
       // middle angle is itself off by up to 1e-7 there, ours is the rotation's.
@@ -285,7 +281,7 @@ TEMPLATE_TEST_CASE("small middle angles keep their relative accuracy", "[euler]"
       if (is_proper(axes)) continue;
       for (const long double tiny : {1e-6L, 1e-10L, 1e-14L, 1e-20L, 1e-30L}) {
         const Vector3<T> a{0, static_cast<T>(tiny), 0};
-        const Vector3<T> e = UnitQuaternion<T>::from_euler(a, axes, frame).to_euler(axes, frame);
+        const Vector3<T> e = to_euler(from_euler<T>(a, axes, frame), axes, frame);
         INFO(axes_name[static_cast<int>(axes)] << " middle " << static_cast<double>(tiny) << " -> "
                                                << e);
         CHECK(std::fabs(e[1] - tiny) <= 4 * test::eps<T> * tiny);
@@ -299,10 +295,10 @@ TEMPLATE_TEST_CASE("small middle angles keep their relative accuracy", "[euler]"
 TEST_CASE("Eigen's ZYX example comes back as it went in", "[euler]") {
   // Eigen's eulerAngles(2, 1, 0) returns (pi - 0.1, pi - 0.05, pi - 0.02) for this one.
   const Vector3<double> a{-0.1, 0.05, -0.02};
-  const auto q = UnitQuaternion<double>::from_euler(a, EulerAxes::ZYX, EulerFrame::intrinsic);
+  const auto q = from_euler<double>(a, EulerAxes::ZYX, EulerFrame::intrinsic);
   const Eigen::Quaterniond e = Eigen::AngleAxisd(-0.1, Eigen::Vector3d::UnitZ()) *
                                Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(-0.02, Eigen::Vector3d::UnitX());
   CHECK(component_diff(q, UnitQuaternion<double>(e)) <= 2 * test::eps<double>);
-  CHECK((q.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic) - a).norm() <= 4 * test::eps<double>);
+  CHECK((to_euler(q, EulerAxes::ZYX, EulerFrame::intrinsic) - a).norm() <= 4 * test::eps<double>);
 }

@@ -322,7 +322,7 @@ TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[inter
     const int count = 2 + n % 30;
     for (int i = 0; i < count; ++i) {
       U q = centre *
-            U::from_rotation_vector(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
+            from_rotation_vector<T>(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
       if (i % 3 == 0) q = -q;  // signs must not matter
       qs.push_back(q);
       ws.push_back(wdist(g));
@@ -408,7 +408,7 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
   for (int i = 0; i < 6; ++i) {
     U k = test::random_unit_quaternion<UnitQuaternion<T>>(g);
     if (i > 0)
-      k = keys.back() * U::from_rotation_vector(Vector3<T>{T(0.4) * T(i % 3), T(-0.3), T(0.5)});
+      k = keys.back() * from_rotation_vector<T>(Vector3<T>{T(0.4) * T(i % 3), T(-0.3), T(0.5)});
     if (i % 2) k = -k;  // the spline takes the shorter way regardless
     keys.push_back(k);
   }
@@ -423,7 +423,7 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
   auto omega = [&](T u) {
     const U q1 = hamilton::squad_spline(ks, u - h / 2), q2 = hamilton::squad_spline(ks, u + h / 2);
     const U d = q2 * q1.inverse();
-    return (dot(q1, q2) < 0 ? (-d) : d).to_rotation_vector() / h;
+    return to_rotation_vector(dot(q1, q2) < 0 ? -d : d) / h;
   };
   for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
     const Vector3<T> before = omega(static_cast<T>(i) - h), after = omega(static_cast<T>(i) + h);

@@ -209,16 +209,16 @@ TEMPLATE_TEST_CASE("normalized gives a unit quaternion in the same direction", "
   for (int n = 0; n < 1000; ++n) {
     const auto a = random_quaternion<T>(g);
     const auto u = a.normalized();
-    CHECK(std::fabs(u.quaternion().norm() - T(1)) <= T(2) * test::eps<T>);
+    CHECK(std::fabs(u.norm() - T(1)) <= T(2) * test::eps<T>);
     // u is a positive multiple of a: u * |a| == a
-    CHECK(max_abs_diff(u.quaternion() * a.norm(), a) <= T(4) * test::eps<T> * a.norm());
+    CHECK(max_abs_diff(u * a.norm(), a) <= T(4) * test::eps<T> * a.norm());
   }
-  CHECK(Q{}.normalized().quaternion() == Q::identity());  // documented choice for zero
-  CHECK(Q{0, 0, 3, 4}.normalized().quaternion() == Q{0, 0, T(3) / T(5), T(4) / T(5)});
+  CHECK(Q{}.normalized() == Q::identity());  // documented choice for zero
+  CHECK(Q{0, 0, 3, 4}.normalized() == Q{0, 0, T(3) / T(5), T(4) / T(5)});
   const T big = std::numeric_limits<T>::max() / T(2);
-  CHECK(Q{0, 0, big, 0}.normalized().quaternion() == Q{0, 0, 1, 0});
+  CHECK(Q{0, 0, big, 0}.normalized() == Q{0, 0, 1, 0});
   const T d = std::numeric_limits<T>::denorm_min();
-  CHECK(Q{0, 0, 0, d}.normalized().quaternion() == Q{0, 0, 0, 1});
+  CHECK(Q{0, 0, 0, d}.normalized() == Q{0, 0, 0, 1});
   CHECK(std::isnan(Q{std::numeric_limits<T>::quiet_NaN(), 1, 0, 0}.normalized().w()));
   CHECK(std::isnan(Q{std::numeric_limits<T>::infinity(), 1, 0, 0}.normalized().w()));
 }

@@ -65,7 +65,7 @@ TEMPLATE_TEST_CASE(
   for (int n = 0; n < 10000; ++n) {
     const long double l = len(g);
     const Vector3<T> v = random_unit<T>(g) * static_cast<T>(l);
-    const U q = U::from_rotation_vector(v);
+    const U q = from_rotation_vector<T>(v);
     // |v| is rounded once, an absolute error of about eps |v| / 2 in the half angle.
     CHECK(diff_to_ref(q, ref_from_rotation_vector(v)) <= 4 * test::eps<T> * std::fmax(1.0L, l / 2));
   }
@@ -75,17 +75,17 @@ TEMPLATE_TEST_CASE(
   for (const long double f : {0.5L, 0.99L, 0.999999L, 1.000001L, 1.01L, 2.0L}) {
     const Vector3<T> v = random_unit<T>(g) * static_cast<T>(2 * h * f);
     INFO("|v|/2 = " << f << " * threshold");
-    CHECK(diff_to_ref(U::from_rotation_vector(v), ref_from_rotation_vector(v)) <= 2 * test::eps<T>);
+    CHECK(diff_to_ref(from_rotation_vector<T>(v), ref_from_rotation_vector(v)) <= 2 * test::eps<T>);
   }
   for (const long double tiny : {1e-6L, 1e-12L, 1e-20L, 1e-30L}) {
     const Vector3<T> v{0, static_cast<T>(tiny), 0};
-    const U q = U::from_rotation_vector(v);
+    const U q = from_rotation_vector<T>(v);
     const test::RefQuat want = ref_from_rotation_vector(v);  // sin(tiny/2), not tiny/2
     CHECK(std::fabs(q.w() - want.w) <= test::eps<T>);
     CHECK(std::fabs(q.y() - want.y) <= 2 * test::eps<T> * want.y);  // relative accuracy
     CHECK(q.x() == 0);
   }
-  CHECK(U::from_rotation_vector(Vector3<T>{}) == U::identity());
+  CHECK(from_rotation_vector<T>(Vector3<T>{}) == U::identity());
 }
 
 // |q| - 1 of from_rotation_vector has no bias: a product of n such steps (integrating an
@@ -102,7 +102,7 @@ TEMPLATE_TEST_CASE("from_rotation_vector's norm error has no bias", "[representa
     long double sum = 0, sum2 = 0;
     constexpr int count = 40000;
     for (int i = 0; i < count; ++i) {
-      const U q = U::from_rotation_vector(Vector3<T>{T(n(g)), T(n(g)), T(n(g))});
+      const U q = from_rotation_vector<T>(Vector3<T>{T(n(g)), T(n(g)), T(n(g))});
       const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
       const long double e = (std::sqrt(w * w + x * x + y * y + z * z) - 1) / test::eps<T>;
       sum += e;
@@ -128,7 +128,7 @@ TEMPLATE_TEST_CASE(
   const T big = std::numeric_limits<T>::max() / T(1.4);
   for (const Vector3<T>& v :
        {Vector3<T>{-big, -big, 0}, Vector3<T>{big, big, big}, Vector3<T>{big, 0, 0}}) {
-    const U q = U::from_rotation_vector(v);
+    const U q = from_rotation_vector<T>(v);
     INFO(q);
     const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
     CHECK(std::fabs(std::sqrt(w * w + x * x + y * y + z * z) - 1) <= 4 * test::eps<T>);
@@ -150,29 +150,29 @@ TEMPLATE_TEST_CASE("to_rotation_vector inverts from_rotation_vector and returns 
     const Vector3<T> axis = random_unit<T>(g);
     const long double a = ang(g);
     const Vector3<T> v = axis * static_cast<T>(a);
-    const U q = U::from_rotation_vector(v);
-    const Vector3<T> back = q.to_rotation_vector();
+    const U q = from_rotation_vector<T>(v);
+    const Vector3<T> back = to_rotation_vector(q);
     CHECK((back - v).norm() <= 8 * test::eps<T> * std::fmax(1.0L, a));
-    CHECK(rotation_diff(U::from_rotation_vector(back), q) <= 4 * test::eps<T>);
+    CHECK(rotation_diff(from_rotation_vector<T>(back), q) <= 4 * test::eps<T>);
     // -q is the same rotation and gives the same (short) vector.
-    CHECK(((-q).to_rotation_vector() - back).norm() <= 2 * test::eps<T> * std::fmax(1.0L, a));
+    CHECK((to_rotation_vector(-q) - back).norm() <= 2 * test::eps<T> * std::fmax(1.0L, a));
     CHECK(back.norm() <= static_cast<T>(pi_l) * (1 + 2 * test::eps<T>));
   }
   // The long way round (3 pi / 2 about z, w < 0) comes back as pi / 2 about -z.
   const U long_way = U::from_axis_angle(Vector3<T>::unit_z(), static_cast<T>(3 * pi_l / 2));
   CHECK(long_way.w() < 0);
-  const Vector3<T> rv = long_way.to_rotation_vector();
+  const Vector3<T> rv = to_rotation_vector(long_way);
   CHECK(std::fabs(rv[2] + static_cast<T>(pi_l / 2)) <= 8 * test::eps<T>);
   CHECK(rv[0] == 0);
   // Near and at pi, and tiny angles.
   for (const long double off : {0.0L, 1e-9L, 1e-6L}) {
     const U q = U::from_axis_angle(Vector3<T>{1, 2, 3}, static_cast<T>(pi_l - off));
-    CHECK(rotation_diff(U::from_rotation_vector(q.to_rotation_vector()), q) <= 4 * test::eps<T>);
+    CHECK(rotation_diff(from_rotation_vector<T>(to_rotation_vector(q)), q) <= 4 * test::eps<T>);
   }
-  const U tiny = U::from_rotation_vector(Vector3<T>{static_cast<T>(1e-25L), 0, 0});
-  CHECK(std::fabs(tiny.to_rotation_vector()[0] - static_cast<T>(1e-25L)) <=
+  const U tiny = from_rotation_vector<T>(Vector3<T>{static_cast<T>(1e-25L), 0, 0});
+  CHECK(std::fabs(to_rotation_vector(tiny)[0] - static_cast<T>(1e-25L)) <=
         4 * test::eps<T> * static_cast<T>(1e-25L));
-  CHECK(U::identity().to_rotation_vector() == Vector3<T>{});
+  CHECK(to_rotation_vector(U::identity()) == Vector3<T>{});
 }
 
 TEMPLATE_TEST_CASE(
@@ -253,7 +253,7 @@ TEMPLATE_TEST_CASE("exp and log follow their closed forms and invert each other"
   // exp of a pure quaternion v/2 is the rotation by v.
   const Vector3<T> v{T(0.3), T(-1.2), T(0.4)};
   const Q ev = hamilton::exp(Q{T(0), v * T(0.5)});
-  CHECK(qdiff(ev, UnitQuaternion<T>::from_rotation_vector(v).quaternion()) <= 4 * test::eps<T>);
+  CHECK(qdiff(ev, from_rotation_vector<T>(v).quaternion()) <= 4 * test::eps<T>);
   // Exact at zero, series just above it.
   CHECK(hamilton::exp(Q{}) == Q{1, 0, 0, 0});
   CHECK(hamilton::log(Q{1, 0, 0, 0}) == Q{});
@@ -477,12 +477,12 @@ struct Probe {
   static constexpr auto compute = [] {
     std::array<T, n> out{};
     const UnitQuaternion<T> q = UnitQuaternion<T>::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2));
-    const Vector3<T> e = q.to_euler(hamilton::EulerAxes::YXZ, hamilton::EulerFrame::intrinsic);
+    const Vector3<T> e = to_euler(q, hamilton::EulerAxes::YXZ, hamilton::EulerFrame::intrinsic);
     out[0] = e[0];
     out[1] = e[1];
     out[2] = e[2];
-    const auto f = UnitQuaternion<T>::from_euler(
-        Vector3<T>{T(2), T(-1), T(0.5)}, hamilton::EulerAxes::ZXZ, hamilton::EulerFrame::extrinsic);
+    const auto f = from_euler<T>(Vector3<T>{T(2), T(-1), T(0.5)}, hamilton::EulerAxes::ZXZ,
+                                 hamilton::EulerFrame::extrinsic);
     out[3] = f.w();
     out[4] = f.x();
     const auto tv =
@@ -498,10 +498,10 @@ struct Probe {
     out[11] = hamilton::orthonormalize(Matrix3<T>{1, T(0.01), 0, T(0.02), 1, 0, 0, 0, T(1.01)},
                                        hamilton::Orthonormalization::nearest)(0, 1);
     out[12] = hamilton::Rotation2D<T>::from_angle(T(2.5)).angle();
-    out[13] = q.to_rotation_vector()[1];
+    out[13] = to_rotation_vector(q)[1];
     out[14] = hamilton::pow(q, T(0.3)).x();
     out[15] = UnitQuaternion<T>::from_matrix(T(3) * q.to_matrix()).y();
-    out[16] = UnitQuaternion<T>::from_rotation_vector(Vector3<T>{T(0.1), T(2), T(-0.4)}).z();
+    out[16] = from_rotation_vector<T>(Vector3<T>{T(0.1), T(2), T(-0.4)}).z();
     out[17] = hamilton::swing_twist(q, Vector3<T>{1, 1, 0}).twist.w();
     out[18] = (-q).canonical().z();
     const hamilton::Transform<T> tf{q, Vector3<T>{1, 2, 3}};
@@ -525,8 +525,9 @@ struct Probe {
     out[43] = hamilton::squad_spline<T>(std::span<const UnitQuaternion<T>>(three), T(0.6)).y();
     for (std::size_t i = 0; i < 12; ++i) {
       const auto axes = static_cast<hamilton::EulerAxes>(i);
-      out[25 + i] = q.to_euler(
-          axes, i % 2 ? hamilton::EulerFrame::intrinsic : hamilton::EulerFrame::extrinsic)[i % 3];
+      out[25 + i] = to_euler(
+          q, axes,
+          i % 2 ? hamilton::EulerFrame::intrinsic : hamilton::EulerFrame::extrinsic)[i % 3];
     }
     return out;
   };
@@ -569,10 +570,9 @@ TEMPLATE_TEST_CASE("curated rotations survive every conversion", "[representatio
     INFO("q = " << q);
     CHECK(rotation_diff(U::from_matrix(q.to_matrix()), q) <= 8 * test::eps<T>);
     CHECK(rotation_diff(U::from_matrix(T(7) * q.to_matrix()), q) <= 8 * test::eps<T>);
-    CHECK(rotation_diff(U::from_rotation_vector(q.to_rotation_vector()), q) <= 8 * test::eps<T>);
+    CHECK(rotation_diff(from_rotation_vector<T>(to_rotation_vector(q)), q) <= 8 * test::eps<T>);
     CHECK(rotation_diff(U::from_axis_angle(q.axis(), q.angle()), q) <= 8 * test::eps<T>);
-    CHECK(rotation_diff(hamilton::exp(hamilton::log(q.quaternion())).normalized(), q) <=
-          8 * test::eps<T>);
+    CHECK(rotation_diff(U(hamilton::exp(hamilton::log(q.quaternion()))), q) <= 8 * test::eps<T>);
     const auto half = hamilton::pow(q, T(0.5));
     CHECK(test::rotation_diff(half * half, q) <= 8 * test::eps<T>);
     const Vector3<T> p{T(0.3), T(-1), T(2)};
@@ -607,6 +607,6 @@ TEMPLATE_TEST_CASE(
   // Zero vector parts come out as +0, whatever the sign of the input's zeros.
   const Q l = hamilton::log(Q{2, -T(0), -T(0), -T(0)});
   CHECK((!std::signbit(l.x()) && !std::signbit(l.y()) && !std::signbit(l.z())));
-  const auto r = (-UnitQuaternion<T>::identity()).to_rotation_vector();
+  const auto r = to_rotation_vector(-UnitQuaternion<T>::identity());
   CHECK((!std::signbit(r.x()) && !std::signbit(r.y()) && !std::signbit(r.z())));
 }

@@ -105,7 +105,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vecto
   // Intrinsic: R = R1 R2 R3 (each later rotation about the already moved axes);
   // extrinsic: R = R3 R2 R1 (the first rotation is applied first, about fixed axes).
   const UnitQuaternion<T> q = frame == EulerFrame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
-  return q.quaternion().normalized();
+  return UnitQuaternion<T>(q.quaternion());
 }
 
 template <class T>
@@ -182,16 +182,24 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
 
 }  // namespace detail
 
+/// The rotation with the given Euler or fixed angles, in SciPy's conventions:
+/// intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
+/// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles; NaN gives
+/// NaN.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> UnitQuaternion<T>::from_euler(
-    const Vector3<T>& angles, EulerAxes seq, EulerFrame frame) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_euler(const Vector3<T>& angles, EulerAxes seq,
+                                                            EulerFrame frame) noexcept {
   return detail::euler_to_quaternion(angles, seq, frame);
 }
 
+/// The canonical Euler angles of q: first and third in (-pi, pi], middle in
+/// [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is
+/// 0. from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> UnitQuaternion<T>::to_euler(
-    EulerAxes seq, EulerFrame frame) const noexcept {
-  return detail::quaternion_to_euler(*this, seq, frame);
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(const UnitQuaternion<T>& q,
+                                                                 EulerAxes seq,
+                                                                 EulerFrame frame) noexcept {
+  return detail::quaternion_to_euler(q, seq, frame);
 }
 
 }  // namespace hamilton

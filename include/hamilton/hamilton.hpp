@@ -28,6 +28,7 @@
 #include "hamilton/orthonormalize.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rotation2d.hpp"
+#include "hamilton/rotation_vector.hpp"
 #include "hamilton/transform.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector2.hpp"

@@ -44,7 +44,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& 
   if (s == T(0) && d <= e) {
     // a == b: a itself (p is zero), formed so that autodiff scalars keep the derivative
     // t p' in b, which the angle (|p| has no derivative at 0) cannot carry.
-    return (a + p * t).normalized();
+    return UnitQuaternion<T>(a + p * t);
   }
   T theta = math::atan2(s, dot(a, b));
   if (s == T(0)) {
@@ -68,7 +68,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& 
   const auto sc = math::sin_cos(x);
   // For s == 0 with a == b the limit sin(t theta) / sin(theta) is t, and p is 0 anyway.
   const T k = s == T(0) ? t : sc.sin / s;
-  return (a * sc.cos + p * k).normalized();
+  return UnitQuaternion<T>(a * sc.cos + p * k);
 }
 
 // Coefficients of the trigonometry-free slerp (tools/gen_slerp_polys.py: Chebyshev
@@ -205,7 +205,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaterni
   const Quaternion<T> diff = b - a;
   const T d = diff.norm();
   if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
-  if (!(diff.squared_norm() >= lowest_safe_squared_norm<T>())) return (a + diff * t).normalized();
+  if (!(diff.squared_norm() >= lowest_safe_squared_norm<T>()))
+    return UnitQuaternion<T>(a + diff * t);
   const T av[4] = {a.x(), a.y(), a.z(), a.w()};
   const T dv[4] = {diff.x(), diff.y(), diff.z(), diff.w()};
   T q[4];
@@ -279,7 +280,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& 
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   const Quaternion<T> m = a.quaternion() * (T(1) - t) + qb * t;
   if (m == Quaternion<T>{}) return a;  // only for t = 1/2 between exact opposites
-  return m.normalized();
+  return UnitQuaternion<T>(m);
 }
 
 /// The rotation angle of a^-1 b, in [0, pi]: 4 atan2(|a - b'|, |a + b'|) with b' = +-b on
@@ -396,7 +397,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
   for (auto& row : m) {
     for (T& e : row) e /= total;  // scale-free, and keeps the Jacobi sums in range
   }
-  return detail::largest_eigenvector4(m).normalized().canonical();
+  return UnitQuaternion<T>(detail::largest_eigenvector4(m)).canonical();
 }
 
 /// The unweighted average (all weights 1).
@@ -418,7 +419,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_control(
   const UnitQuaternion<T> qi = q.inverse();
   const Quaternion<T> l = log((qi * n).quaternion()) + log((qi * p).quaternion());
   const Quaternion<T> e = exp(l * T(-0.25));
-  return (q.quaternion() * e).normalized();
+  return UnitQuaternion<T>(q.quaternion() * e);
 }
 
 /// Shoemake's spherical quadrangle interpolation between keys q0 and q1 with control

@@ -5,8 +5,8 @@
 // written; storage order is [x, y, z, w], as Eigen's, so
 // Eigen::Map<const Eigen::Quaternion<T>>(q.data()) reads a Quaternion without a copy.
 //
-// Quaternion::normalized() returns a UnitQuaternion, so this header and
-// unit_quaternion.hpp include each other; including either gives both.
+// This header depends on nothing above the vector types: UnitQuaternion (rotations) is
+// built on it in unit_quaternion.hpp.
 #ifndef HAMILTON_QUATERNION_HPP
 #define HAMILTON_QUATERNION_HPP
 
@@ -24,7 +24,14 @@
 namespace hamilton {
 
 template <class T>
-class UnitQuaternion;
+class Quaternion;
+
+namespace detail {
+// The quaternion with four quiet NaN components: the result every function documents for
+// NaN input (and for the few inputs without a defined value, as the inverse of zero).
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Quaternion<T> nan_quaternion() noexcept;
+}  // namespace detail
 
 /// A quaternion w + xi + yj + zk over the real scalar T. Invariant: none.
 /// A default-constructed Quaternion is zero (the additive identity), never uninitialised.
@@ -121,18 +128,20 @@ class Quaternion {
     T n2{};
     if (detail::plain_squared_norm(c_, n2)) return conjugate() / n2;
     const T m = detail::max_abs(c_);
-    if (m == T(0)) {
-      const T nan = math::constants<T>::quiet_nan();
-      return {nan, nan, nan, nan};
-    }
+    if (m == T(0)) return detail::nan_quaternion<T>();
     if (math::detail::is_nan(m)) return {m, m, m, m};
     // q^-1 = conj(q/m) / |q/m|^2 / m, each step in range.
     const Quaternion s = *this / m;
     return s.conjugate() / s.squared_norm() / m;
   }
-  /// q / |q| as a rotation. The zero quaternion gives the identity; NaN components give
-  /// NaN components (the result is then not a rotation: check with std::isnan).
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> normalized() const noexcept;
+  /// q / |q|, scaled internally so that no finite input overflows or underflows. The zero
+  /// quaternion gives the identity 1 + 0i + 0j + 0k; a NaN or infinite component gives all
+  /// NaN. UnitQuaternion<T>(q) is this result as a rotation.
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Quaternion normalized() const noexcept {
+    T n2{};
+    if (detail::plain_squared_norm(c_, n2)) return *this / math::sqrt(n2);
+    return normalized_by_scaling();
+  }
 
   /// Adds b component-wise.
   HAMILTON_HOST_DEVICE constexpr Quaternion& operator+=(const Quaternion& b) noexcept {
@@ -202,8 +211,29 @@ class Quaternion {
   }
 
  private:
+  // normalized() for the inputs the plain sum of squares cannot take (huge, tiny, zero,
+  // NaN, inf), out of the common path so that the common path inlines.
+  HAMILTON_HOST_DEVICE constexpr Quaternion normalized_by_scaling() const noexcept;
+
   T c_[4]{};  // x, y, z, w
 };
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Quaternion<T> detail::nan_quaternion() noexcept {
+  const T nan = math::constants<T>::quiet_nan();
+  return {nan, nan, nan, nan};
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Quaternion<T> Quaternion<T>::normalized_by_scaling() const noexcept {
+  const T m = detail::max_abs(c_);
+  if (m == T(0)) return identity();
+  if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
+    return detail::nan_quaternion<T>();
+  }
+  const Quaternion s = *this / m;
+  return s / math::sqrt(s.squared_norm());
+}
 
 /// The Euclidean inner product w1 w2 + x1 x2 + y1 y2 + z1 z2.
 template <class T>
@@ -295,7 +325,5 @@ using Quaterniond = Quaternion<double>;
 using Quaternionld = Quaternion<long double>;
 
 }  // namespace hamilton
-
-#include "hamilton/unit_quaternion.hpp"
 
 #endif  // HAMILTON_QUATERNION_HPP

@@ -15,111 +15,13 @@
 
 #include <Eigen/Geometry>
 
+#include "hamilton/detail/rotation_kernels.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
-
-namespace detail {
-
-// A uniform real in [0, 1) from any standard URBG, with the same sequence of values on
-// every standard library (std::generate_canonical's is implementation-defined): enough
-// calls to fill T's significand, combined in long double, kept below 1.
-template <class T, class URBG>
-T uniform01(URBG& g) {
-  const long double range = static_cast<long double>(URBG::max() - URBG::min()) + 1.0L;
-  long double sum = 0.0L, scale = 1.0L;
-  const long double needed = std::ldexp(1.0L, std::numeric_limits<T>::digits);
-  while (scale < needed) {
-    sum += static_cast<long double>(g() - URBG::min()) * scale;
-    scale *= range;
-  }
-  const T u = static_cast<T>(sum / scale);
-  return u < T(1) ? u : std::nextafter(T(1), T(0));
-}
-
-}  // namespace detail
-
-// Defined in euler.hpp (included at the end of this header).
-enum class EulerAxes : int;
-enum class EulerFrame : int;
-
-namespace detail {
-
-// p q - r t: exact products for the standard types, the plain expression for others
-// (autodiff scalars), which keeps their derivatives.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
-  if constexpr (math::StandardFloat<T>) {
-    return math::detail::diff_of_products(p, q, r, t);
-  } else {
-    return p * q - r * t;
-  }
-}
-
-// a x b with each component a difference of exact products (Kahan's determinant trick
-// with Dekker's product instead of fma), so that it is accurate to a few ulp of its own
-// size even when a and b are nearly parallel or antiparallel. Inputs of magnitude <= 1.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> accurate_cross(const Vector3<T>& a,
-                                                         const Vector3<T>& b) noexcept {
-  return {diff_of_products(a[1], b[2], a[2], b[1]), diff_of_products(a[2], b[0], a[0], b[2]),
-          diff_of_products(a[0], b[1], a[1], b[0])};
-}
-
-// v * 2^-k with its largest component in [1/2, 1): an exact scaling (components far
-// below the largest may lose bits to underflow, a relative change below eps^2). Zero
-// stays zero; a NaN or infinite component gives all NaN.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
-  if constexpr (math::StandardFloat<T>) {
-    const T m = max_abs<3>(v.data());  // NaN if any component is NaN
-    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
-      const T nan = math::constants<T>::quiet_nan();
-      return {nan, nan, nan};
-    }
-    if (m == T(0)) return {};
-    const int k = math::detail::binade_exponent(m);
-    if (std::is_constant_evaluated()) {
-      return {math::detail::scale2_any(v[0], -k), math::detail::scale2_any(v[1], -k),
-              math::detail::scale2_any(v[2], -k)};
-    }
-    return {std::ldexp(v[0], -k), std::ldexp(v[1], -k), std::ldexp(v[2], -k)};
-  } else {
-    return v / v.norm();
-  }
-}
-
-// A unit vector perpendicular to the unit vector u: u x e_k normalised, e_k the
-// coordinate axis least aligned with u.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr Vector3<T> perpendicular(const Vector3<T>& u) noexcept {
-  const T ax = math::abs(u[0]), ay = math::abs(u[1]), az = math::abs(u[2]);
-  Vector3<T> e = Vector3<T>::unit_z();
-  if (ax <= ay && ax <= az) {
-    e = Vector3<T>::unit_x();
-  } else if (ay <= az) {
-    e = Vector3<T>::unit_y();
-  }
-  return u.cross(e).normalized();
-}
-
-// Whether |M|_F^2 = n2 is in the range where from_matrix can form the determinant and
-// the scale without overflow or underflow (entries within about 2^(+-max_exponent/4)).
-template <class T>
-HAMILTON_HOST_DEVICE constexpr bool matrix_scale_is_safe(T n2) noexcept {
-  if constexpr (math::StandardFloat<T>) {
-    constexpr T hi = math::sqrt(math::constants<T>::max());
-    constexpr T lo = math::sqrt(math::constants<T>::min());
-    return n2 >= lo && n2 <= hi;
-  } else {
-    return true;
-  }
-}
-
-}  // namespace detail
 
 /// A unit quaternion, used as a rotation. Invariant: |q| = 1 to rounding, established by
 /// every factory (which normalise, or compute unit components directly) except unchecked(); NaN
@@ -135,28 +37,32 @@ class UnitQuaternion {
   constexpr UnitQuaternion() noexcept = default;
   /// The identity rotation.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion identity() noexcept { return {}; }
+  /// q / |q| as a rotation (Quaternion::normalized): the zero quaternion gives the
+  /// identity, a NaN or infinite component all NaN.
+  HAMILTON_HOST_DEVICE constexpr explicit UnitQuaternion(const Quaternion<T>& q) noexcept
+      : q_(q.normalized()) {}
 
   /// w + xi + yj + zk divided by its norm (see Quaternion::normalized for zero and NaN).
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(T w, T x, T y, T z) noexcept {
-    return Quaternion<T>{w, x, y, z}.normalized();
+    return UnitQuaternion(Quaternion<T>{w, x, y, z});
   }
   /// From four components in a span, scalar first, normalised as from_wxyz(w, x, y, z).
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_wxyz(
       std::span<const T, 4> wxyz) noexcept {
-    return Quaternion<T>::from_wxyz(wxyz).normalized();
+    return UnitQuaternion(Quaternion<T>::from_wxyz(wxyz));
   }
   /// xi + yj + zk + w (components listed scalar last) divided by its norm, as from_wxyz.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(T x, T y, T z, T w) noexcept {
-    return Quaternion<T>{w, x, y, z}.normalized();
+    return UnitQuaternion(Quaternion<T>{w, x, y, z});
   }
   /// From four components in a span, scalar last (Eigen's storage order), normalised.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_xyzw(
       std::span<const T, 4> xyzw) noexcept {
-    return Quaternion<T>::from_xyzw(xyzw).normalized();
+    return UnitQuaternion(Quaternion<T>::from_xyzw(xyzw));
   }
   /// Wraps q without normalising. Precondition (not checked): |q| = 1 to rounding.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion unchecked(const Quaternion<T>& q) noexcept {
-    return UnitQuaternion(q);
+    return UnitQuaternion(Adopt{}, q);
   }
 
   /// The rotation by `angle` radians about `axis` (right-hand rule). The axis need not be
@@ -167,60 +73,11 @@ class UnitQuaternion {
                                                                        T angle) noexcept {
     const Vector3<T> u = axis.normalized();
     if (math::detail::is_nan(u[0]) || math::detail::is_nan(angle)) {  // NaN before zero
-      const T nan = math::constants<T>::quiet_nan();
-      return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
+      return unchecked(detail::nan_quaternion<T>());
     }
     if (u == Vector3<T>{}) return {};
     const auto sc = math::sin_cos(angle / T(2));
-    return UnitQuaternion(Quaternion<T>{sc.cos, u * sc.sin});
-  }
-
-  /// The rotation by |v| radians about v/|v| (the exponential map of so(3)); v of any
-  /// length, the zero vector gives the identity. Below a threshold the factor
-  /// sin(|v|/2)/|v| comes from its Taylor series 1/2 (1 - h^2/6 + h^4/120), h = |v|/2: the
-  /// threshold h < eps^(1/4) keeps the dropped term h^6/5040 below eps^1.5/5040, and the
-  /// series keeps derivatives right for automatic differentiation at and near zero.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_rotation_vector(
-      const Vector3<T>& v) noexcept {
-    const T theta = v.norm();
-    const T half = theta / T(2);
-    T factor;  // sin(theta/2) / theta
-    T c;       // cos(theta/2)
-    if (half < detail::series_threshold<T>()) {
-      // h^2 from |v|^2, not from |v|: |v| has no derivative at 0 (autodiff would give NaN).
-      const T h2 = v.squared_norm() / T(4);
-      factor = T(0.5) * (T(1) - h2 / T(6) * (T(1) - h2 / T(20)));
-      c = T(1) - h2 / T(2) * (T(1) - h2 / T(12));
-    } else {
-      const auto sc = math::sin_cos(half);
-      factor = sc.sin / theta;
-      c = sc.cos;
-    }
-    // (c, v factor) is unit to rounding as it stands: normalising it again would add
-    // rounding with a bias (+0.13 eps in |q| - 1 on average, measured; it makes a product
-    // of many such rotations grow in norm linearly).
-    if (!(theta <= T(1) / math::constants<T>::epsilon())) {
-      // Beyond 1/eps (where the factor can become subnormal, and |v| itself can overflow
-      // for finite components: found by fuzzing), and for NaN: the unit axis times the
-      // sine of the half angle |v / 2|, which is finite for every finite v.
-      const T h = (v * T(0.5)).norm();
-      const auto sc = math::sin_cos(h);
-      return Quaternion<T>{sc.cos, v.normalized() * sc.sin}.normalized();
-    }
-    return UnitQuaternion(Quaternion<T>{c, v * factor});
-  }
-
-  /// The rotation vector axis * angle with angle in [0, pi]: for w < 0 the equivalent -q
-  /// is used, so the short vector is returned. The identity gives the zero vector.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_rotation_vector() const noexcept {
-    const Vector3<T> v = q_.w() < T(0) ? -q_.vec() : q_.vec();
-    const T w = math::abs(q_.w());
-    const T n = v.norm();
-    // At n = 0 the factor's limit 2 / w (w = 1 there): the zero vector, and the right
-    // derivative for autodiff scalars (|v| itself has none at 0).
-    if (n == T(0)) return v * (T(2) / w) + Vector3<T>{};  // + 0: no -0 components
-    // 2 atan2(n, w) / n, well conditioned for every n > 0 (no cancellation).
-    return v * (T(2) * math::atan2(n, w) / n);
+    return unchecked(Quaternion<T>{sc.cos, u * sc.sin});
   }
 
   /// The rotation of a rotation matrix, by Shepperd's largest-pivot method (J. Guidance
@@ -257,8 +114,7 @@ class UnitQuaternion {
     if (!plain || !detail::matrix_scale_is_safe(n2)) {
       const T m = detail::max_abs_entry(r);
       if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
-        const T nan = math::constants<T>::quiet_nan();
-        return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
+        return unchecked(detail::nan_quaternion<T>());
       }
       if (m == T(0)) return {};
       for (std::size_t c = 0; c < 3; ++c) {
@@ -295,7 +151,7 @@ class UnitQuaternion {
     // The pivot is at least s > 0 (the four t sum to 4 s) and the entries are in the safe
     // range, so the plain norm neither vanishes nor overflows: one division, then products.
     const T inv = T(1) / math::sqrt(w * w + x * x + y * y + z * z);
-    return UnitQuaternion(Quaternion<T>{w * inv, x * inv, y * inv, z * inv});
+    return unchecked(Quaternion<T>{w * inv, x * inv, y * inv, z * inv});
   }
 
  public:
@@ -315,8 +171,7 @@ class UnitQuaternion {
     const Vector3<T> as = detail::scale_to_unit_binade(a);
     const Vector3<T> bs = detail::scale_to_unit_binade(b);
     if (math::detail::is_nan(as[0]) || math::detail::is_nan(bs[0])) {  // NaN before zero
-      const T nan = math::constants<T>::quiet_nan();
-      return UnitQuaternion(Quaternion<T>{nan, nan, nan, nan});
+      return unchecked(detail::nan_quaternion<T>());
     }
     if (as == Vector3<T>{} || bs == Vector3<T>{}) return {};
     Vector3<T> c = detail::accurate_cross(as, bs);
@@ -327,24 +182,12 @@ class UnitQuaternion {
     if (!(c.squared_norm() >= detail::lowest_safe_squared_norm<T>())) c = Vector3<T>{};
     const T d = as.dot(bs);
     const T nn = as.norm() * bs.norm();
-    if (d >= T(0)) return Quaternion<T>{nn + d, c}.normalized();
+    if (d >= T(0)) return UnitQuaternion(Quaternion<T>{nn + d, c});
     if (c == Vector3<T>{}) {
-      return UnitQuaternion(Quaternion<T>{T(0), detail::perpendicular(as.normalized())});
+      return unchecked(Quaternion<T>{T(0), detail::perpendicular(as.normalized())});
     }
-    return Quaternion<T>{c.squared_norm() / (nn - d), c}.normalized();
+    return UnitQuaternion(Quaternion<T>{c.squared_norm() / (nn - d), c});
   }
-
-  /// The rotation with the given Euler or fixed angles, in SciPy's conventions (see
-  /// euler.hpp): intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
-  /// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles.
-  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_euler(const Vector3<T>& angles,
-                                                                  EulerAxes seq,
-                                                                  EulerFrame frame) noexcept;
-  /// The canonical Euler angles: first and third in (-pi, pi], middle in [-pi/2, pi/2]
-  /// (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is 0.
-  /// from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(EulerAxes seq,
-                                                                   EulerFrame frame) const noexcept;
 
   /// A rotation drawn uniformly from SO(3) (Haar measure) with any standard uniform
   /// random bit generator, by Shoemake's method ("Uniform random rotations", Graphics
@@ -361,7 +204,7 @@ class UnitQuaternion {
     const T r1 = math::sqrt(T(1) - u1), r2 = math::sqrt(u1);
     const auto a = math::sin_cos(two_pi * u2);
     const auto b = math::sin_cos(two_pi * u3);
-    return Quaternion<T>{r2 * b.cos, r1 * a.sin, r1 * a.cos, r2 * b.sin}.normalized();
+    return UnitQuaternion(Quaternion<T>{r2 * b.cos, r1 * a.sin, r1 * a.cos, r2 * b.sin});
   }
 
   /// The same rotation with w >= 0 (and, when w == 0, the first nonzero of x, y, z
@@ -376,7 +219,7 @@ class UnitQuaternion {
   /// From an Eigen quaternion (or a Map of one), normalised as from_wxyz does.
   template <class Derived>
   explicit UnitQuaternion(const Eigen::QuaternionBase<Derived>& q)
-      : UnitQuaternion(Quaternion<T>(q).normalized()) {}
+      : UnitQuaternion(Quaternion<T>(q)) {}
   /// To an Eigen quaternion with the same components (not renormalised).
   [[nodiscard]] Eigen::Quaternion<T> to_eigen() const { return q_.to_eigen(); }
   /// From an Eigen angle-axis pair (the axis is normalised here, as from_axis_angle does).
@@ -411,7 +254,7 @@ class UnitQuaternion {
 
   /// The inverse rotation; for a unit quaternion the conjugate is the inverse.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion conjugate() const noexcept {
-    return UnitQuaternion(q_.conjugate());
+    return unchecked(q_.conjugate());
   }
   /// The inverse rotation: conjugate(), no division.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion inverse() const noexcept {
@@ -463,7 +306,7 @@ class UnitQuaternion {
   /// Composition: (a * b) applies b first, then a.
   HAMILTON_HOST_DEVICE friend constexpr UnitQuaternion operator*(const UnitQuaternion& a,
                                                                  const UnitQuaternion& b) noexcept {
-    return UnitQuaternion(a.q_ * b.q_);
+    return unchecked(a.q_ * b.q_);
   }
   /// *this = *this * b: b is applied first, then the previous *this.
   HAMILTON_HOST_DEVICE constexpr UnitQuaternion& operator*=(const UnitQuaternion& b) noexcept {
@@ -483,7 +326,7 @@ class UnitQuaternion {
   }
   /// -q: the same rotation, the other sheet of the double cover.
   HAMILTON_HOST_DEVICE friend constexpr UnitQuaternion operator-(const UnitQuaternion& a) noexcept {
-    return UnitQuaternion(-a.q_);
+    return unchecked(-a.q_);
   }
   // Arithmetic that leaves the unit sphere gives a general Quaternion.
   /// Component-wise sum, as a general Quaternion.
@@ -518,8 +361,9 @@ class UnitQuaternion {
   }
 
  private:
-  HAMILTON_HOST_DEVICE constexpr explicit UnitQuaternion(const Quaternion<T>& q) noexcept : q_(q) {}
-  friend class Quaternion<T>;
+  struct Adopt {};
+  // Wraps q as it is: the factories' results are unit by construction.
+  HAMILTON_HOST_DEVICE constexpr UnitQuaternion(Adopt, const Quaternion<T>& q) noexcept : q_(q) {}
 
   Quaternion<T> q_{T(1), T(0), T(0), T(0)};
 };
@@ -528,34 +372,6 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr T dot(const UnitQuaternion<T>& a,
                                      const UnitQuaternion<T>& b) noexcept {
   return dot(a.quaternion(), b.quaternion());
-}
-
-namespace detail {
-// Quaternion::normalized() for the inputs the plain sum of squares cannot take (huge,
-// tiny, zero, NaN, inf), out of the common path so that the common path inlines.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> normalized_by_scaling(const Quaternion<T>& q,
-                                                                       const T (&c)[4]) noexcept;
-}  // namespace detail
-
-template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> Quaternion<T>::normalized() const noexcept {
-  T n2{};
-  if (detail::plain_squared_norm(c_, n2)) return UnitQuaternion<T>(*this / math::sqrt(n2));
-  return detail::normalized_by_scaling(*this, c_);
-}
-
-template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> detail::normalized_by_scaling(
-    const Quaternion<T>& q, const T (&c)[4]) noexcept {
-  const T m = detail::max_abs(c);
-  if (m == T(0)) return UnitQuaternion<T>{};
-  if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
-    const T nan = math::constants<T>::quiet_nan();
-    return UnitQuaternion<T>::unchecked(Quaternion<T>{nan, nan, nan, nan});
-  }
-  const Quaternion<T> s = q / m;
-  return UnitQuaternion<T>::unchecked(s / math::sqrt(s.squared_norm()));
 }
 
 /// True when a and b are the same rotation to within `tolerance` radians: the angle of
@@ -587,7 +403,7 @@ HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>
   const Vector3<T> p = n * q.vec().dot(n);
   const Quaternion<T> t{q.w(), p};
   if (t == Quaternion<T>{}) return {q, UnitQuaternion<T>{}};
-  const UnitQuaternion<T> twist = t.normalized();
+  const UnitQuaternion<T> twist(t);
   return {q * twist.conjugate(), twist};
 }
 
@@ -604,7 +420,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> pow(const UnitQuaternion<T>& q,
   const T theta = math::atan2(n, q.w());  // in [0, pi]
   const Vector3<T> u = n == T(0) ? Vector3<T>::unit_x() : v / n;
   const auto sc = math::sin_cos(t * theta);
-  return Quaternion<T>{sc.cos, u * sc.sin}.normalized();
+  return UnitQuaternion(Quaternion<T>{sc.cos, u * sc.sin});
 }
 
 using UnitQuaternionf = UnitQuaternion<float>;
@@ -612,7 +428,5 @@ using UnitQuaterniond = UnitQuaternion<double>;
 using UnitQuaternionld = UnitQuaternion<long double>;
 
 }  // namespace hamilton
-
-#include "hamilton/euler.hpp"
 
 #endif  // HAMILTON_UNIT_QUATERNION_HPP

@@ -14,22 +14,22 @@ template <class T>
 __device__ T exercise(const T* in) {
   const Vector3<T> v(in[0], in[1], in[2]);
   const Vector3<T> p(in[3], in[4], in[5]);
-  const auto a = UnitQuaternion<T>::from_rotation_vector(v);
+  const auto a = from_rotation_vector<T>(v);
   const auto b = UnitQuaternion<T>::from_axis_angle(p, in[6]);
   const auto c = a * b.inverse();              // composition
   const Vector3<T> r = c.rotate(p) + (c * v);  // p' = q p q̄
   const Matrix3<T> m = c.to_matrix();
   const auto d = UnitQuaternion<T>::from_matrix(m);  // both ways
   const auto e = UnitQuaternion<T>::from_two_vectors(v, p);
-  const auto f = UnitQuaternion<T>::from_euler(p, EulerAxes::ZYX, EulerFrame::intrinsic);
-  const Vector3<T> angles = f.to_euler(EulerAxes::XYX, EulerFrame::extrinsic);
+  const auto f = from_euler<T>(p, EulerAxes::ZYX, EulerFrame::intrinsic);
+  const Vector3<T> angles = to_euler(f, EulerAxes::XYX, EulerFrame::extrinsic);
   const auto g = slerp(a, b, in[7]);
   const auto h = nlerp(d, e, in[7]);
   const auto k = pow(g, in[7]);
   const Quaternion<T> l = exp(log(Quaternion<T>(in[0], v)));
-  const auto n = Quaternion<T>(in[0], in[1], in[2], in[3]).normalized();
+  const UnitQuaternion<T> n(Quaternion<T>(in[0], in[1], in[2], in[3]));
   const T dist = angular_distance(h, k);
-  const Vector3<T> rv = n.to_rotation_vector();
+  const Vector3<T> rv = to_rotation_vector(n);
   const Rotation2D<T> r2 = Rotation2D<T>::from_angle(in[6]) * Rotation2D<T>::from_angle(in[7]);
   const Transform<T> t = Transform<T>(a, v) * Transform<T>(b, p).inverse();
   const Vector3<T> tp = t * p;

@@ -34,9 +34,8 @@ namespace {
 template <class T>
 T use_free_functions() {
   using namespace hamilton;
-  const auto a = UnitQuaternion<T>::from_rotation_vector(Vector3<T>(T(0.1), T(0.2), T(0.3)));
-  const auto b = UnitQuaternion<T>::from_euler(Vector3<T>(T(1), T(2), T(3)), EulerAxes::ZYX,
-                                               EulerFrame::intrinsic);
+  const auto a = from_rotation_vector<T>(Vector3<T>(T(0.1), T(0.2), T(0.3)));
+  const auto b = from_euler<T>(Vector3<T>(T(1), T(2), T(3)), EulerAxes::ZYX, EulerFrame::intrinsic);
   const std::array<UnitQuaternion<T>, 3> keys{a, b, a * b};
   const std::array<T, 3> weights{T(1), T(2), T(3)};
   const auto avg = average(std::span<const UnitQuaternion<T>>(keys), std::span<const T>(weights));

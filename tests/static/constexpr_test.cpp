@@ -39,7 +39,7 @@ constexpr bool algebra() {
   static_assert(Quaternion<T>{2, 0, 0, 0}.inverse() == Quaternion<T>{T(0.5), 0, 0, 0});
   constexpr Quaternion<T> one = a * a.inverse();
   static_assert(near(one.w(), T(1)) && near(one.x(), T(0)) && near(one.z(), T(0)));
-  constexpr UnitQuaternion<T> r = Quaternion<T>{0, 0, 3, 4}.normalized();
+  constexpr UnitQuaternion<T> r(Quaternion<T>{0, 0, 3, 4});
   static_assert(near(r.y(), T(3) / T(5)) && near(r.z(), T(4) / T(5)));
   static_assert(a.data()[0] == 2 && a.data()[3] == 1);
   // Hamilton's table.
@@ -77,10 +77,10 @@ constexpr bool rotations() {
   static_assert(half_turn.x() == 1 && half_turn.w() == 0);
   static_assert(UnitQuaternion<T>::from_wxyz(2, 0, 0, 0) == UnitQuaternion<T>{});
   // Rotation vectors and powers.
-  constexpr auto rv = UnitQuaternion<T>::from_rotation_vector(Vector3<T>{0, 0, pi / 2});
+  constexpr auto rv = from_rotation_vector<T>(Vector3<T>{0, 0, pi / 2});
   static_assert(near(rv.w(), r.w()) && near(rv.z(), r.z()));
-  static_assert(near(rv.to_rotation_vector().z(), pi / 2));
-  static_assert(UnitQuaternion<T>::from_rotation_vector(Vector3<T>{}) == UnitQuaternion<T>{});
+  static_assert(near(to_rotation_vector(rv).z(), pi / 2));
+  static_assert(from_rotation_vector<T>(Vector3<T>{}) == UnitQuaternion<T>{});
   constexpr auto root = pow(r, T(0.5));
   static_assert(near((root * root).w(), r.w()) && near((root * root).z(), r.z()));
   static_assert(near(root.angle(), pi / 4));
@@ -156,8 +156,8 @@ constexpr bool representations() {
   static_assert(exp(Quaternion<T>{2, 0, 0, 0}) == Quaternion<T>{math::exp(T(2)), 0, 0, 0});
   static_assert(log(Quaternion<T>{2, 0, 0, 0}) == Quaternion<T>{math::log(T(2)), 0, 0, 0});
   static_assert(log(Quaternion<T>{1, 0, 0, 0}) == Quaternion<T>{});
-  static_assert(UnitQuaternion<T>::identity().to_rotation_vector() == Vector3<T>{});
-  static_assert((-UnitQuaternion<T>::identity()).to_rotation_vector() == Vector3<T>{});
+  static_assert(to_rotation_vector(UnitQuaternion<T>::identity()) == Vector3<T>{});
+  static_assert(to_rotation_vector(-UnitQuaternion<T>::identity()) == Vector3<T>{});
   constexpr auto qs = UnitQuaternion<T>::from_axis_angle(Vector3<T>{1, 2, 2}, T(0.5));
   static_assert(slerp_long(qs, qs, T(0.25)) == qs.quaternion().normalized());
   // log of a subnormal vector part beside w = 1: the angle is the component itself.
@@ -165,15 +165,15 @@ constexpr bool representations() {
   static_assert(log(Quaternion<T>{1, 0, tiny, 0}) == Quaternion<T>{0, 0, tiny, 0});
   // Euler angles: intrinsic ZYX (a, b, c) == extrinsic XYZ (c, b, a), and round trips
   constexpr Vector3<T> ang{T(0.3), T(-0.2), T(1.1)};
-  constexpr auto qe = UnitQuaternion<T>::from_euler(ang, EulerAxes::ZYX, EulerFrame::intrinsic);
-  constexpr auto qx = UnitQuaternion<T>::from_euler(Vector3<T>{T(1.1), T(-0.2), T(0.3)},
-                                                    EulerAxes::XYZ, EulerFrame::extrinsic);
+  constexpr auto qe = from_euler<T>(ang, EulerAxes::ZYX, EulerFrame::intrinsic);
+  constexpr auto qx =
+      from_euler<T>(Vector3<T>{T(1.1), T(-0.2), T(0.3)}, EulerAxes::XYZ, EulerFrame::extrinsic);
   static_assert(near(qe.w(), qx.w()) && near(qe.x(), qx.x()) && near(qe.z(), qx.z()));
-  constexpr Vector3<T> back = qe.to_euler(EulerAxes::ZYX, EulerFrame::intrinsic);
+  constexpr Vector3<T> back = to_euler(qe, EulerAxes::ZYX, EulerFrame::intrinsic);
   static_assert(near(back[0], ang[0], T(16)) && near(back[1], ang[1], T(16)) &&
                 near(back[2], ang[2], T(16)));
-  constexpr Vector3<T> zxz = UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(1))
-                                 .to_euler(EulerAxes::ZXZ, EulerFrame::extrinsic);
+  constexpr Vector3<T> zxz = to_euler(UnitQuaternion<T>::from_axis_angle(Vector3<T>{0, 0, 1}, T(1)),
+                                      EulerAxes::ZXZ, EulerFrame::extrinsic);
   static_assert(near(zxz[0], T(1)) && zxz[1] == 0 && zxz[2] == 0);  // the lock: third is 0
   // two vectors, canonical, same rotation, swing-twist
   constexpr auto tv = UnitQuaternion<T>::from_two_vectors(Vector3<T>{1, 0, 0}, Vector3<T>{0, 3, 0});
