@@ -233,7 +233,7 @@ def drift_plot(rows, png):
 
 
 def main():
-    d = Path(sys.argv[1] if len(sys.argv) > 1 else "bench/results")
+    d = Path(sys.argv[1] if len(sys.argv) > 1 else "build/bench/results")
     if (d / "bench.json").exists():
         ctx, med = load_bench(d / "bench.json")
         (d / "bench.md").write_text(bench_report(ctx, med))

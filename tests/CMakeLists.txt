@@ -31,21 +31,48 @@ add_test(NAME readme_example_matches
           "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/readme.cpp"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
 
-# Every example in the README's Representations section compiles.
+# Every C++ block of every docs/*.md page compiles (tests/check_doc_snippets.cmake: whole
+# programs as they stand, the other blocks each in a namespace of its own; a floor on the
+# count of compiled blocks).
 get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET _eigen_includes 0 _eigen_include)
-add_test(NAME readme_snippets_compile
-  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+add_test(NAME doc_snippets_compile
+  COMMAND "${CMAKE_COMMAND}" "-DDOCS=${PROJECT_SOURCE_DIR}/docs"
           "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
-          "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippets.cmake")
+          "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc_snippets"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_snippets.cmake")
 
-# Every row of the README's degenerate-input table has its test in bad_input_test.cpp
-# (named and tagged by the row's id), and every such test its row.
+# Every row of the degenerate-input table (docs/degenerate-input.md) has its test in one
+# of tests/*_test.cpp (named and tagged by the row's id), and every such test its row.
 add_test(NAME bad_input_table_matches
-  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
-          "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.cpp"
+  COMMAND "${CMAKE_COMMAND}" "-DTABLE=${PROJECT_SOURCE_DIR}/docs/degenerate-input.md"
+          "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.cmake")
+
+# README.md stays a five-minute read: at most 250 lines.
+add_test(NAME readme_length
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md" -DMAX_LINES=250
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_length.cmake")
+
+# Every relative link in README.md and docs/*.md names an existing file of the repository.
+add_test(NAME docs_links
+  COMMAND "${CMAKE_COMMAND}" "-DROOT=${PROJECT_SOURCE_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake")
+
+# The headers' shape: every header in a layer, includes only downwards, no cycle.
+add_test(NAME include_graph
+  COMMAND "${CMAKE_COMMAND}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.cmake")
+
+# A class template named with a scalar that is not hamilton::Real does not compile, and
+# the compiler's message names the concept; the same file with double compiles.
+foreach(_case 1 2 3 4)
+  add_test(NAME compile_fail.scalar_${_case}
+    COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}"
+            "-DINCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN=${_eigen_include}"
+            "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/scalar.cpp" -DCASE=${_case}
+            "-DEXPECT=Real[<']" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_compile_fail.cmake")
+endforeach()
 
 add_subdirectory(consumer)
 

@@ -28,10 +28,10 @@
 #include <span>
 #include <type_traits>
 
+#include "hamilton/detail/simd.hpp"
+#include "hamilton/detail/slerp_kernel.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/unit_quaternion.hpp"
-
-#include "hamilton/detail/simd.hpp"
 
 namespace hamilton {
 

@@ -20,6 +20,7 @@
 #ifndef HAMILTON_HAMILTON_HPP
 #define HAMILTON_HAMILTON_HPP
 
+#include "hamilton/average.hpp"
 #include "hamilton/batch.hpp"
 #include "hamilton/euler.hpp"
 #include "hamilton/interpolation.hpp"

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "hamilton/config.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
@@ -25,7 +26,7 @@ concept EigenMatrix3 = EigenShape<Derived, T, 3, 3>;
 /// A 3x3 matrix of T. Invariant: none (a rotation matrix is a Matrix3 that happens to be
 /// orthonormal with determinant +1). A default-constructed matrix is zero.
 /// Layout: exactly nine T, column-major, aligned as T.
-template <class T>
+template <Real T>
 class Matrix3 {
  public:
   using Scalar = T;  ///< The entry type.

@@ -19,11 +19,12 @@
 
 #include "hamilton/detail/norm.hpp"
 #include "hamilton/math.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
 
-template <class T>
+template <Real T>
 class Quaternion;
 
 namespace detail {
@@ -37,7 +38,7 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> nan_quaternion() noexcept;
 /// A default-constructed Quaternion is zero (the additive identity), never uninitialised.
 /// Layout: exactly four T in the order x, y, z, w; trivially copyable, standard layout,
 /// aligned as T whatever the compiler flags.
-template <class T>
+template <Real T>
 class Quaternion {
  public:
   using Scalar = T;  ///< The component type.
@@ -224,7 +225,7 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> detail::nan_quaternion() noexcept {
   return {nan, nan, nan, nan};
 }
 
-template <class T>
+template <Real T>
 HAMILTON_HOST_DEVICE constexpr Quaternion<T> Quaternion<T>::normalized_by_scaling() const noexcept {
   const T m = detail::max_abs(c_);
   if (m == T(0)) return identity();

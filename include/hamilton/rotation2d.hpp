@@ -10,13 +10,14 @@
 #include <Eigen/Geometry>
 
 #include "hamilton/math.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/vector2.hpp"
 
 namespace hamilton {
 
 /// A rotation of the plane. Invariant: |z| = 1 to rounding (every factory normalises,
 /// except unchecked()). Default: the identity. Layout: two T, real part first.
-template <class T>
+template <Real T>
 class Rotation2D {
  public:
   using Scalar = T;  ///< The scalar type.

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "hamilton/matrix3.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector3.hpp"
 
@@ -15,7 +16,7 @@ namespace hamilton {
 
 /// A 4x4 matrix of T; zero by default; entries by (row, column), stored column-major
 /// (Transform::to_matrix makes one, Transform::from_matrix reads one).
-template <class T>
+template <Real T>
 class Matrix4 {
  public:
   using Scalar = T;  ///< The entry type.
@@ -85,7 +86,7 @@ class Matrix4 {
 
 /// A rigid motion of 3-space: p -> R p + t, R a rotation (UnitQuaternion), t a
 /// translation. Default: the identity. (a * b) applies b first.
-template <class T>
+template <Real T>
 class Transform {
  public:
   using Scalar = T;  ///< The scalar type.

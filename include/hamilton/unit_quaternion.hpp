@@ -19,6 +19,7 @@
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
 #include "hamilton/quaternion.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
@@ -28,7 +29,7 @@ namespace hamilton {
 /// input yields NaN components, which is the one documented way to leave the invariant. The inverse
 /// is the conjugate. A default-constructed UnitQuaternion is the identity. Layout: exactly four T
 /// in the order x, y, z, w, like Quaternion<T>.
-template <class T>
+template <Real T>
 class UnitQuaternion {
  public:
   using Scalar = T;  ///< The component type.
@@ -363,7 +364,8 @@ class UnitQuaternion {
  private:
   struct Adopt {};
   // Wraps q as it is: the factories' results are unit by construction.
-  HAMILTON_HOST_DEVICE constexpr UnitQuaternion(Adopt, const Quaternion<T>& q) noexcept : q_(q) {}
+  HAMILTON_HOST_DEVICE constexpr UnitQuaternion(Adopt /*tag*/, const Quaternion<T>& q) noexcept
+      : q_(q) {}
 
   Quaternion<T> q_{T(1), T(0), T(0), T(0)};
 };
@@ -384,7 +386,7 @@ HAMILTON_HOST_DEVICE constexpr bool is_same_rotation(
 }
 
 /// The result of swing_twist: q = swing * twist.
-template <class T>
+template <Real T>
 struct SwingTwist {
   UnitQuaternion<T> swing;  ///< a rotation about an axis perpendicular to the twist axis
   UnitQuaternion<T> twist;  ///< a rotation about the twist axis

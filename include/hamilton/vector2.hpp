@@ -11,11 +11,12 @@
 #include "hamilton/config.hpp"
 #include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/math.hpp"
+#include "hamilton/scalar.hpp"
 
 namespace hamilton {
 
 /// A 2-vector of T; zero by default; exactly two T, aligned as T.
-template <class T>
+template <Real T>
 class Vector2 {
  public:
   using Scalar = T;  ///< The component type.
@@ -82,7 +83,7 @@ class Vector2 {
 };
 
 /// A 2x2 matrix of T; zero by default; entries in reading order, stored column-major.
-template <class T>
+template <Real T>
 class Matrix2 {
  public:
   using Scalar = T;  ///< The entry type.

@@ -17,6 +17,7 @@
 #include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/detail/norm.hpp"
 #include "hamilton/math.hpp"
+#include "hamilton/scalar.hpp"
 
 namespace hamilton {
 
@@ -28,7 +29,7 @@ concept EigenVector3 = EigenShape<Derived, T, 3, 1>;
 /// A 3-vector of T. Invariant: none. A default-constructed vector is zero.
 /// Layout: exactly three T, contiguous, aligned as T (trivially copyable, standard
 /// layout), so data() can be handed to Eigen::Map<Eigen::Matrix<T,3,1>>.
-template <class T>
+template <Real T>
 class Vector3 {
  public:
   using Scalar = T;  ///< The component type.

@@ -1,0 +1,298 @@
+// hamilton/detail/math_dd.hpp - the arithmetic under math.hpp's constant-evaluation paths: NaN and
+// infinity tests, exact power-of-two scaling, Dekker's double-T ("dd") arithmetic and the
+// correctly rounded square root.
+#ifndef HAMILTON_DETAIL_MATH_DD_HPP
+#define HAMILTON_DETAIL_MATH_DD_HPP
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "hamilton/config.hpp"
+
+namespace hamilton::math::detail {
+
+using L = long double;
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T quiet_nan() noexcept {
+  return std::numeric_limits<T>::quiet_NaN();
+}
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T infinity() noexcept {
+  return std::numeric_limits<T>::infinity();
+}
+template <class T>
+HAMILTON_HOST_DEVICE constexpr bool is_nan(T x) noexcept {
+  return x != x;  // NOLINT(misc-redundant-expression): the NaN test that is constexpr
+}
+template <class T>
+HAMILTON_HOST_DEVICE constexpr bool is_inf(T x) noexcept {
+  return x == infinity<T>() || x == -infinity<T>();
+}
+
+// copysign in constant evaluation. GCC and Clang both evaluate __builtin_copysign* at
+// compile time; it is the only portable way to read the sign of a zero in a constant
+// expression (std::bit_cast of an x87 long double is rejected by Clang).
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T copysign_ce(T magnitude, T sign) noexcept {
+  if constexpr (std::is_same_v<T, float>) {
+    return __builtin_copysignf(magnitude, sign);
+  } else if constexpr (std::is_same_v<T, double>) {
+    return __builtin_copysign(magnitude, sign);
+  } else {
+    return __builtin_copysignl(magnitude, sign);
+  }
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr bool sign_bit(T x) noexcept {
+  return copysign_ce(T(1), x) < T(0);
+}
+
+// 2^k for 0 <= k < 64, exactly.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T pow2_small(int k) noexcept {
+  return static_cast<T>(std::uint64_t{1} << k);
+}
+
+// Veltkamp's splitting constant 2^ceil(p/2) + 1 for a p-bit significand.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T split_constant() noexcept {
+  constexpr int p = std::numeric_limits<T>::digits;
+  return pow2_small<T>((p + 1) / 2) + T(1);
+}
+
+// ---------------------------------------------------------------------------------------
+// Error-free transformations and double-T arithmetic (Dekker 1971; Knuth TAOCP 4.2.2).
+// A dd value is hi + lo with |lo| <= ulp(hi)/2.
+
+template <class T>
+struct dd {
+  T hi;
+  T lo;
+};
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> two_sum(T a, T b) noexcept {
+  const T s = a + b;
+  const T bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> quick_two_sum(T a,
+                                                   T b) noexcept {  // requires |a| >= |b| or a == 0
+  const T s = a + b;
+  return {s, b - (s - a)};
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> split(T a) noexcept {
+  const T c = split_constant<T>() * a;
+  const T hi = c - (c - a);
+  return {hi, a - hi};
+}
+
+// Exact product a*b = p + e (no fma: std::fma is not constexpr on Clang). Requires that
+// a*b neither overflows nor underflows, which every caller here guarantees.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> two_prod(T a, T b) noexcept {
+  const T p = a * b;
+  const dd<T> as = split(a);
+  const dd<T> bs = split(b);
+  const T e = ((as.hi * bs.hi - p) + as.hi * bs.lo + as.lo * bs.hi) + as.lo * bs.lo;
+  return {p, e};
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> operator-(dd<T> a) noexcept {
+  return {-a.hi, -a.lo};
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> operator+(dd<T> a, dd<T> b) noexcept {
+  dd<T> s = two_sum(a.hi, b.hi);
+  const dd<T> t = two_sum(a.lo, b.lo);
+  s.lo += t.hi;
+  s = quick_two_sum(s.hi, s.lo);
+  s.lo += t.lo;
+  return quick_two_sum(s.hi, s.lo);
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> operator-(dd<T> a, dd<T> b) noexcept {
+  return a + (-b);
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> operator*(dd<T> a, dd<T> b) noexcept {
+  dd<T> p = two_prod(a.hi, b.hi);
+  p.lo += a.hi * b.lo + a.lo * b.hi;
+  return quick_two_sum(p.hi, p.lo);
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> operator/(dd<T> a, dd<T> b) noexcept {
+  // Three quotient digits, each corrected against the exact remainder.
+  const T q1 = a.hi / b.hi;
+  dd<T> r = a - b * dd<T>{q1, T(0)};
+  const T q2 = r.hi / b.hi;
+  r = r - b * dd<T>{q2, T(0)};
+  const T q3 = r.hi / b.hi;
+  const dd<T> q = quick_two_sum(q1, q2);
+  return q + dd<T>{q3, T(0)};
+}
+
+// p q - r t with exact products (Kahan's determinant trick with Dekker's product in place
+// of fma): accurate to a few ulp of the result even when the two products nearly cancel.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T diff_of_products(T p, T q, T r, T t) noexcept {
+  const dd<T> x = two_prod(p, q);
+  const dd<T> y = two_prod(r, t);
+  return (x.hi - y.hi) + (x.lo - y.lo);
+}
+
+// ---------------------------------------------------------------------------------------
+// sqrt: Newton's iteration in long double on the significand, then the correctly rounded
+// neighbour chosen by exact residuals in T.
+
+// 2^k exactly, for any k from min_exponent - digits to max_exponent - 1.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T pow2_any(int k) noexcept {
+  T p = T(1);
+  while (k >= 30) {
+    p *= pow2_small<T>(30);
+    k -= 30;
+  }
+  while (k <= -30) {
+    p /= pow2_small<T>(30);  // exact: powers of two down to denorm_min are representable
+    k += 30;
+  }
+  return k >= 0 ? p * pow2_small<T>(k) : p / pow2_small<T>(-k);
+}
+
+// The exponent k with m in [2^(k-1), 2^k) for finite m > 0 (as std::frexp).
+template <class T>
+HAMILTON_HOST_DEVICE constexpr int binade_exponent(T m) noexcept {
+  if (!std::is_constant_evaluated()) {
+    int k = 0;
+    std::frexp(m, &k);
+    return k;
+  }
+  int k = 0;
+  while (m >= pow2_small<T>(30)) {
+    m /= pow2_small<T>(30);
+    k += 30;
+  }
+  while (m < T(1) / pow2_small<T>(30)) {
+    m *= pow2_small<T>(30);
+    k -= 30;
+  }
+  while (m >= T(1)) {
+    m /= T(2);
+    ++k;
+  }
+  while (m < T(0.5)) {
+    m *= T(2);
+    --k;
+  }
+  return k;
+}
+
+// x * 2^k for any k with a single rounding (as std::ldexp): exact power-of-two steps
+// while the value stays normal, then one multiplication by an exact power of two.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T scale2_any(T x, int k) noexcept {
+  constexpr T big = pow2_small<T>(30);
+  while (k > 30 &&
+         (x < std::numeric_limits<T>::max() / big && x > -std::numeric_limits<T>::max() / big)) {
+    x *= big;
+    k -= 30;
+  }
+  const T floor_normal = std::numeric_limits<T>::min() * big;
+  while (k < -30 && (x >= floor_normal || x <= -floor_normal)) {
+    x /= big;
+    k += 30;
+  }
+  if (k > std::numeric_limits<T>::max_exponent || x == T(0)) {
+    return x == T(0) ? x : (x > 0 ? infinity<T>() : -infinity<T>());
+  }
+  constexpr int lowest = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  if (k < lowest - 1) {  // the remaining factor is not representable: two steps
+    x *= pow2_any<T>(lowest);
+    k -= lowest;
+    if (k < lowest) return x * T(0);
+  }
+  return x * pow2_any<T>(k);
+}
+
+// Where the dd series stop: a term below 2^-130 of the sum (or of 1) no longer changes
+// a dd result (about 2^-128 relative).
+inline constexpr L series_tolerance = pow2_any<L>(-130);
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T sqrt_ce(T x) noexcept {
+  if (is_nan(x)) return x;
+  if (x < T(0)) return quiet_nan<T>();
+  if (x == T(0) || x == infinity<T>()) return x;  // keeps the sign of -0
+  // x = m * 4^k with m in [1, 4); every step is an exact power-of-two scaling.
+  T m = x;
+  int k = 0;
+  const T big = pow2_small<T>(32) * pow2_small<T>(32);  // 2^64
+  while (m >= big) {
+    m /= big;
+    k += 32;
+  }
+  while (m < T(1) / big) {
+    m *= big;
+    k -= 32;
+  }
+  while (m >= T(4)) {
+    m /= T(4);
+    ++k;
+  }
+  while (m < T(1)) {
+    m *= T(4);
+    --k;
+  }
+  // Newton from above converges monotonically; stop when it no longer decreases.
+  const L ml = m;
+  L y = (ml + L(1)) / L(2);
+  for (int i = 0; i < 64; ++i) {
+    const L next = (y + ml / y) / L(2);
+    if (!(next < y)) break;
+    y = next;
+  }
+  // Among r and its two neighbours pick the one whose square is nearest m. The residual
+  // m - c^2 is exact: c^2 = p + e exactly and m - p is exact by Sterbenz's lemma.
+  const T r = static_cast<T>(y);
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T up = r + (r >= T(2) ? T(2) * eps : eps);
+  const T down = r - (r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2)));
+  auto residual = [m](T c) {
+    const dd<T> sq = two_prod(c, c);
+    const T res = (m - sq.hi) - sq.lo;
+    return res < T(0) ? -res : res;
+  };
+  T best = r;
+  T best_res = residual(r);
+  if (const T res = residual(up); res < best_res) {
+    best = up;
+    best_res = res;
+  }
+  if (const T res = residual(down); res < best_res) best = down;
+  return scale2_any(best, k);
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr dd<T> sqrt_dd(dd<T> a) noexcept {  // requires a > 0
+  const T y = sqrt_ce(a.hi);
+  const dd<T> residual = a - two_prod(y, y);
+  return quick_two_sum(y, residual.hi / (T(2) * y));
+}
+
+}  // namespace hamilton::math::detail
+
+#endif  // HAMILTON_DETAIL_MATH_DD_HPP

@@ -1,0 +1,26 @@
+# cmake -DREADME=README.md [-DMAX_LINES=250] -P check_readme_length.cmake
+# README.md is the page a newcomer reads in five minutes: at most MAX_LINES lines. What
+# does not fit belongs in docs/ (docs/README.md is the index).
+cmake_minimum_required(VERSION 3.20)
+if(NOT DEFINED README OR NOT EXISTS "${README}")
+  message(FATAL_ERROR "check_readme_length: pass -DREADME=<existing file>")
+endif()
+if(NOT DEFINED MAX_LINES)
+  set(MAX_LINES 250)
+endif()
+file(READ "${README}" text)
+string(REGEX MATCHALL "\n" newlines "${text}")
+list(LENGTH newlines lines)
+# A last line without its newline counts too.
+string(LENGTH "${text}" length)
+if(length GREATER 0)
+  math(EXPR last "${length} - 1")
+  string(SUBSTRING "${text}" ${last} 1 tail)
+  if(NOT tail STREQUAL "\n")
+    math(EXPR lines "${lines} + 1")
+  endif()
+endif()
+if(lines GREATER MAX_LINES)
+  message(FATAL_ERROR "${README} has ${lines} lines, more than ${MAX_LINES}: move text to docs/")
+endif()
+message(STATUS "${README}: ${lines} lines (at most ${MAX_LINES})")
