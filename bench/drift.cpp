@@ -207,7 +207,7 @@ struct Steps {
 // Rounds a long-double rotation to T, component by component (correctly rounded): the
 // steps carry no bias from how they were made. (A step with a biased norm, as
 // normalized() leaves a nearly unit quaternion, +0.13 eps on average, would make every
-// product's norm drift linearly; see the README.)
+// product's norm drift linearly; see docs/benchmarks.md.)
 template <class T>
 void add_step(Steps<T>& s, const UnitQuaternion<LD>& u) {
   s.q.push_back(Quaternion<T>(T(u.w()), T(u.x()), T(u.y()), T(u.z())));

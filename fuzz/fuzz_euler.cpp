@@ -19,7 +19,7 @@ void one(fuzz::Bytes& in) {
   }
   // Any rotation (four decoded components, normalised), and the one just made.
   const hamilton::Quaternion<T> raw = fuzz::quaternion<T>(in);
-  for (const U& r : {raw.normalized(), q}) {
+  for (const U& r : {U(raw), q}) {
     if (!fuzz::finite(r)) continue;
     const hamilton::Vector3<T> back = to_euler(r, seq, frame);
     FUZZ_CHECK(fuzz::finite(back), 0);

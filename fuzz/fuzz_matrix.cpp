@@ -28,7 +28,7 @@ void one(fuzz::Bytes& in) {
   }
   // A rotation from four decoded components, to a matrix, scaled by 2^k, maybe negated.
   const hamilton::Quaternion<T> raw = fuzz::quaternion<T>(in);
-  const U r = raw.normalized();
+  const U r(raw);
   if (!fuzz::finite(r)) return;
   const int k = static_cast<int>(in.get<std::int8_t>()) % (sizeof(T) == 4 ? 60 : 500);
   Matrix3<T> rm = r.to_matrix();

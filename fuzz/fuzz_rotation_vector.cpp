@@ -15,7 +15,7 @@ void one(fuzz::Bytes& in) {
     FUZZ_CHECK(fuzz::norm_error(q) <= 4, fuzz::norm_error(q));
   }
   const hamilton::Quaternion<T> raw = fuzz::quaternion<T>(in);
-  for (const U& r : {raw.normalized(), q}) {
+  for (const U& r : {U(raw), q}) {
     if (!fuzz::finite(r)) continue;
     const hamilton::Vector3<T> w = to_rotation_vector(r);
     FUZZ_CHECK(fuzz::finite(w), 0);

@@ -8,7 +8,7 @@
 # docs/adding-a-representation.md).
 cmake_minimum_required(VERSION 3.25)
 
-set(layer_0 config.hpp version.hpp scalar.hpp detail/two_over_pi.hpp detail/simd.hpp)
+set(layer_0 config.hpp version.hpp scalar.hpp detail/kernels.hpp detail/two_over_pi.hpp detail/simd.hpp)
 set(layer_1 math.hpp detail/math_dd.hpp detail/math_reduce.hpp detail/math_series.hpp)
 set(layer_2 vector2.hpp vector3.hpp matrix3.hpp detail/eigen_shape.hpp detail/norm.hpp)
 set(layer_3 quaternion.hpp)

@@ -15,6 +15,7 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/io.hpp>
 
+#include "representation_properties.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix3;
@@ -455,5 +456,45 @@ TEMPLATE_TEST_CASE("batch::rotate of many points by one rotation, either form, i
     std::vector<Vector3<T>> inplace = p;
     hamilton::batch::rotate<T>(q, inplace, inplace);
     CHECK(std::equal(inplace.begin(), inplace.end(), out.begin()));
+  }
+}
+
+// The shared property suite (representation_properties.hpp) for each representation.
+TEMPLATE_TEST_CASE("the rotation matrix has the properties of a representation",
+                   "[rotation][properties]", float, double, long double) {
+  using T = TestType;
+  test::check_representation_properties<T>(
+      "matrix", [](const UnitQuaternion<T>& q) { return q.to_matrix(); },
+      [](const Matrix3<T>& m) { return UnitQuaternion<T>::from_matrix(m); }, {4, 2, 0}, 801);
+}
+
+TEMPLATE_TEST_CASE("the rotation vector has the properties of a representation",
+                   "[rotation_vector][properties]", float, double, long double) {
+  using T = TestType;
+  test::check_representation_properties<T>(
+      "rotation vector", [](const UnitQuaternion<T>& q) { return hamilton::to_rotation_vector(q); },
+      [](const Vector3<T>& v) { return hamilton::from_rotation_vector(v); }, {4, 2, 0, true}, 802);
+}
+
+TEMPLATE_TEST_CASE("Euler angles in all 24 conventions have the properties of a representation",
+                   "[euler][properties]", float, double, long double) {
+  using T = TestType;
+  using hamilton::EulerAxes;
+  using hamilton::EulerFrame;
+  const EulerAxes all[] = {EulerAxes::XYZ, EulerAxes::XZY, EulerAxes::YXZ, EulerAxes::YZX,
+                           EulerAxes::ZXY, EulerAxes::ZYX, EulerAxes::XYX, EulerAxes::XZX,
+                           EulerAxes::YXY, EulerAxes::YZY, EulerAxes::ZXZ, EulerAxes::ZYZ};
+  std::uint64_t salt = 810;
+  for (const EulerAxes axes : all) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      const int id = 2 * static_cast<int>(axes) + static_cast<int>(frame);
+      INFO("convention " << id << " (sequence " << static_cast<int>(axes) << ", frame "
+                         << static_cast<int>(frame) << ")");
+      test::check_representation_properties<T>(
+          "Euler angles",
+          [=](const UnitQuaternion<T>& q) { return hamilton::to_euler(q, axes, frame); },
+          [=](const Vector3<T>& a) { return hamilton::from_euler(a, axes, frame); }, {8, 2, 8},
+          salt++, 300);
+    }
   }
 }

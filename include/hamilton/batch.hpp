@@ -28,6 +28,7 @@
 #include <span>
 #include <type_traits>
 
+#include "hamilton/detail/kernels.hpp"
 #include "hamilton/detail/simd.hpp"
 #include "hamilton/detail/slerp_kernel.hpp"
 #include "hamilton/interpolation.hpp"
@@ -162,7 +163,7 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
   P::store(out, q);
   // The rare lanes outside the kernel's domain, after the store (so that out may be a).
   const M ok = (tv > T(0)) & (tv < T(1)) & (d2 >= lowest_safe_squared_norm<T>()) &
-               (d2 <= std::numeric_limits<T>::max());
+               (d2 <= math::constants<T>::max());
   for (std::size_t l = 0; l < P::width; ++l) {
     if (ok[l] == 0) {
       out[l] =
@@ -280,7 +281,7 @@ constexpr void from_arrays(std::type_identity_t<QuaternionArrays<const T>> q,
   }
 }
 
-/// out[i] = a[i] * b[i] (the Hamilton product, the same operations in the same order as
+/// out[i] = a[i] * b[i] (the Hamilton product: detail::hamilton_product, the kernel of
 /// Quaternion's operator*, so the same results under -ffp-contract=off) for the common
 /// length, vectorised across i. out may be a or b (the same arrays), not overlap them
 /// with an offset. Nothing is renormalised.
@@ -295,14 +296,15 @@ constexpr void compose(std::type_identity_t<QuaternionArrays<const T>> a,
             az = soa_load<U>(a.z, i);
     const U bw = soa_load<U>(b.w, i), bx = soa_load<U>(b.x, i), by = soa_load<U>(b.y, i),
             bz = soa_load<U>(b.z, i);
-    detail::soa_store(out.w, i, U(aw * bw - ax * bx - ay * by - az * bz));
-    detail::soa_store(out.x, i, U(aw * bx + ax * bw + ay * bz - az * by));
-    detail::soa_store(out.y, i, U(aw * by - ax * bz + ay * bw + az * bx));
-    detail::soa_store(out.z, i, U(aw * bz + ax * by - ay * bx + az * bw));
+    const auto r = detail::hamilton_product(aw, ax, ay, az, bw, bx, by, bz);
+    detail::soa_store(out.w, i, r.w);
+    detail::soa_store(out.x, i, r.x);
+    detail::soa_store(out.y, i, r.y);
+    detail::soa_store(out.z, i, r.z);
   });
 }
 
-/// out[i] = q[i] rotating p[i] (the same operations as UnitQuaternion::rotate:
+/// out[i] = q[i] rotating p[i] (detail::rotate_point, the kernel of UnitQuaternion::rotate:
 /// t = 2 v x p, p + w t + v x t; 18 multiplications and 12 additions) for the common
 /// length, vectorised across i. The quaternions are taken as unit. out may be p.
 template <class T>
@@ -315,20 +317,19 @@ constexpr void rotate(std::type_identity_t<QuaternionArrays<const T>> q,
     const U w = soa_load<U>(q.w, i), x = soa_load<U>(q.x, i), y = soa_load<U>(q.y, i),
             z = soa_load<U>(q.z, i);
     const U px = soa_load<U>(p.x, i), py = soa_load<U>(p.y, i), pz = soa_load<U>(p.z, i);
-    const U tx = T(2) * (y * pz - z * py), ty = T(2) * (z * px - x * pz),
-            tz = T(2) * (x * py - y * px);
-    detail::soa_store(out.x, i, U(px + w * tx + (y * tz - z * ty)));
-    detail::soa_store(out.y, i, U(py + w * ty + (z * tx - x * tz)));
-    detail::soa_store(out.z, i, U(pz + w * tz + (x * ty - y * tx)));
+    const auto r = detail::rotate_point<T>(w, x, y, z, px, py, pz);
+    detail::soa_store(out.x, i, r.x);
+    detail::soa_store(out.y, i, r.y);
+    detail::soa_store(out.z, i, r.z);
   });
 }
 
 /// From this many points on, batch::rotate of many points by one rotation converts the
 /// rotation to a matrix first (24 flops once, then 9 multiplications and 6 additions per
-/// point instead of 18 and 12). Measured by hamilton_bench's RotateMany family (see the
-/// README for the numbers; GCC 12, x86-64 baseline): the matrix form is faster from 4
-/// points on for float and from between 4 and 8 for double; 4 serves both, at a cost of
-/// at most a few per cent for 4 to 7 double points.
+/// point instead of 18 and 12). Measured by hamilton_bench's RotateMany family (see
+/// docs/rotate-many-points.md for the numbers; GCC 12, x86-64 baseline): the matrix form is faster
+/// from 4 points on for float and from between 4 and 8 for double; 4 serves both, at a cost of at
+/// most a few per cent for 4 to 7 double points.
 inline constexpr std::size_t rotate_matrix_threshold = 4;
 
 /// out[i] = q rotating p[i] for the common length. Below rotate_matrix_threshold points

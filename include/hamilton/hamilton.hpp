@@ -1,19 +1,23 @@
 // hamilton/hamilton.hpp - the umbrella header: everything except io.hpp and fmt.hpp.
 //
-// Finer headers, each self-contained:
+// Finer headers, each self-contained, in layers (each includes only its own layer or lower
+// ones; tests/check_include_graph.cmake):
 //   config.hpp           HAMILTON_ASSERT, HAMILTON_HOST_DEVICE
+//   scalar.hpp           the Real concept on every class template; RealOf, Plain
 //   math.hpp             constexpr sqrt, sin, cos, sin_cos, atan2, exp, log, abs, copysign
 //   vector3.hpp          Vector3<T>
 //   matrix3.hpp          Matrix3<T>
-//   quaternion.hpp       Quaternion<T> (the algebra)
-//   unit_quaternion.hpp  UnitQuaternion<T> (rotations, rotation vectors, pow, two-vector
-//                        alignment, swing-twist)
-//   interpolation.hpp    slerp, slerp_long, nlerp, squad, angular_distance, average
-//   batch.hpp            batch::slerp, compose, rotate over arrays, vectorised
-//   euler.hpp            Euler and fixed angles (all 12 sequences, both frames)
+//   quaternion.hpp       Quaternion<T> (the algebra: products, norm, exp, log)
+//   unit_quaternion.hpp  UnitQuaternion<T> (rotations: axis-angle, matrices, two-vector
+//                        alignment, pow, swing-twist, random)
+//   rotation_vector.hpp  from_rotation_vector, to_rotation_vector
+//   euler.hpp            from_euler, to_euler (all 12 sequences, both frames)
 //   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
 //   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
 //   orthonormalize.hpp   orthonormalize, orthogonality_error
+//   interpolation.hpp    slerp, slerp_long, nlerp, squad, angular_distance
+//   average.hpp          average
+//   batch.hpp            batch::slerp, compose, rotate over arrays, vectorised
 //   io.hpp               operator<< and std::formatter (not included here, to keep
 //                        <ostream> out)
 //   fmt.hpp              fmt::formatter (opt-in, needs {fmt})

@@ -166,13 +166,9 @@ struct constants {
     return T(std::numeric_limits<R>::max());
   }
   /// Positive infinity of R, as T.
-  HAMILTON_HOST_DEVICE static constexpr T infinity() noexcept {
-    return T(std::numeric_limits<R>::infinity());
-  }
+  HAMILTON_HOST_DEVICE static constexpr T infinity() noexcept { return T(detail::infinity<R>()); }
   /// A quiet NaN of R, as T.
-  HAMILTON_HOST_DEVICE static constexpr T quiet_nan() noexcept {
-    return T(std::numeric_limits<R>::quiet_NaN());
-  }
+  HAMILTON_HOST_DEVICE static constexpr T quiet_nan() noexcept { return T(detail::quiet_nan<R>()); }
   /// pi rounded to R, as T.
   HAMILTON_HOST_DEVICE static constexpr T pi() noexcept { return T(math::pi<R>); }
 };

@@ -55,7 +55,7 @@ constexpr Matrix3<T> inverse3(const Matrix3<T>& m) noexcept {
   const Vector3<T> r0 = c1.cross(c2), r1 = c2.cross(c0), r2 = c0.cross(c1);
   const T det = c0.dot(r0);
   if (det == T(0)) {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const T nan = math::constants<T>::quiet_nan();
     return Matrix3<T>{nan, nan, nan, nan, nan, nan, nan, nan, nan};
   }
   return Matrix3<T>::from_rows(r0 / det, r1 / det, r2 / det);
@@ -68,7 +68,7 @@ template <class T>
 constexpr Matrix3<T> scaled_to_unit_binade(const Matrix3<T>& m) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T big = max_abs_entry(m);
-    if (!(big > T(0)) || big == std::numeric_limits<T>::infinity()) return m;
+    if (!(big > T(0)) || big == math::constants<T>::infinity()) return m;
     const int k = math::detail::binade_exponent(big);
     Matrix3<T> out;
     for (std::size_t c = 0; c < 3; ++c) {
@@ -92,7 +92,7 @@ constexpr Matrix3<T> newton_polar(const Matrix3<T>& m) noexcept {
     const Matrix3<T> next = (g * x + xi.transpose() * (T(1) / g)) * T(0.5);
     const T change = frobenius(next - x);
     x = next;
-    if (change <= T(4) * std::numeric_limits<T>::epsilon() && k >= 1) break;
+    if (change <= T(4) * math::constants<T>::epsilon() && k >= 1) break;
   }
   return x;
 }

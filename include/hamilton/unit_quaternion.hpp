@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "hamilton/detail/kernels.hpp"
 #include "hamilton/detail/rotation_kernels.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
@@ -178,8 +179,8 @@ class UnitQuaternion {
     Vector3<T> c = detail::accurate_cross(as, bs);
     // |a x b| this small, with |a| and |b| near 1, is sin(angle) far below rounding (< 3e-16
     // for float, 1e-146 for double), and its components have lost their relative precision
-    // in the subnormals (found by fuzzing: a half-turn about an axis not perpendicular to a
-    // for nearly antiparallel float inputs). Such inputs are parallel or antiparallel.
+    // in the subnormals (their direction could give a half-turn about an axis not
+    // perpendicular to a). Such inputs are parallel or antiparallel.
     if (!(c.squared_norm() >= detail::lowest_safe_squared_norm<T>())) c = Vector3<T>{};
     const T d = as.dot(bs);
     const T nn = as.norm() * bs.norm();
@@ -267,9 +268,8 @@ class UnitQuaternion {
   /// Eigen's t = u + u is 15 and 15, the same 30 operations).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> rotate(
       const Vector3<T>& p) const noexcept {
-    const Vector3<T> v = q_.vec();
-    const Vector3<T> t = T(2) * v.cross(p);
-    return p + q_.w() * t + v.cross(t);
+    const auto r = detail::rotate_point<T>(q_.w(), q_.x(), q_.y(), q_.z(), p[0], p[1], p[2]);
+    return {r.x, r.y, r.z};
   }
   /// Rotates an Eigen 3-vector expression; returns an Eigen vector.
   template <class Derived>

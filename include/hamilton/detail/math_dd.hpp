@@ -15,6 +15,8 @@ namespace hamilton::math::detail {
 
 using L = long double;
 
+// The one source of NaN and infinity in hamilton, for the standard floating types
+// (math::constants<T> converts them for other scalars).
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T quiet_nan() noexcept {
   return std::numeric_limits<T>::quiet_NaN();

@@ -57,8 +57,8 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& 
   if constexpr (math::StandardFloat<T>) {
     if (!(math::abs(x) <= math::constants<T>::max()) && math::abs(t) <= math::constants<T>::max() &&
         theta > T(0)) {
-      // A finite t so large that t theta overflows (found by fuzzing: NaN for t = -2.6e38
-      // in float): the motion is periodic in t with period 2 pi / theta, and fmod is
+      // A finite t so large that t theta overflows (t = -2.6e38 in float, say): the
+      // motion is periodic in t with period 2 pi / theta, and fmod is
       // exact. (At that size the ulp of t already spans many periods: any phase is as
       // good as the input.)
       x = std::fmod(t, T(2) * math::constants<T>::pi() / theta) * theta;
@@ -148,7 +148,7 @@ HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&d
 // slerp_poly_core. Below |b' - a|^2 = min/eps (|b' - a| < 3e-16 for float, 1e-146 for
 // double) the chord itself, a + t (b' - a), normalised: sin(t theta)/sin(theta) differs
 // from t by a relative theta^2/6 < 1e-31 there, far below rounding, and the kernel's
-// 1/(d e) would overflow for subnormal d (found by fuzzing: NaN for a 1e-42 gap in float).
+// 1/(d e) would overflow for subnormal d (a 1e-42 gap in float).
 // Pure arithmetic, so the same at compile time and at run time when the compiler does
 // not fuse multiply-adds (-ffp-contract=off; with contraction the two differ by a few
 // ulp).

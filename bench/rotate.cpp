@@ -1,0 +1,169 @@
+// hamilton_bench: Rotate and RotateMany: rotating points (see bench/common.hpp for the
+// conventions of every family).
+#include "common.hpp"
+
+namespace hamilton_bench {
+namespace {
+
+// ---- Rotate: one point per rotation ----
+template <class T>
+void Rotate_Hamilton(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<Vector3<T>>(
+      s, d.size(), [&](std::size_t i) { return d.q[i].rotate(d.p[i]); }, ops::quaternion_rotate);
+}
+HAMILTON_BENCH_BOTH(Rotate_Hamilton);
+template <class T>
+void Rotate_HamiltonEigenTyped(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<EVec<T>>(
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.q[i] * d.ep[i]; },
+      ops::quaternion_rotate);
+}
+HAMILTON_BENCH_BOTH(Rotate_HamiltonEigenTyped);
+template <class T>
+void Rotate_HamiltonMatrix(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<Vector3<T>>(
+      s, d.size(), [&](std::size_t i) { return d.m[i] * d.p[i]; }, ops::matrix_vector);
+}
+HAMILTON_BENCH_BOTH(Rotate_HamiltonMatrix);
+template <class T>
+void Rotate_HamiltonBatch(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  const std::size_t n = d.size();
+  std::vector<T> x(n), y(n), z(n);
+  const hamilton::batch::QuaternionArrays<const T> q{d.qw.data(), d.qx.data(), d.qy.data(),
+                                                     d.qz.data(), n};
+  const hamilton::batch::Vector3Arrays<const T> p{d.px.data(), d.py.data(), d.pz.data(), n};
+  const hamilton::batch::Vector3Arrays<T> out{x.data(), y.data(), z.data(), n};
+  for (auto _ : s) {
+    benchmark::DoNotOptimize(x.data());
+    hamilton::batch::rotate<T>(q, p, out);
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, n, ops::quaternion_rotate);
+}
+HAMILTON_BENCH_BOTH(Rotate_HamiltonBatch);
+template <class T>
+void Rotate_Eigen(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<EVec<T>>(
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.eq[i] * d.ep[i]; }, ops::eigen_rotate);
+}
+HAMILTON_BENCH_BOTH(Rotate_Eigen);
+template <class T>
+void Rotate_EigenMatrix(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<EVec<T>>(
+      s, d.size(), [&](std::size_t i) -> EVec<T> { return d.em[i] * d.ep[i]; }, ops::matrix_vector);
+}
+HAMILTON_BENCH_BOTH(Rotate_EigenMatrix);
+#if HAMILTON_BENCH_GLM
+template <class T>
+void Rotate_Glm(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<glm::vec<3, T>>(
+      s, d.size(), [&](std::size_t i) { return d.gq[i] * d.gp[i]; }, ops::quaternion_rotate);
+}
+HAMILTON_BENCH_BOTH(Rotate_Glm);
+template <class T>
+void Rotate_GlmMatrix(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<glm::vec<3, T>>(
+      s, d.size(), [&](std::size_t i) { return d.gm[i] * d.gp[i]; }, ops::matrix_vector);
+}
+HAMILTON_BENCH_BOTH(Rotate_GlmMatrix);
+#endif
+#if HAMILTON_BENCH_QVM
+template <class T>
+void Rotate_Qvm(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  over_array<boost::qvm::vec<T, 3>>(s, d.size(), [&](std::size_t i) { return d.vq[i] * d.vp[i]; });
+}
+HAMILTON_BENCH_BOTH(Rotate_Qvm);
+#endif
+
+// ---- RotateMany/n: n points by one rotation ----
+// Quaternion form per point: 18 mul + 12 add in hamilton and glm (t = 2 (v x p) by
+// multiplication), 15 mul + 15 add in Eigen (t = u + u). Matrix form: to_matrix once (12 mul +
+// 12 add, the 24 flops) then 9 mul + 6 add per point; the counters give the per-point
+// average for this n.
+template <class T>
+void RotateMany_Hamilton(benchmark::State& s) {
+  const auto& d = data<T>(n_small * 4);
+  const std::size_t n = arg(s);
+  std::vector<Vector3<T>> out(n);
+  std::size_t k = 0;  // a different rotation every iteration, so nothing is hoisted
+  for (auto _ : s) {
+    const UnitQuaternion<T>& q = d.q[k++ & (n_small - 1)];
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < n; ++i) out[i] = q.rotate(d.p[i]);
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, n, ops::quaternion_rotate);
+}
+HAMILTON_BENCH_MANY(RotateMany_Hamilton);
+template <class T>
+void RotateMany_HamiltonMatrix(benchmark::State& s) {
+  const auto& d = data<T>(n_small * 4);
+  const std::size_t n = arg(s);
+  std::vector<Vector3<T>> out(n);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    const Matrix3<T> m = d.q[k++ & (n_small - 1)].to_matrix();
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < n; ++i) out[i] = m * d.p[i];
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, n, ops::matrix_form_per_point(n));
+}
+HAMILTON_BENCH_MANY(RotateMany_HamiltonMatrix);
+template <class T>
+void RotateMany_HamiltonBatch(benchmark::State& s) {
+  const auto& d = data<T>(n_small * 4);
+  const std::size_t n = arg(s);
+  std::vector<Vector3<T>> out(n);
+  const std::span<const Vector3<T>> p(d.p.data(), n);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    benchmark::DoNotOptimize(out.data());
+    hamilton::batch::rotate<T>(d.q[k++ & (n_small - 1)], p, out);
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, n, ops::not_counted);
+}
+HAMILTON_BENCH_MANY(RotateMany_HamiltonBatch);
+template <class T>
+void RotateMany_Eigen(benchmark::State& s) {
+  const auto& d = data<T>(n_small * 4);
+  const std::size_t n = arg(s);
+  std::vector<EVec<T>> out(n);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    const Eigen::Quaternion<T>& q = d.eq[k++ & (n_small - 1)];
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < n; ++i) out[i] = q * d.ep[i];
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, n, ops::eigen_rotate);
+}
+HAMILTON_BENCH_MANY(RotateMany_Eigen);
+template <class T>
+void RotateMany_EigenMatrix(benchmark::State& s) {
+  const auto& d = data<T>(n_small * 4);
+  const std::size_t n = arg(s);
+  std::vector<EVec<T>> out(n);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    const EMat<T> m = d.eq[k++ & (n_small - 1)].toRotationMatrix();
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < n; ++i) out[i] = m * d.ep[i];
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, n, ops::matrix_form_per_point(n));
+}
+HAMILTON_BENCH_MANY(RotateMany_EigenMatrix);
+
+}  // namespace
+}  // namespace hamilton_bench
