@@ -36,6 +36,39 @@ enum class EulerAxes : int { XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, Z
 enum class EulerFrame : int { intrinsic, extrinsic };
 
 namespace detail {
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vector3<T>& angles,
+                                                                     EulerAxes seq,
+                                                                     EulerFrame frame) noexcept;
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q,
+                                                              EulerAxes seq,
+                                                              EulerFrame frame) noexcept;
+}  // namespace detail
+
+/// The rotation with the given Euler or fixed angles, in SciPy's conventions:
+/// intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
+/// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles; NaN gives
+/// NaN.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_euler(const Vector3<T>& angles, EulerAxes seq,
+                                                            EulerFrame frame) noexcept {
+  return detail::euler_to_quaternion(angles, seq, frame);
+}
+
+/// The canonical Euler angles of q: first and third in (-pi, pi], middle in
+/// [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is
+/// 0. from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(const UnitQuaternion<T>& q,
+                                                                 EulerAxes seq,
+                                                                 EulerFrame frame) noexcept {
+  return detail::quaternion_to_euler(q, seq, frame);
+}
+
+// The conversions: the axes of each sequence, the elementary rotations, and the method of
+// Bernardes and Viollet.
+namespace detail {
 
 struct AxisTriple {
   int first, second, third;  // 0 = x, 1 = y, 2 = z, in the order of the sequence's letters
@@ -181,26 +214,6 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
 }
 
 }  // namespace detail
-
-/// The rotation with the given Euler or fixed angles, in SciPy's conventions:
-/// intrinsic XYZ (a, b, c) is Rx(a) Ry(b) Rz(c), extrinsic XYZ (a, b, c) is
-/// Rz(c) Ry(b) Rx(a); angles[i] belongs to the i-th letter. Any finite angles; NaN gives
-/// NaN.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_euler(const Vector3<T>& angles, EulerAxes seq,
-                                                            EulerFrame frame) noexcept {
-  return detail::euler_to_quaternion(angles, seq, frame);
-}
-
-/// The canonical Euler angles of q: first and third in (-pi, pi], middle in
-/// [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is
-/// 0. from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
-template <class T>
-[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_euler(const UnitQuaternion<T>& q,
-                                                                 EulerAxes seq,
-                                                                 EulerFrame frame) noexcept {
-  return detail::quaternion_to_euler(q, seq, frame);
-}
 
 }  // namespace hamilton
 
