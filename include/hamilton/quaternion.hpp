@@ -226,13 +226,16 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> detail::nan_quaternion() noexcept {
 
 template <Real T>
 HAMILTON_HOST_DEVICE constexpr Quaternion<T> Quaternion<T>::normalized_by_scaling() const noexcept {
-  const T m = detail::max_abs(c_);
-  if (m == T(0)) return identity();
-  if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
-    return detail::nan_quaternion<T>();
+  T u[4]{};
+  switch (detail::scaled_unit(c_, u)) {
+    case detail::ScaledUnit::unit:
+      return from_xyzw(u[0], u[1], u[2], u[3]);
+    case detail::ScaledUnit::zero:
+      return identity();
+    case detail::ScaledUnit::invalid:
+      break;
   }
-  const Quaternion s = *this / m;
-  return s / math::sqrt(s.squared_norm());
+  return detail::nan_quaternion<T>();
 }
 
 /// The Euclidean inner product w1 w2 + x1 x2 + y1 y2 + z1 z2.

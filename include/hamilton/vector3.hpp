@@ -126,14 +126,17 @@ class Vector3 {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3 normalized() const noexcept {
     T n2{};
     if (detail::plain_squared_norm(v_, n2)) return *this / math::sqrt(n2);
-    const T m = detail::max_abs(v_);
-    if (m == T(0)) return {};
-    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
-      const T nan = math::constants<T>::quiet_nan();
-      return {nan, nan, nan};
+    T u[3]{};
+    switch (detail::scaled_unit(v_, u)) {
+      case detail::ScaledUnit::unit:
+        return {u[0], u[1], u[2]};
+      case detail::ScaledUnit::zero:
+        return {};
+      case detail::ScaledUnit::invalid:
+        break;
     }
-    const Vector3 s = *this / m;
-    return s / math::sqrt(s.squared_norm());
+    const T nan = math::constants<T>::quiet_nan();
+    return {nan, nan, nan};
   }
 
   /// Adds b component-wise.

@@ -90,6 +90,28 @@ HAMILTON_HOST_DEVICE constexpr T scaled_norm(const T (&c)[N]) noexcept {
   return m * math::sqrt(s2);
 }
 
+// c / |c| by scaling with the largest component first: unit to rounding for every finite
+// nonzero input, huge and denormal components included. The normalisation of every type
+// for the inputs plain_squared_norm refuses. Writes `out` only for ScaledUnit::unit; the
+// caller gives zero (ScaledUnit::zero) and NaN or infinite components
+// (ScaledUnit::invalid) their documented results.
+enum class ScaledUnit { unit, zero, invalid };
+template <class T, std::size_t N>
+HAMILTON_HOST_DEVICE constexpr ScaledUnit scaled_unit(const T (&c)[N], T (&out)[N]) noexcept {
+  const T m = max_abs(c);
+  if (m == T(0)) return ScaledUnit::zero;
+  if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) return ScaledUnit::invalid;
+  T s[N]{};
+  T s2 = T(0);
+  for (std::size_t i = 0; i < N; ++i) {
+    s[i] = c[i] / m;
+    s2 += s[i] * s[i];
+  }
+  const T r = math::sqrt(s2);
+  for (std::size_t i = 0; i < N; ++i) out[i] = s[i] / r;
+  return ScaledUnit::unit;
+}
+
 }  // namespace hamilton::detail
 
 #endif  // HAMILTON_DETAIL_NORM_HPP
