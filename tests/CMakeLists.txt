@@ -15,7 +15,8 @@ endif()
 # One executable per area. The math tests call the constexpr implementations at run time
 # and compare them bit for bit with compile-time results, which needs the compiler not to
 # fuse multiplications and additions (-ffp-contract=off; hamilton itself needs no flag).
-foreach(area math quaternion rotation eigen representation euler transform interpolation
+foreach(area math quaternion unit_quaternion rotation_vector batch eigen representation euler
+             transform interpolation
              preconditions autodiff bad_input)
   add_executable(${area}_test ${area}_test.cpp)
   target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)

@@ -10,6 +10,7 @@
 #include <hamilton/euler.hpp>
 #include <hamilton/io.hpp>
 
+#include "representation_properties.hpp"
 #include "support.hpp"
 
 using hamilton::EulerAxes;
@@ -301,4 +302,28 @@ TEST_CASE("Eigen's ZYX example comes back as it went in", "[euler]") {
                                Eigen::AngleAxisd(-0.02, Eigen::Vector3d::UnitX());
   CHECK(component_diff(q, UnitQuaternion<double>(e)) <= 2 * test::eps<double>);
   CHECK((to_euler(q, EulerAxes::ZYX, EulerFrame::intrinsic) - a).norm() <= 4 * test::eps<double>);
+}
+
+// The shared property suite (representation_properties.hpp), every convention.
+TEMPLATE_TEST_CASE("Euler angles in all 24 conventions have the properties of a representation",
+                   "[euler][properties]", float, double, long double) {
+  using T = TestType;
+  using hamilton::EulerAxes;
+  using hamilton::EulerFrame;
+  const EulerAxes all[] = {EulerAxes::XYZ, EulerAxes::XZY, EulerAxes::YXZ, EulerAxes::YZX,
+                           EulerAxes::ZXY, EulerAxes::ZYX, EulerAxes::XYX, EulerAxes::XZX,
+                           EulerAxes::YXY, EulerAxes::YZY, EulerAxes::ZXZ, EulerAxes::ZYZ};
+  std::uint64_t salt = 810;
+  for (const EulerAxes axes : all) {
+    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      const int id = 2 * static_cast<int>(axes) + static_cast<int>(frame);
+      INFO("convention " << id << " (sequence " << static_cast<int>(axes) << ", frame "
+                         << static_cast<int>(frame) << ")");
+      test::check_representation_properties<T>(
+          "Euler angles",
+          [=](const UnitQuaternion<T>& q) { return hamilton::to_euler(q, axes, frame); },
+          [=](const Vector3<T>& a) { return hamilton::from_euler(a, axes, frame); }, {8, 2, 8},
+          salt++, 300);
+    }
+  }
 }

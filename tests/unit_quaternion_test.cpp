@@ -1,6 +1,7 @@
-// Unit quaternions as rotations: rotate, compose, to/from matrix, axis-angle, against a
-// long-double reference written from the definitions, the seed's matrix formulas,
-// Eigen::Quaternion, and hand-derived values.
+// hamilton/unit_quaternion.hpp: rotate, compose, to/from matrix, axis-angle, against a
+// long-double reference written from the definitions, the classical matrix formulas,
+// Eigen::Quaternion, and hand-derived values; and the representation properties of the
+// rotation matrix.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -349,116 +350,6 @@ TEST_CASE("rotations, vectors and matrices print labelled", "[rotation]") {
   CHECK(os.str() == "(w=1, x=0, y=0, z=0) (x=1, y=2, z=3) [[1, 0, 0], [0, 1, 0], [0, 0, 1]]");
 }
 
-// batch::compose and batch::rotate over structure-of-arrays views run the per-element
-// operations' arithmetic in SIMD lanes: equal bit for bit (this target is built with
-// -ffp-contract=off). 1037 elements: whole registers plus a scalar tail at every width.
-TEMPLATE_TEST_CASE("batch::compose and batch::rotate on arrays equal the per-element operations",
-                   "[rotation][batch]", float, double, long double) {
-  using T = TestType;
-  using U = UnitQuaternion<T>;
-  auto g = test::rng(501);
-  constexpr std::size_t n = 1037;
-  std::vector<U> a, b;
-  std::vector<Vector3<T>> p;
-  std::uniform_real_distribution<double> u(-2, 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    a.push_back(test::random_unit_quaternion<U>(g));
-    b.push_back(test::random_unit_quaternion<U>(g));
-    p.push_back(Vector3<T>{T(u(g)), T(u(g)), T(u(g))});
-  }
-  // NaN and infinity propagate through the lanes as through the scalar code.
-  a[5] = U::unchecked(Quaternion<T>(std::numeric_limits<T>::quiet_NaN(), 0, 0, 0));
-  p[9] = Vector3<T>{std::numeric_limits<T>::infinity(), 0, 0};
-  std::vector<T> aw(n), ax(n), ay(n), az(n), bw(n), bx(n), by(n), bz(n), rw(n), rx(n), ry(n), rz(n);
-  const hamilton::batch::QuaternionArrays<T> av{aw.data(), ax.data(), ay.data(), az.data(), n};
-  const hamilton::batch::QuaternionArrays<T> bv{bw.data(), bx.data(), by.data(), bz.data(), n};
-  const hamilton::batch::QuaternionArrays<T> rv{rw.data(), rx.data(), ry.data(), rz.data(), n};
-  hamilton::batch::to_arrays<T>(a, av);
-  hamilton::batch::to_arrays<T>(b, bv);
-  // Equal values with equal signs, or both NaN (long double has padding bytes, so no memcmp).
-  const auto same = [](T x, T y) {
-    return (x == y && std::signbit(x) == std::signbit(y)) || (std::isnan(x) && std::isnan(y));
-  };
-  std::vector<U> back(n);
-  hamilton::batch::from_arrays<T>(av, back);
-  CHECK(std::equal(back.begin(), back.end(), a.begin(), [&](const U& x, const U& y) {
-    return same(x.w(), y.w()) && same(x.x(), y.x()) && same(x.y(), y.y()) && same(x.z(), y.z());
-  }));
-
-  hamilton::batch::compose<T>(av, bv, rv);
-  std::size_t mismatches = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const U want = a[i] * b[i];
-    if (!(same(rw[i], want.w()) && same(rx[i], want.x()) && same(ry[i], want.y()) &&
-          same(rz[i], want.z()))) {
-      ++mismatches;
-      UNSCOPED_INFO("compose element " << i);
-    }
-  }
-  CHECK(mismatches == 0);
-  CHECK(std::isnan(rw[5]));
-
-  std::vector<T> px(n), py(n), pz(n), ox(n), oy(n), oz(n);
-  for (std::size_t i = 0; i < n; ++i) px[i] = p[i][0], py[i] = p[i][1], pz[i] = p[i][2];
-  const hamilton::batch::Vector3Arrays<T> pv{px.data(), py.data(), pz.data(), n};
-  const hamilton::batch::Vector3Arrays<T> ov{ox.data(), oy.data(), oz.data(), n};
-  hamilton::batch::rotate<T>(av, pv, ov);
-  mismatches = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vector3<T> want = a[i].rotate(p[i]);
-    if (!(same(ox[i], want[0]) && same(oy[i], want[1]) && same(oz[i], want[2]))) {
-      ++mismatches;
-      UNSCOPED_INFO("rotate element " << i);
-    }
-  }
-  CHECK(mismatches == 0);
-
-  // In place (out = a, out = p), and only the common length is written.
-  hamilton::batch::compose<T>(av, bv, av);
-  CHECK((same(aw[100], rw[100]) && same(az[1036], rz[1036])));
-  hamilton::batch::rotate<T>(hamilton::batch::QuaternionArrays<const T>{rv.w, rv.x, rv.y, rv.z, n},
-                             pv, pv);
-  const Vector3<T> want = (a[100] * b[100]).rotate(p[100]);
-  CHECK((same(px[100], want[0]) && same(pz[100], want[2])));
-  std::vector<T> sw(n, T(7)), sx(n, T(7)), sy(n, T(7)), sz(n, T(7));
-  hamilton::batch::compose<T>(
-      bv, bv, hamilton::batch::QuaternionArrays<T>{sw.data(), sx.data(), sy.data(), sz.data(), 0});
-  CHECK((sw[0] == T(7) && sz[0] == T(7)));
-}
-
-// One rotation, many points: quaternion form below the threshold, matrix form from it on.
-// Both against the long-double reference, within a few ulp of the point's scale.
-TEMPLATE_TEST_CASE("batch::rotate of many points by one rotation, either form, is accurate",
-                   "[rotation][batch]", float, double, long double) {
-  using T = TestType;
-  using U = UnitQuaternion<T>;
-  auto g = test::rng(502);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3},
-                              std::size_t{17}, std::size_t{1000}}) {
-    const U q = test::random_unit_quaternion<U>(g);
-    std::vector<Vector3<T>> p(n), out(n + 1, Vector3<T>{T(9), T(9), T(9)});
-    for (auto& v : p) v = Vector3<T>{T(u(g)), T(u(g)), T(u(g))};
-    hamilton::batch::rotate<T>(q, p, std::span<Vector3<T>>(out).first(n));
-    CHECK(out[n] == Vector3<T>{T(9), T(9), T(9)});  // nothing past the common length
-    long double worst = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const test::RefQuat rq{q.w(), q.x(), q.y(), q.z()};
-      const long double pl[3] = {p[i][0], p[i][1], p[i][2]};
-      long double ref[3];
-      test::ref_rotate(rq, pl, ref);
-      for (std::size_t k = 0; k < 3; ++k) worst = std::fmax(worst, std::fabs(out[i][k] - ref[k]));
-      if (n < hamilton::batch::rotate_matrix_threshold) CHECK(out[i] == q.rotate(p[i]));
-    }
-    INFO("n = " << n << ", worst error " << worst / test::eps<T> << " eps");
-    CHECK(worst <= 6 * test::eps<T>);  // |p| <= sqrt(3): a few roundings of that scale
-    // In place.
-    std::vector<Vector3<T>> inplace = p;
-    hamilton::batch::rotate<T>(q, inplace, inplace);
-    CHECK(std::equal(inplace.begin(), inplace.end(), out.begin()));
-  }
-}
-
 // The shared property suite (representation_properties.hpp) for each representation.
 TEMPLATE_TEST_CASE("the rotation matrix has the properties of a representation",
                    "[rotation][properties]", float, double, long double) {
@@ -466,35 +357,4 @@ TEMPLATE_TEST_CASE("the rotation matrix has the properties of a representation",
   test::check_representation_properties<T>(
       "matrix", [](const UnitQuaternion<T>& q) { return q.to_matrix(); },
       [](const Matrix3<T>& m) { return UnitQuaternion<T>::from_matrix(m); }, {4, 2, 0}, 801);
-}
-
-TEMPLATE_TEST_CASE("the rotation vector has the properties of a representation",
-                   "[rotation_vector][properties]", float, double, long double) {
-  using T = TestType;
-  test::check_representation_properties<T>(
-      "rotation vector", [](const UnitQuaternion<T>& q) { return hamilton::to_rotation_vector(q); },
-      [](const Vector3<T>& v) { return hamilton::from_rotation_vector(v); }, {4, 2, 0, true}, 802);
-}
-
-TEMPLATE_TEST_CASE("Euler angles in all 24 conventions have the properties of a representation",
-                   "[euler][properties]", float, double, long double) {
-  using T = TestType;
-  using hamilton::EulerAxes;
-  using hamilton::EulerFrame;
-  const EulerAxes all[] = {EulerAxes::XYZ, EulerAxes::XZY, EulerAxes::YXZ, EulerAxes::YZX,
-                           EulerAxes::ZXY, EulerAxes::ZYX, EulerAxes::XYX, EulerAxes::XZX,
-                           EulerAxes::YXY, EulerAxes::YZY, EulerAxes::ZXZ, EulerAxes::ZYZ};
-  std::uint64_t salt = 810;
-  for (const EulerAxes axes : all) {
-    for (const EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
-      const int id = 2 * static_cast<int>(axes) + static_cast<int>(frame);
-      INFO("convention " << id << " (sequence " << static_cast<int>(axes) << ", frame "
-                         << static_cast<int>(frame) << ")");
-      test::check_representation_properties<T>(
-          "Euler angles",
-          [=](const UnitQuaternion<T>& q) { return hamilton::to_euler(q, axes, frame); },
-          [=](const Vector3<T>& a) { return hamilton::from_euler(a, axes, frame); }, {8, 2, 8},
-          salt++, 300);
-    }
-  }
 }
