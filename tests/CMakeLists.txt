@@ -16,8 +16,8 @@ endif()
 # and compare them bit for bit with compile-time results, which needs the compiler not to
 # fuse multiplications and additions (-ffp-contract=off; hamilton itself needs no flag).
 foreach(area math quaternion unit_quaternion rotation_vector batch eigen representation euler
-             transform interpolation
-             preconditions autodiff bad_input)
+             transform rotation2d orthonormalize interpolation
+             config autodiff bad_input)
   add_executable(${area}_test ${area}_test.cpp)
   target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
