@@ -1,5 +1,5 @@
-// Degenerate and invalid input: one test per row of README.md's table "Results for
-// degenerate input", named by the row's id (B1, B2, ...) and tagged with it
+// Degenerate and invalid input: one test per row of the table in docs/degenerate-input.md,
+// named by the row's id (B1, B2, ...) and tagged with it
 // ([bad_input][B<n>]); tests/check_bad_input_table.cmake checks that every row has its
 // test and every test its row. Expected values are derived by hand (the identity, exact
 // half-turns, Pythagorean triples, exactly representable products of halves, NaN through
@@ -7,15 +7,14 @@
 // few eps of the result. Inputs that are NaN or infinite, and inputs a compiler could
 // fold, are made at run time (through volatile): in constant evaluation NaN and overflow
 // are compile errors.
-//
-// Writing the table found four bugs (B33: undefined behaviour; B48, B61, B70: results
-// against the doc comments); they are fixed, and these rows' tests fail on the old code.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace {
 int assert_failures = 0;
@@ -146,6 +145,26 @@ L qdiff(const UnitQuaternion<T>& q, L w, L x, L y, L z) {
 template <class T>
 L qdiff(const UnitQuaternion<T>& q, const UnitQuaternion<T>& want) {
   return qdiff(q.quaternion(), want.w(), want.x(), want.y(), want.z());
+}
+// |got - want| in ulps of T at want's magnitude (the ulp of the binade want lies in, fixed in
+// the subnormals); a zero want needs got == +-0.
+template <class T>
+L ulps_from(T got, L want) {
+  if (want == 0) return got == 0 ? 0 : INFINITY;
+  int e = 0;
+  std::frexp(want, &e);
+  if (e < std::numeric_limits<T>::min_exponent) e = std::numeric_limits<T>::min_exponent;
+  return std::fabs(got - want) / std::ldexp(1.0L, e - std::numeric_limits<T>::digits);
+}
+// The largest of the four component errors in ulps, against (w, x, y, z).
+template <class T>
+L qulps(const UnitQuaternion<T>& q, L w, L x, L y, L z) {
+  return std::fmax(std::fmax(ulps_from(q.w(), w), ulps_from(q.x(), x)),
+                   std::fmax(ulps_from(q.y(), y), ulps_from(q.z(), z)));
+}
+template <class T>
+L qulps(const UnitQuaternion<T>& q, const UnitQuaternion<T>& want) {
+  return qulps(q, want.w(), want.x(), want.y(), want.z());
 }
 template <class T>
 L vdiff(const Vector3<T>& v, L x, L y, L z) {
@@ -396,16 +415,18 @@ TEMPLATE_TEST_CASE("B12: from_axis_angle with a denormal or huge axis normalises
   using U = UnitQuaternion<T>;
   const T angle = T(1);
   const L c = std::cos(0.5L), s = std::sin(0.5L);
+  // Each component to 1 ulp of its own magnitude; the zero ones exactly 0.
   for (const T len : {denorm_v<T>, denormal<T>(), T(1), huge<T>(), max_v<T>}) {
     INFO("axis length " << len);
-    CHECK(qdiff(U::from_axis_angle(Vector3<T>{0, len, 0}, angle), c, 0, s, 0) <= eps<T>);
-    CHECK(qdiff(U::from_axis_angle(Vector3<T>{-len, 0, 0}, angle), c, -s, 0, 0) <= eps<T>);
+    CHECK(qulps(U::from_axis_angle(Vector3<T>{0, len, 0}, angle), c, 0, s, 0) <= 1);
+    CHECK(qulps(U::from_axis_angle(Vector3<T>{-len, 0, 0}, angle), c, -s, 0, 0) <= 1);
   }
   // Several extreme components at once: (1, 1, 1) / sqrt(3).
   const L s3 = s / std::sqrt(3.0L);
-  for (const T len : {denorm_v<T>, max_v<T>}) {
+  for (const T len : {denorm_v<T>, denormal<T>(), huge<T>(), max_v<T>}) {
     INFO("components " << len);
-    CHECK(qdiff(U::from_axis_angle(Vector3<T>{len, len, len}, angle), c, s3, s3, s3) <= 2 * eps<T>);
+    CHECK(qulps(U::from_axis_angle(Vector3<T>{len, len, len}, angle), c, s3, s3, s3) <= 1);
+    CHECK(qulps(U::from_axis_angle(Vector3<T>{len, -len, len}, angle), c, s3, -s3, s3) <= 1);
   }
 }
 
@@ -432,10 +453,21 @@ TEMPLATE_TEST_CASE("B14: from_axis_angle with a huge angle reduces it exactly", 
   using T = TestType;
   using U = UnitQuaternion<T>;
   const T angle = huge<T>();
-  // cos and sin of the half angle (exact: halving is exact), from std:: in T.
-  const T c = std::cos(angle / 2), s = std::sin(angle / 2);
-  CHECK(qdiff(U::from_axis_angle(Vector3<T>{0, 0, 2}, angle), c, 0, 0, s) <= eps<T>);
-  CHECK(qdiff(U::from_axis_angle(Vector3<T>{0, 0, 2}, -angle), c, 0, 0, -s) <= eps<T>);
+  // cos and sin of the half angle (exact in T and in long double) in long double, whose
+  // C library reduces its argument exactly and carries 11 bits more than double, rounded
+  // to T: independent of the functions of T that from_axis_angle calls. An inexact
+  // reduction of 1e300 (1e30) would give unrelated values; 1 ulp is the rounding of cos
+  // and sin in T.
+  const L half = static_cast<L>(angle) / 2;
+  const T c = static_cast<T>(std::cos(half)), s = static_cast<T>(std::sin(half));
+  for (const T sign : {T(1), T(-1)}) {
+    const U q = U::from_axis_angle(Vector3<T>{0, 0, 2}, sign * angle);
+    INFO("angle " << sign * angle << ": " << q << ", want w " << c << ", z " << sign * s);
+    CHECK(test::ulp_distance(q.w(), c) <= 1);
+    CHECK(q.x() == 0);
+    CHECK(q.y() == 0);
+    CHECK(test::ulp_distance(q.z(), sign * s) <= 1);
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -538,10 +570,22 @@ TEMPLATE_TEST_CASE("B21: from_matrix of a uniformly scaled rotation s R is R's r
     INFO("scale " << s);
     CHECK(qdiff(U::from_matrix(s * rz), h_l, 0, 0, h_l) <= 2 * eps<T>);
   }
-  // A general rotation at scales where s R keeps all the bits of R.
-  for (const T s : {T(3), T(1e-3), huge<T>(), max_v<T> / 4, std::numeric_limits<T>::min() * 4}) {
-    INFO("scale " << s);
-    CHECK(rotation_diff(U::from_matrix(s * q.to_matrix()), q) <= 8 * eps<T>);
+  // Random R for s >= min: each entry of s R is then within s eps / 2 of s times R's
+  // entry (the subnormal ones too: their spacing, denorm_min = min eps, is at most s eps),
+  // so s R holds R as precisely as R itself. Below min it does not (a denormal s loses
+  // bits of R's entries; Rz(90)'s entries are 0 and +-1, which it keeps).
+  const T min = std::numeric_limits<T>::min();
+  auto g = test::rng(2101);
+  for (const T s : {T(3), T(1e-3), huge<T>(), max_v<T> / 4, min * 4, min}) {
+    L worst = 0;
+    U worst_q = q;
+    for (int n = 0; n < 1000; ++n) {
+      const U r = n == 0 ? q : test::random_unit_quaternion<U>(g);
+      const L d = rotation_diff(U::from_matrix(s * r.to_matrix()), r);
+      if (d > worst) worst = d, worst_q = r;
+    }
+    INFO("scale " << s << ": worst " << worst / eps<T> << " eps, for R of " << worst_q);
+    CHECK(worst <= 8 * eps<T>);
   }
 }
 
@@ -741,10 +785,12 @@ TEMPLATE_TEST_CASE(
   }
 }
 
-// Was undefined: Eigen's JacobiSVD returns early with info() == InvalidInput for a
-// non-finite matrix and leaves U and V uninitialised, and nearest_rotation_svd read them
-// (valgrind: "Conditional jump or move depends on uninitialised value(s)"; all NaN at -O0,
-// the identity at -O1). Now checked first: NaN, as newton_higham and first_order give.
+// Eigen's JacobiSVD returns early with info() == InvalidInput for a non-finite matrix and
+// leaves U and V uninitialised, so the entries are checked before it: NaN, as
+// newton_higham and first_order give. Without that check U and V are read uninitialised:
+// undefined behaviour that gives all NaN at -O0 and the identity at -O1, so this test
+// catches a missing check only in optimised builds (the clang preset, RelWithDebInfo);
+// valgrind reports the read in any build.
 TEMPLATE_TEST_CASE("B33: orthonormalize nearest with a NaN or infinite entry is all NaN",
                    "[bad_input][B33]", float, double) {
   using T = TestType;
@@ -859,12 +905,24 @@ TEMPLATE_TEST_CASE(
 TEMPLATE_TEST_CASE("B37: from_euler with a huge angle reduces it exactly", "[bad_input][B37]",
                    float, double) {
   using T = TestType;
+  using U = UnitQuaternion<T>;
   const T a = huge<T>();
-  const T c = std::cos(a / 2), s = std::sin(a / 2);
-  CHECK(qdiff(from_euler<T>(Vector3<T>{a, 0, 0}, EulerAxes::ZYX, EulerFrame::intrinsic), c, 0, 0,
-              s) <= 2 * eps<T>);
-  CHECK(qdiff(from_euler<T>(Vector3<T>{0, 0, a}, EulerAxes::ZYX, EulerFrame::intrinsic), c, s, 0,
-              0) <= 2 * eps<T>);
+  // cos and sin of a / 2 (exact) in long double rounded to T, as in B14; the other two
+  // factors are the identity, so the product adds no rounding.
+  const L half = static_cast<L>(a) / 2;
+  const T c = static_cast<T>(std::cos(half)), s = static_cast<T>(std::sin(half));
+  const U yaw = from_euler<T>(Vector3<T>{a, 0, 0}, EulerAxes::ZYX, EulerFrame::intrinsic);
+  INFO("Rz(huge) " << yaw << ", want w " << c << ", z " << s);
+  CHECK(test::ulp_distance(yaw.w(), c) <= 1);
+  CHECK(yaw.x() == 0);
+  CHECK(yaw.y() == 0);
+  CHECK(test::ulp_distance(yaw.z(), s) <= 1);
+  const U roll = from_euler<T>(Vector3<T>{0, 0, a}, EulerAxes::ZYX, EulerFrame::intrinsic);
+  INFO("Rx(huge) " << roll << ", want w " << c << ", x " << s);
+  CHECK(test::ulp_distance(roll.w(), c) <= 1);
+  CHECK(test::ulp_distance(roll.x(), s) <= 1);
+  CHECK(roll.y() == 0);
+  CHECK(roll.z() == 0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -966,9 +1024,17 @@ TEMPLATE_TEST_CASE("B43: exp beyond ln(max): a component overflows only when its
   CHECK(e.x() == std::numeric_limits<T>::infinity());
   CHECK(e.y() == 0);
   CHECK(e.z() == 0);
-  // A huge vector part: cos and sin with exact argument reduction.
+  // A huge vector part: cos and sin with exact argument reduction, against long double's
+  // (as in B14: g is exact in long double, rounded to T after).
   const T g = huge<T>();
-  CHECK(qdiff(hamilton::exp(Q{0, 0, g, 0}), std::cos(g), 0, std::sin(g), 0) <= 4 * eps<T>);
+  const T c = static_cast<T>(std::cos(static_cast<L>(g)));
+  const T s = static_cast<T>(std::sin(static_cast<L>(g)));
+  const Q h = hamilton::exp(Q{0, 0, g, 0});
+  INFO("exp(" << g << " j) = " << h << ", want w " << c << ", y " << s);
+  CHECK(test::ulp_distance(h.w(), c) <= 1);
+  CHECK(h.x() == 0);
+  CHECK(test::ulp_distance(h.y(), s) <= 1);
+  CHECK(h.z() == 0);
 }
 
 TEMPLATE_TEST_CASE("B44: log of zero is (-inf, 0, 0, 0)", "[bad_input][B44]", float, double) {
@@ -1095,21 +1161,69 @@ TEMPLATE_TEST_CASE(
 // ---------------------------------------------------------------------------------------
 // Interpolation and distances.
 
+namespace {
+// Values of t in (0, 1), sorted: dyadic ones (k/64), every power of two down to
+// denorm_min (near 0), 1 - 2^-j up to 1 - eps/2, the largest below 1 (near 1), and 800
+// random ones: about 1000 for float, 2000 for double.
+template <class T>
+std::vector<T> interior_ts() {
+  std::vector<T> ts;
+  for (int k = 1; k < 64; ++k) ts.push_back(T(k) / T(64));
+  for (T p = T(0.5); p > 0; p /= 2) ts.push_back(p);  // down to denorm_min
+  for (int j = 1; j <= std::numeric_limits<T>::digits; ++j) ts.push_back(1 - std::ldexp(T(1), -j));
+  ts.push_back(std::numeric_limits<T>::min());
+  ts.push_back(std::numeric_limits<T>::epsilon());
+  auto g = test::rng(5100);
+  std::uniform_real_distribution<T> u(T(0), T(1));
+  for (int n = 0; n < 800; ++n) {
+    const T t = u(g);
+    if (t > 0 && t < 1) ts.push_back(t);  // (0, 1) open: float may round up to 1
+  }
+  std::sort(ts.begin(), ts.end());
+  return ts;
+}
+}  // namespace
+
 TEMPLATE_TEST_CASE("B51: interpolating between identical rotations gives that rotation for every t",
                    "[bad_input][B51]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
-  const U a = some_rotation<T>();
-  for (const T t : {T(0.3), T(0.5), T(-1), T(2), T(1e6)}) {
-    INFO("t = " << t);
-    CHECK(qdiff(hamilton::slerp(a, a, t), a) <= eps<T>);
-    CHECK(qdiff(hamilton::slerp_long(a, a, t), a) <= eps<T>);
-    // nlerp's chord (1 - t) a + t a cancels: an error of about |t| eps for |t| > 1.
-    CHECK(qdiff(hamilton::nlerp(a, a, t), a) <= eps<T> * std::fmax(1, std::fabs(t)));
+  const std::vector<T> inside = interior_ts<T>();
+  REQUIRE(inside.front() == denorm_v<T>);
+  REQUIRE(inside.back() == 1 - eps<T> / 2);
+  auto g = test::rng(5101);
+  std::uniform_real_distribution<T> wide(T(-1000), T(1000)), unit(T(-1), T(1));
+  L worst_slerp = 0, worst_long = 0, worst_nlerp = 0;
+  for (int n = 0; n < 20; ++n) {
+    const U a = n == 0 ? some_rotation<T>() : test::random_unit_quaternion<U>(g);
+    INFO("a = " << a);
+    // slerp for 0 < t < 1: a itself, bit for bit.
+    std::size_t inexact = 0;
+    for (const T t : inside) inexact += !(hamilton::slerp(a, a, t) == a);
+    CHECK(inexact == 0);
+    // Elsewhere, and slerp_long everywhere: 2 ulp of each component; nlerp for |t| <= 1:
+    // 4 ulp.
+    std::vector<T> ts = {T(-1), T(-0.5), T(1.5), T(2), T(-7), T(1e6), T(-1e6)};
+    for (int k = 0; k < 50; ++k) ts.push_back(wide(g));
+    for (const T t : ts) worst_slerp = std::fmax(worst_slerp, qulps(hamilton::slerp(a, a, t), a));
+    for (int k = 0; k < 50; ++k) ts.push_back(unit(g));
+    for (std::size_t k = 0; k < inside.size(); k += 10) ts.push_back(inside[k]);
+    for (const T t : ts) {
+      worst_long = std::fmax(worst_long, qulps(hamilton::slerp_long(a, a, t), a));
+      if (std::fabs(t) <= 1)
+        worst_nlerp = std::fmax(worst_nlerp, qulps(hamilton::nlerp(a, a, t), a));
+      // nlerp's chord (1 - t) a + t a cancels: an error of about |t| eps for |t| > 1.
+      INFO("t = " << t);
+      CHECK(qdiff(hamilton::nlerp(a, a, t), a) <= eps<T> * std::fmax(1, std::fabs(t)));
+    }
+    CHECK(qdiff(hamilton::nlerp(a, a, T(1e6)), a) > 1e3 * eps<T>);  // the cancellation is real
+    CHECK(hamilton::angular_distance(a, a) == 0);
   }
-  CHECK(qdiff(hamilton::nlerp(a, a, T(1e6)), a) > 1e3 * eps<T>);  // the cancellation is real
-  CHECK(hamilton::slerp(a, a, T(0.3)) == a);                      // 0 < t < 1: a itself
-  CHECK(hamilton::angular_distance(a, a) == 0);
+  INFO("worst ulps: slerp outside (0, 1) " << worst_slerp << ", slerp_long " << worst_long
+                                           << ", nlerp for |t| <= 1 " << worst_nlerp);
+  CHECK(worst_slerp <= 2);
+  CHECK(worst_long <= 2);
+  CHECK(worst_nlerp <= 4);
 }
 
 TEMPLATE_TEST_CASE("B52: slerp and nlerp of a and -a give a for every t but 1, -a at t = 1",
@@ -1122,8 +1236,17 @@ TEMPLATE_TEST_CASE("B52: slerp and nlerp of a and -a give a for every t but 1, -
     CHECK(qdiff(hamilton::slerp(a, -a, t), a) <= eps<T>);
     CHECK(qdiff(hamilton::nlerp(a, -a, t), a) <= eps<T>);
   }
-  CHECK(hamilton::slerp(a, -a, T(0.5)) == a);
-  CHECK(hamilton::slerp(a, -a, T(0)) == a);
+  // 0 <= t < 1: a itself, bit for bit, for a and for random rotations.
+  auto g = test::rng(5200);
+  std::vector<T> ts = interior_ts<T>();
+  ts.push_back(T(0));
+  for (int n = 0; n < 20; ++n) {
+    const U q = n == 0 ? a : test::random_unit_quaternion<U>(g);
+    std::size_t inexact = 0;
+    for (const T t : ts) inexact += !(hamilton::slerp(q, -q, t) == q);
+    INFO("q = " << q);
+    CHECK(inexact == 0);
+  }
   CHECK(hamilton::slerp(a, -a, T(1)) == -a);
   CHECK(hamilton::nlerp(a, -a, T(1)) == -a);
   CHECK(hamilton::angular_distance(a, -a) == 0);
@@ -1174,6 +1297,38 @@ TEMPLATE_TEST_CASE(
       CHECK(unit_error(q) <= 4 * eps<T>);
       CHECK(q.x() == 0);
       CHECK(q.y() == 0);
+    }
+  }
+  // t theta overflowing (theta > 1, |t| > max / theta): the phase is t mod 2 pi / theta.
+  // Exactly known: from 1 to i, theta = atan2(1, 0) = pi/2 rounded, so the period is 4 in
+  // T as in fact, and slerp_long from 1 to -1, theta = pi, period 2. Every t this large is
+  // a multiple of 4, a whole number of periods: the result is 1.
+  const U i = U::unchecked({0, 1, 0, 0});
+  for (const T t : {max_v<T>, -max_v<T>, max_v<T> / T(1.25)}) {
+    INFO("t = " << t);
+    CHECK(hamilton::slerp(one, i, t) == one);
+    CHECK(hamilton::slerp_long(one, i, t) == one);
+    CHECK(hamilton::slerp_long(one, -one, t) == one);
+  }
+  // Other angles, from 1 to b = (cos phi, 0, 0, sin phi): slerp's theta is
+  // atan2(sin phi, cos phi) of b's components as stored (its p is exactly (0, 0, 0, sin
+  // phi) for a = 1), taken here from std::atan2 in T, because at this size the last bit of
+  // the period P = 2 pi / theta decides the phase. The reference: r = fmod(t, P), exact,
+  // and cos, sin of r theta in long double. slerp rounds r theta (< 2 pi) to T, 2 eps of
+  // phase at most; cos, sin, the quotient by sin phi and the normalisation 3 eps more.
+  const T two_pi = static_cast<T>(2 * pi_l);
+  for (const L phi : {1.2L, 1.4L, 1.5L, 2.0L, 2.5L, 3.0L}) {
+    const U b = U::unchecked({static_cast<T>(std::cos(phi)), 0, 0, static_cast<T>(std::sin(phi))});
+    const T theta = std::atan2(b.z(), b.w());
+    const T period = two_pi / theta;
+    for (const T t : {max_v<T>, -max_v<T>, static_cast<T>(0.9L * max_v<T>),
+                      static_cast<T>(-0.95L * max_v<T>)}) {
+      REQUIRE(std::fabs(static_cast<L>(t) * theta) > max_v<T>);  // t theta overflows
+      const L x = static_cast<L>(std::fmod(t, period)) * theta;
+      const U q = phi < pi_l / 2 ? hamilton::slerp(one, b, t) : hamilton::slerp_long(one, b, t);
+      INFO("phi " << static_cast<double>(phi) << ", t " << t << ": " << q << ", want phase "
+                  << static_cast<double>(x));
+      CHECK(qdiff(q, std::cos(x), 0, 0, std::sin(x)) <= 5 * eps<T>);
     }
   }
 }
@@ -1265,8 +1420,8 @@ TEMPLATE_TEST_CASE("B61: average with a NaN or infinite weight is all NaN, and r
     const T w[] = {1, bad};
     U got;
     INFO("weight " << bad);
-    // Reported once (finite), and NaN (it used to be the identity, unreported, because
-    // !(w < 0) holds for NaN).
+    // Reported once (finite), and NaN: the check is !(w >= 0) && finite, since !(w < 0)
+    // holds for NaN.
     CHECK(failures_of([&] { got = hamilton::average<T>(qs, w); }) == 1);
     CHECK(assert_last == "average: weights must be finite");
     CHECK(all_nan(got));
@@ -1518,14 +1673,23 @@ TEMPLATE_TEST_CASE("B74: squad_spline with no keys is 1; u outside [0, n - 1] or
   using T = TestType;
   using U = UnitQuaternion<T>;
   CHECK(hamilton::squad_spline(std::span<const U>{}, T(0.5)) == U::identity());
-  const U keys[] = {some_rotation<T>(), rz90<T>(), U::unchecked({0, 1, 0, 0})};
+  // The sheets: keys[0] . keys[1] < 0, so the path takes -keys[1] = Rz(90); then
+  // Rz(90) . keys[2] = -1.4 cos 45 < 0, so it arrives at -keys[2] = (0.6, 0, 0, 0.8), although
+  // keys[1] . keys[2] > 0 (a sign taken pairwise, not along the chain, would be wrong).
+  const U keys[] = {some_rotation<T>(), -rz90<T>(), U::unchecked({T(-0.6), 0, 0, T(-0.8)})};
   CHECK(hamilton::squad_spline<T>(keys, T(-3)) == keys[0]);
   CHECK(hamilton::squad_spline<T>(keys, -inf_v<T>()) == keys[0]);
+  CHECK(hamilton::squad_spline<T>(keys, T(0)) == keys[0]);
   CHECK(hamilton::squad_spline<T>(keys, nan_v<T>()) == keys[0]);  // !(u > 0)
-  // Past the end: the last key, on the sheet the path arrives on.
+  // From u = n - 1 on: the last key, on the sheet the path arrives on, and next to the
+  // path just before the end.
   const U last = hamilton::squad_spline<T>(keys, T(7));
-  CHECK(rotation_diff(last, keys[2]) == 0);
+  CHECK(last == -keys[2]);
+  CHECK(hamilton::squad_spline<T>(keys, T(2)) == last);
   CHECK(hamilton::squad_spline<T>(keys, inf_v<T>()) == last);
+  const U before = hamilton::squad_spline<T>(keys, T(2) - T(1) / T(64));
+  INFO("the path at u = 2 - 1/64: " << before);
+  CHECK(hamilton::dot(before, last) > T(0.99));
   const U one[] = {rz90<T>()};
   CHECK(hamilton::squad_spline<T>(one, T(0.5)) == one[0]);
 }
@@ -1582,6 +1746,15 @@ TEST_CASE("B76: average with a negative weight or a wrong weight count fails HAM
   CHECK(failures_of([&] { got = hamilton::average<double>(qs, one); }) == 1);
   CHECK(assert_last == "average: as many weights as rotations");
   CHECK(got == hamilton::average<double>(qs));
+  // Too many weights: reported once; the extra ones are not read (not even checked).
+  const double three[] = {1.0, 3.0, -2.0};
+  const double two[] = {1.0, 3.0};
+  CHECK(failures_of([&] { got = hamilton::average<double>(qs, three); }) == 1);
+  CHECK(assert_last == "average: as many weights as rotations");
+  CHECK(got == hamilton::average<double>(qs, two));
+  const double with_nan[] = {1.0, 3.0, nan_v<double>()};
+  CHECK(failures_of([&] { got = hamilton::average<double>(qs, with_nan); }) == 1);
+  CHECK(got == hamilton::average<double>(qs, two));
   // A negative weight: reported; used as given. For two rotations about z with weights
   // 1 and -1/4 the matrix sum w q q^T has its largest eigenvector about z, unit.
   const double negative[] = {1.0, -0.25};

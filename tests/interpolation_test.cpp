@@ -188,10 +188,9 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
   }
 }
 
-// Found by the fuzzer (fuzz/corpus/interpolation/regression-*): a gap of a subnormal
-// 1.9e-42 between a and b gave NaN in float (1/(d e) overflowed), and a finite t whose
-// t theta overflows gave NaN. Both now give unit results; the first the interpolant of
-// the chord to rounding.
+// Seeds in fuzz/corpus/interpolation/regression-*: a subnormal gap of 1.9e-42 between a
+// and b (where 1/(d e) would overflow in float), and a finite t whose t theta overflows.
+// Both give unit results; the first the interpolant of the chord to rounding.
 TEMPLATE_TEST_CASE(
     "slerp of subnormal gaps and of t so large that t theta overflows is finite and unit",
     "[interpolation]", float, double) {
@@ -512,4 +511,99 @@ TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs includ
   CHECK(std::memcmp(short_out.data(), out.data(), 3 * sizeof(U)) == 0);
   CHECK(short_out[3] == U{});
   CHECK(short_out[4] == U{});
+}
+
+// slerp at compile time against run time. For float and double with 0 < t < 1 slerp is
+// pure arithmetic (the polynomial kernel; its square roots are correctly rounded on both
+// sides), so without fused multiply-adds (this target: -ffp-contract=off) the two agree
+// bit for bit. Elsewhere (t outside [0, 1], slerp_long, long double) constant evaluation uses
+// math.hpp's own atan2, sin and cos, and run time std::'s, each within 1 ulp of the exact
+// value: theta may differ by 2 ulp <= 4 eps (theta <= pi), the phase t theta by 4 |t| eps,
+// and cos and sin by 1 ulp each, so the components by at most 4 (1 + |t|) eps.
+namespace {
+template <class T>
+struct CompileTimeSlerp {
+  using U = UnitQuaternion<T>;
+  static constexpr std::array<T, 9> inside = {T(0.3),   T(0.5),    T(1e-3),
+                                              T(0.999), T(0.0625), T(0.7),
+                                              T(1e-30), T(0.25),   T(1) - test::eps<T> / 2};
+  static constexpr std::array<T, 6> outside = {T(1.7), T(-0.4), T(2.5), T(-3), T(10), T(1e4)};
+  static constexpr std::size_t pairs = 6;
+  // The pairs: general, b on the other sheet (a.b < 0), 1e-3 apart, 1e-6 apart, nearly
+  // opposite 4-vectors (the same rotation nearly), 90 degrees about z from the identity.
+  static constexpr std::array<U, pairs> as = {
+      U::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2)),  U::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.2)),
+      U::from_wxyz(T(0.1), T(0.9), T(-0.2), T(0.3)),  U::from_wxyz(T(0.1), T(0.9), T(-0.2), T(0.3)),
+      U::from_wxyz(T(-0.6), T(0.1), T(0.4), T(-0.2)), U::identity()};
+  static constexpr std::array<U, pairs> bs = {U::from_wxyz(T(0.1), T(0.9), T(-0.2), T(0.3)),
+                                              U::from_wxyz(T(-0.6), T(0.1), T(0.4), T(-0.2)),
+                                              U::from_wxyz(T(0.1), T(0.9), T(-0.2), T(0.301)),
+                                              U::from_wxyz(T(0.1), T(0.9), T(-0.2), T(0.300001)),
+                                              U::from_wxyz(T(0.6), T(-0.1), T(-0.4), T(0.21)),
+                                              U::from_wxyz(1, 0, 0, 1)};
+  // One pair's results. Each pair is its own constant expression (compile_time_pair),
+  // which keeps each evaluation within Clang's step limit.
+  struct Results {
+    std::array<U, inside.size()> slerp_inside;
+    std::array<U, outside.size()> slerp_outside, long_outside;
+  };
+  static constexpr Results compute(std::size_t p) {
+    Results r{};
+    for (std::size_t i = 0; i < inside.size(); ++i) {
+      r.slerp_inside[i] = hamilton::slerp(as[p], bs[p], inside[i]);
+    }
+    for (std::size_t i = 0; i < outside.size(); ++i) {
+      r.slerp_outside[i] = hamilton::slerp(as[p], bs[p], outside[i]);
+      r.long_outside[i] = hamilton::slerp_long(as[p], bs[p], outside[i]);
+    }
+    return r;
+  }
+};
+template <class T, std::size_t P>
+constexpr typename CompileTimeSlerp<T>::Results compile_time_pair = CompileTimeSlerp<T>::compute(P);
+template <class T>
+std::array<typename CompileTimeSlerp<T>::Results, CompileTimeSlerp<T>::pairs> compile_time_pairs() {
+  return {compile_time_pair<T, 0>, compile_time_pair<T, 1>, compile_time_pair<T, 2>,
+          compile_time_pair<T, 3>, compile_time_pair<T, 4>, compile_time_pair<T, 5>};
+}
+
+template <class T>
+long double max_component_diff(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
+  long double d = 0;
+  for (int i = 0; i < 4; ++i) {
+    d = std::fmax(d, std::fabs(static_cast<long double>(a.data()[i]) - b.data()[i]));
+  }
+  return d;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("slerp for 0 < t < 1 is the same at compile time as at run time, bit for bit",
+                   "[interpolation]", float, double, long double) {
+  using T = TestType;
+  using C = CompileTimeSlerp<T>;
+  static_assert(C::pairs == 6);
+  const auto compile_time = compile_time_pairs<T>();
+  for (std::size_t p = 0; p < C::pairs; ++p) {
+    const typename C::Results run_time = C::compute(p);
+    for (std::size_t i = 0; i < C::inside.size(); ++i) {
+      const auto& ct = compile_time[p].slerp_inside[i];
+      const auto& rt = run_time.slerp_inside[i];
+      INFO("pair " << p << ", t = " << C::inside[i] << ": compile time " << ct << ", run time "
+                   << rt);
+      if constexpr (std::is_same_v<T, long double>) {  // no polynomial kernel: trigonometry
+        CHECK(max_component_diff(ct, rt) <= 4 * (1 + C::inside[i]) * test::eps<T>);
+      } else {
+        CHECK(std::memcmp(&ct, &rt, sizeof ct) == 0);
+      }
+    }
+    for (std::size_t i = 0; i < C::outside.size(); ++i) {
+      const long double bound = 4 * (1 + std::fabs(C::outside[i])) * test::eps<T>;
+      const auto& ct = compile_time[p];
+      INFO("pair " << p << ", t = " << C::outside[i] << ": slerp " << ct.slerp_outside[i] << " / "
+                   << run_time.slerp_outside[i] << ", slerp_long " << ct.long_outside[i] << " / "
+                   << run_time.long_outside[i]);
+      CHECK(max_component_diff(ct.slerp_outside[i], run_time.slerp_outside[i]) <= bound);
+      CHECK(max_component_diff(ct.long_outside[i], run_time.long_outside[i]) <= bound);
+    }
+  }
 }

@@ -1,4 +1,4 @@
-// Rotation vectors and powers of unit quaternions (part of issue 3), against long-double
+// Rotation vectors and powers of unit quaternions, against long-double
 // references written from the definitions and against the algebra (q^1/2 q^1/2 = q).
 #include <array>
 #include <cmath>
@@ -117,9 +117,9 @@ TEMPLATE_TEST_CASE("from_rotation_vector's norm error has no bias", "[representa
   }
 }
 
-// Found by the fuzzer (fuzz/corpus/rotation_vector/regression-*): finite components whose
-// length overflows, (-2.45e38, -2.45e38, 0) in float, gave NaN. The rotation is about the
-// direction of v by |v| (computed as 2 |v / 2|): unit, and about that axis.
+// Seeds in fuzz/corpus/rotation_vector/regression-*: finite components whose length
+// overflows, (-2.45e38, -2.45e38, 0) in float. The rotation is about the direction of v
+// by |v| (computed as 2 |v / 2|): unit, and about that axis.
 TEMPLATE_TEST_CASE(
     "from_rotation_vector of a vector whose length overflows is unit about its direction",
     "[representation]", float, double) {
@@ -389,10 +389,10 @@ TEMPLATE_TEST_CASE("from_two_vectors rotates a onto b to a few ulp, antiparallel
 // ---------------------------------------------------------------------------------------
 // Equality of rotations, swing-twist, Eigen's AngleAxis.
 
-// Found by the fuzzer (fuzz/corpus/two_vectors/regression-*): b = -14.75 a plus a
-// subnormal perpendicular part. The cross product lived in the subnormals and lost its
-// direction, giving a half-turn about an axis not perpendicular to a. It is now treated
-// as antiparallel (the perpendicular part is 1e-44 of |b|): a goes onto -a.
+// Seeds in fuzz/corpus/two_vectors/regression-*: b = -14.75 a plus a subnormal
+// perpendicular part. The cross product lies in the subnormals, where its direction is
+// meaningless; the pair counts as antiparallel (the perpendicular part is 1e-44 of |b|):
+// a goes onto -a, by a half-turn about an axis perpendicular to a.
 TEST_CASE("from_two_vectors with a subnormal cross product is a half-turn perpendicular to a",
           "[representation]") {
   const Vector3<float> a{2.0f, 0.0078125f, 0.0f};
@@ -421,6 +421,47 @@ TEMPLATE_TEST_CASE("q and -q are the same rotation: is_same_rotation and canonic
   const U w0 = U::from_wxyz(0, -1, 0, 0);
   CHECK(w0.canonical() == U::from_wxyz(0, 1, 0, 0));
   CHECK(U::from_wxyz(0, 0, -1, 0).canonical() == U::from_wxyz(0, 0, 1, 0));
+}
+
+// is_same_rotation's default tolerance is 8 eps of angle. Pairs b = a r, r a turn of
+// k eps about a random axis: the true angle between a and b as stored (2 atan2(|v|, |w|) of
+// a^-1 b, in long double from the normalised components) is k eps to within the
+// rounding of b's components, and the angle is_same_rotation computes adds the rounding of
+// a^-1 b (measured: 2.3 to 5.6 eps for k = 4, 30.3 to 33.6 eps for k = 32). So 4 eps apart
+// is the same rotation and 32 eps apart is not, on either sheet.
+TEMPLATE_TEST_CASE("is_same_rotation's default tolerance: 4 eps apart the same, 32 eps not",
+                   "[representation]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(40);
+  std::normal_distribution<T> normal(T(0), T(1));
+  const auto true_angle = [](const U& a, const U& b) {
+    const long double na = std::sqrt(static_cast<long double>(a.quaternion().squared_norm()));
+    const long double nb = std::sqrt(static_cast<long double>(b.quaternion().squared_norm()));
+    const test::RefQuat c = test::ref_mul({a.w() / na, -a.x() / na, -a.y() / na, -a.z() / na},
+                                          {b.w() / nb, b.x() / nb, b.y() / nb, b.z() / nb});
+    return 2 * std::atan2(std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z), std::fabs(c.w));
+  };
+  for (const int k : {4, 32}) {
+    long double lo = INFINITY, hi = 0;
+    int same = 0;
+    const int pairs = 2000;
+    for (int n = 0; n < pairs; ++n) {
+      const U a = test::random_unit_quaternion<U>(g);
+      const Vector3<T> axis{normal(g), normal(g), normal(g)};
+      const U b = a * U::from_axis_angle(axis, T(k) * test::eps<T>);
+      const long double angle = true_angle(a, b) / test::eps<T>;
+      lo = std::fmin(lo, angle);
+      hi = std::fmax(hi, angle);
+      same += hamilton::is_same_rotation(a, b);
+      same += hamilton::is_same_rotation(a, -b);
+    }
+    INFO(k << " eps apart: true angles from " << lo << " to " << hi << " eps; " << same << " of "
+           << 2 * pairs << " the same rotation");
+    CHECK(lo >= k - 2);  // the pairs are what they claim to be
+    CHECK(hi <= k + 2);
+    CHECK(same == (k == 4 ? 2 * pairs : 0));
+  }
 }
 
 TEMPLATE_TEST_CASE("swing_twist splits q = swing * twist about the given axis", "[representation]",
@@ -542,8 +583,14 @@ TEMPLATE_TEST_CASE("the new functions give the same at compile time as at run ti
   for (std::size_t i = 0; i < Probe<T>::n; ++i) {
     INFO("probe " << i << ": compile time " << Probe<T>::at_compile_time[i] << ", run time "
                   << runtime[i]);
-    CHECK(std::fabs(Probe<T>::at_compile_time[i] - runtime[i]) <=
-          8 * test::eps<T> * std::fmax(T(1), std::fabs(runtime[i])));
+    if (i == 37 && !std::is_same_v<T, long double>) {
+      // slerp with 0 < t < 1 in float and double is pure arithmetic: the same bits
+      // (interpolation_test.cpp compares more inputs).
+      CHECK(Probe<T>::at_compile_time[i] == runtime[i]);
+    } else {
+      CHECK(std::fabs(Probe<T>::at_compile_time[i] - runtime[i]) <=
+            8 * test::eps<T> * std::fmax(T(1), std::fabs(runtime[i])));
+    }
   }
 }
 

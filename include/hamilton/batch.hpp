@@ -34,9 +34,7 @@
 #include "hamilton/interpolation.hpp"
 #include "hamilton/unit_quaternion.hpp"
 
-namespace hamilton {
-
-namespace batch {
+namespace hamilton::batch {
 
 /// A view of `size` quaternions held as four arrays of components (structure of arrays),
 /// the layout in which products run at the full width of the vector registers. It does
@@ -180,8 +178,6 @@ constexpr void slerp(std::span<const UnitQuaternion<T>> a, std::span<const UnitQ
   for (; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
 }
 
-}  // namespace batch
-
-}  // namespace hamilton
+}  // namespace hamilton::batch
 
 #endif  // HAMILTON_BATCH_HPP
