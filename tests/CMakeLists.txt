@@ -12,12 +12,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_compile_options(hamilton_constexpr_test_avx PRIVATE -mavx2 -mfma)
 endif()
 
-# One executable per area. The math tests call the constexpr implementations at run time
+# One executable per public header (tests/<header>_test.cpp), and eigen (Eigen interop
+# across types) and autodiff. The math tests call the constexpr implementations at run time
 # and compare them bit for bit with compile-time results, which needs the compiler not to
 # fuse multiplications and additions (-ffp-contract=off; hamilton itself needs no flag).
-foreach(area math quaternion unit_quaternion rotation_vector batch eigen representation euler
-             transform rotation2d orthonormalize interpolation
-             config autodiff bad_input)
+foreach(area math vector3 quaternion unit_quaternion rotation_vector batch eigen euler
+             transform rotation2d orthonormalize interpolation average
+             config autodiff)
   add_executable(${area}_test ${area}_test.cpp)
   target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,6 +1,6 @@
-// hamilton/batch.hpp: compose and rotate over structure-of-arrays views and rotate of many
-// points by one rotation, against the per-element operations (bit for bit) and the
-// long-double reference.
+// hamilton/batch.hpp: compose and rotate over structure-of-arrays views, rotate of many
+// points by one rotation, and slerp, against the per-element operations (bit for bit) and
+// the long-double reference.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -169,4 +169,86 @@ TEMPLATE_TEST_CASE("batch::rotate of many points by one rotation, either form, i
     hamilton::batch::rotate<T>(q, inplace, inplace);
     CHECK(std::equal(inplace.begin(), inplace.end(), out.begin()));
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// batch::slerp.
+
+// batch::slerp is slerp, element for element and bit for bit (this target is built with
+// -ffp-contract=off, as the header's comment requires for that), over a length that is
+// no multiple of any register width, with every input the vector kernel hands back to
+// slerp mixed in at random positions: the ends, t outside [0, 1], NaN t, b = a, b = -a,
+// gaps too small for the plain norm, NaN components.
+TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs included",
+                   "[interpolation][batch]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  auto g = test::rng(70);
+  std::uniform_real_distribution<double> tdist(0.0, 1.0);
+  std::uniform_int_distribution<int> kind(0, 15);
+  const std::size_t n = 1037;
+  std::vector<U> a(n), b(n), out(n);
+  std::vector<T> t(n);
+  int special = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    b[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+    t[i] = static_cast<T>(tdist(g));
+    switch (kind(g)) {
+      case 0:
+        t[i] = T(0);
+        break;
+      case 1:
+        t[i] = T(1);
+        break;
+      case 2:
+        t[i] = T(-0.5);
+        break;
+      case 3:
+        t[i] = T(1.5);
+        break;
+      case 4:
+        t[i] = std::numeric_limits<T>::quiet_NaN();
+        break;
+      case 5:
+        b[i] = a[i];
+        break;
+      case 6:
+        b[i] = -a[i];
+        break;
+      case 7:
+        b[i] = a[i] * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(1e-30L));
+        break;
+      case 8:
+        b[i] = U::unchecked(Quaternion<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0});
+        break;
+      default:
+        continue;
+    }
+    ++special;
+  }
+  hamilton::batch::slerp<T>(a, b, t, out);
+  int mismatches = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const U want = hamilton::slerp(a[i], b[i], t[i]);
+    const bool same = std::memcmp(&want, &out[i], sizeof want) == 0;
+    if (!same) {
+      ++mismatches;
+      INFO("element " << i << ": a " << a[i] << " b " << b[i] << " t " << t[i] << " batch "
+                      << out[i] << " slerp " << want);
+      CHECK(same);
+    }
+  }
+  CHECK(mismatches == 0);
+  CHECK(special > 100);  // the special inputs really were exercised
+  // In place: out may be a (or b).
+  std::vector<U> in_place = a;
+  hamilton::batch::slerp<T>(in_place, b, t, in_place);
+  CHECK(std::memcmp(in_place.data(), out.data(), n * sizeof(U)) == 0);
+  // Spans of different lengths: only the common length is written.
+  std::vector<U> short_out(5, U{});
+  hamilton::batch::slerp<T>(a, b, std::span<const T>(t).first(3), short_out);
+  CHECK(std::memcmp(short_out.data(), out.data(), 3 * sizeof(U)) == 0);
+  CHECK(short_out[3] == U{});
+  CHECK(short_out[4] == U{});
 }

@@ -1,7 +1,9 @@
-// HAMILTON_ASSERT: documented preconditions are checked through the one macro, a user's
-// definition replaces the default, and after a failed check every function still returns
-// its documented, defined result. This file defines the macro before including hamilton,
-// as a user would, to count the failures instead of aborting.
+// hamilton/config.hpp's HAMILTON_ASSERT: documented preconditions are checked through the
+// one macro, a user's definition replaces the default, and after a failed check every
+// function still returns its documented, defined result. This file defines the macro
+// before including hamilton, as a user would, to count the failures instead of aborting;
+// the degenerate-input rows that count failed preconditions (docs/degenerate-input.md)
+// are here for that reason.
 #include <cmath>
 #include <span>
 #include <string>
@@ -16,6 +18,7 @@ std::string last;
 
 #include <hamilton/hamilton.hpp>
 
+#include "bad_input_support.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix3;
@@ -32,6 +35,8 @@ int failures_of(F f) {
   f();
   return failures;
 }
+// The degenerate-input rows below (B61, B75, B76) name the last message assert_last.
+const std::string& assert_last = last;
 }  // namespace
 
 TEST_CASE("indices past the dimension are reported and read the last entry", "[preconditions]") {
@@ -113,3 +118,98 @@ TEST_CASE("average reports bad weights and still returns its documented result",
 // with the user's macro (which is not itself constexpr when it fires).
 static_assert(Vector3<double>{1, 2, 3}[2] == 3);
 static_assert(Matrix3<double>::identity()(2, 2) == 1);
+
+// ---------------------------------------------------------------------------------------
+// Degenerate input: rows of the table in docs/degenerate-input.md (tests/bad_input_support.hpp).
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE("B61: average with a NaN or infinite weight is all NaN, and reported",
+                   "[bad_input][B61]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U qs[] = {some_rotation<T>(), rz90<T>()};
+  for (const T bad : {nan_v<T>(), inf_v<T>()}) {
+    const T w[] = {1, bad};
+    U got;
+    INFO("weight " << bad);
+    // Reported once (finite), and NaN: the check is !(w >= 0) && finite, since !(w < 0)
+    // holds for NaN.
+    CHECK(failures_of([&] { got = hamilton::average<T>(qs, w); }) == 1);
+    CHECK(assert_last == "average: weights must be finite");
+    CHECK(all_nan(got));
+  }
+  // -inf is reported twice (negative, not finite) and is NaN too.
+  const T w[] = {-inf_v<T>(), 1};
+  U got;
+  CHECK(failures_of([&] { got = hamilton::average<T>(qs, w); }) == 2);
+  CHECK(all_nan(got));
+}
+
+TEST_CASE("B75: an index past the dimension fails HAMILTON_ASSERT and reads the last entry",
+          "[bad_input][B75]") {
+  const Vector3<double> v{1, 2, 3};
+  double got = 0;
+  CHECK(failures_of([&] { got = v[3]; }) == 1);
+  CHECK(assert_last == "Vector3 index out of range");
+  CHECK(got == 3);
+  const Vector2<float> u{4, 5};
+  float gf = 0;
+  CHECK(failures_of([&] { gf = u[9]; }) == 1);
+  CHECK(assert_last == "Vector2 index out of range");
+  CHECK(gf == 5);
+  const Matrix3<double> m(1, 2, 3, 4, 5, 6, 7, 8, 9);
+  CHECK(failures_of([&] { got = m(5, 0); }) == 1);
+  CHECK(assert_last == "Matrix3 index out of range");
+  CHECK(got == 7);
+  CHECK(failures_of([&] { got = m(1, 3); }) == 1);
+  CHECK(got == 6);
+  Vector3<double> line;
+  CHECK(failures_of([&] { line = m.row(3); }) == 1);
+  CHECK(line == Vector3<double>{7, 8, 9});
+  CHECK(failures_of([&] { line = m.col(8); }) == 1);
+  CHECK(line == Vector3<double>{3, 6, 9});
+  const Matrix2<double> m2(1, 2, 3, 4);
+  CHECK(failures_of([&] { got = m2(0, 2); }) == 1);
+  CHECK(assert_last == "Matrix2 index out of range");
+  CHECK(got == 2);
+  Matrix4<double> m4 = Matrix4<double>::identity();
+  CHECK(failures_of([&] { got = m4(4, 0); }) == 1);
+  CHECK(assert_last == "Matrix4 index out of range");
+  CHECK(got == 0);                                 // row 3, column 0
+  CHECK(failures_of([&] { m4(9, 9) = 6; }) == 2);  // one failure per index
+  CHECK(m4(3, 3) == 6);
+  // In range: nothing reported.
+  CHECK(failures_of([&] { got = v[2] + m(2, 2) + m2(1, 1) + m4(3, 3) + m.row(2)[0]; }) == 0);
+  CHECK(got == 3 + 9 + 4 + 6 + 7);
+}
+
+TEST_CASE("B76: average with a negative weight or a wrong weight count fails HAMILTON_ASSERT",
+          "[bad_input][B76]") {
+  using U = UnitQuaternion<double>;
+  const U qs[] = {U::from_axis_angle(Vector3<double>{0, 0, 1}, 0.2),
+                  U::from_axis_angle(Vector3<double>{0, 0, 1}, 1.0)};
+  U got;
+  // Too few weights: reported; the missing weight counts as 1.
+  const double one[] = {1.0};
+  CHECK(failures_of([&] { got = hamilton::average<double>(qs, one); }) == 1);
+  CHECK(assert_last == "average: as many weights as rotations");
+  CHECK(got == hamilton::average<double>(qs));
+  // Too many weights: reported once; the extra ones are not read (not even checked).
+  const double three[] = {1.0, 3.0, -2.0};
+  const double two[] = {1.0, 3.0};
+  CHECK(failures_of([&] { got = hamilton::average<double>(qs, three); }) == 1);
+  CHECK(assert_last == "average: as many weights as rotations");
+  CHECK(got == hamilton::average<double>(qs, two));
+  const double with_nan[] = {1.0, 3.0, nan_v<double>()};
+  CHECK(failures_of([&] { got = hamilton::average<double>(qs, with_nan); }) == 1);
+  CHECK(got == hamilton::average<double>(qs, two));
+  // A negative weight: reported; used as given. For two rotations about z with weights
+  // 1 and -1/4 the matrix sum w q q^T has its largest eigenvector about z, unit.
+  const double negative[] = {1.0, -0.25};
+  CHECK(failures_of([&] { got = hamilton::average<double>(qs, negative); }) == 1);
+  CHECK(assert_last == "average: negative weight");
+  CHECK(unit_error(got) <= 2 * eps<double>);
+  CHECK(got.x() == 0);
+  CHECK(got.y() == 0);
+}

@@ -1,6 +1,7 @@
-// Euler and fixed angles: all 24 conventions against explicit products of elementary
-// rotation matrices, round trips with canonical ranges, the gimbal lock and its
-// neighbourhood, and a table of SciPy 1.10 results (tests/data/).
+// hamilton/euler.hpp: Euler and fixed angles, all 24 conventions against explicit
+// products of elementary rotation matrices, round trips with canonical ranges, the gimbal
+// lock and its neighbourhood, a table of SciPy 1.10 results (tests/data/), and the
+// degenerate input (rows of docs/degenerate-input.md).
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <hamilton/euler.hpp>
 #include <hamilton/io.hpp>
 
+#include "bad_input_support.hpp"
 #include "representation_properties.hpp"
 #include "support.hpp"
 
@@ -326,4 +328,129 @@ TEMPLATE_TEST_CASE("Euler angles in all 24 conventions have the properties of a 
           salt++, 300);
     }
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Degenerate input: rows of the table in docs/degenerate-input.md (tests/bad_input_support.hpp).
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE(
+    "B34: to_euler at gimbal lock, Tait-Bryan: third angle 0, the first takes the coupled rotation",
+    "[bad_input][B34]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const L half_pi = pi_l / 2;
+  // Rz(pi/2) Ry(pi/2) = (1/2, -1/2, 1/2, 1/2): intrinsic ZYX (a, pi/2, c) is
+  // Rz(a - c) Ry(pi/2), so with c = 0 the yaw is pi/2; as extrinsic XYZ (x, pi/2, z) it is
+  // Rz(z - x) Ry(pi/2), so with z = 0, x = -pi/2.
+  const U up = U::unchecked({T(0.5), T(-0.5), T(0.5), T(0.5)});
+  const Vector3<T> zyx = to_euler(up, EulerAxes::ZYX, EulerFrame::intrinsic);
+  CHECK(vdiff(zyx, half_pi, half_pi, 0) <= eps<T>);
+  CHECK(zyx[2] == 0);
+  const Vector3<T> xyz = to_euler(up, EulerAxes::XYZ, EulerFrame::extrinsic);
+  CHECK(vdiff(xyz, -half_pi, half_pi, 0) <= eps<T>);
+  CHECK(xyz[2] == 0);
+  // Rz(pi/2) Ry(-pi/2) = (1/2, 1/2, -1/2, 1/2): Rz(a + c) Ry(-pi/2), yaw pi/2.
+  const U down = U::unchecked({T(0.5), T(0.5), T(-0.5), T(0.5)});
+  const Vector3<T> zyx_down = to_euler(down, EulerAxes::ZYX, EulerFrame::intrinsic);
+  CHECK(vdiff(zyx_down, half_pi, -half_pi, 0) <= eps<T>);
+  CHECK(zyx_down[2] == 0);
+  // Every Tait-Bryan sequence and frame, locked in floating point (middle angle the
+  // rounded pi/2): third angle exactly 0, middle at the lock, and the angles give back q.
+  for (const EulerAxes seq : tait_bryan) {
+    for (const EulerFrame frame : frames) {
+      for (const T sign : {T(1), T(-1)}) {
+        const T middle = sign * static_cast<T>(half_pi);
+        const U q = from_euler<T>(Vector3<T>{T(0.7), middle, T(-0.4)}, seq, frame);
+        const Vector3<T> e = to_euler(q, seq, frame);
+        INFO("sequence " << static_cast<int>(seq) << " frame " << static_cast<int>(frame) << ": "
+                         << e);
+        CHECK(e[2] == 0);
+        CHECK(std::fabs(e[1] - sign * half_pi) <= 2 * eps<T>);
+        CHECK(rotation_diff(from_euler<T>(e, seq, frame), q) <= 8 * eps<T>);
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("B35: to_euler at gimbal lock, proper Euler (middle 0 or pi): third angle 0",
+                   "[bad_input][B35]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const L half_pi = pi_l / 2;
+  const T h = static_cast<T>(h_l);
+  // Rz(pi/2): ZYZ (pi/2, 0, 0) in both frames.
+  const U z90 = U::unchecked({h, 0, 0, h});
+  CHECK(vdiff(to_euler(z90, EulerAxes::ZYZ, EulerFrame::intrinsic), half_pi, 0, 0) <= eps<T>);
+  CHECK(vdiff(to_euler(z90, EulerAxes::ZYZ, EulerFrame::extrinsic), half_pi, 0, 0) <= eps<T>);
+  CHECK(to_euler(U::identity(), EulerAxes::ZYZ, EulerFrame::intrinsic) == Vector3<T>{});
+  CHECK(to_euler(U::identity(), EulerAxes::ZYX, EulerFrame::extrinsic) == Vector3<T>{});
+  // Rz(pi/2) Ry(pi) = (0, -h, h, 0): intrinsic ZYZ (a, pi, c) = Rz(a - c) Ry(pi), so
+  // (pi/2, pi, 0); extrinsic ZYZ (a, pi, c) = Rz(c - a) Ry(pi), so (-pi/2, pi, 0).
+  const U flip = U::unchecked({0, -h, h, 0});
+  const Vector3<T> in = to_euler(flip, EulerAxes::ZYZ, EulerFrame::intrinsic);
+  const Vector3<T> ex = to_euler(flip, EulerAxes::ZYZ, EulerFrame::extrinsic);
+  CHECK(vdiff(in, half_pi, pi_l, 0) <= 2 * eps<T>);
+  CHECK(vdiff(ex, -half_pi, pi_l, 0) <= 2 * eps<T>);
+  CHECK(in[2] == 0);
+  CHECK(ex[2] == 0);
+  for (const EulerAxes seq : proper_euler) {
+    for (const EulerFrame frame : frames) {
+      for (const L middle : {0.0L, pi_l}) {
+        const U q = from_euler<T>(Vector3<T>{T(0.7), static_cast<T>(middle), T(-0.4)}, seq, frame);
+        const Vector3<T> e = to_euler(q, seq, frame);
+        INFO("sequence " << static_cast<int>(seq) << " frame " << static_cast<int>(frame) << ": "
+                         << e);
+        CHECK(e[2] == 0);
+        CHECK(std::fabs(e[1] - middle) <= 2 * eps<T>);
+        CHECK(rotation_diff(from_euler<T>(e, seq, frame), q) <= 8 * eps<T>);
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE(
+    "B36: Euler angles with NaN: to_euler of NaN and from_euler of NaN or inf are all NaN",
+    "[bad_input][B36]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U nan_q = U::from_wxyz(nan_v<T>(), 0, 0, 0);
+  for (const EulerAxes seq :
+       {EulerAxes::XYZ, EulerAxes::ZYX, EulerAxes::YZX, EulerAxes::ZYZ, EulerAxes::XZX}) {
+    for (const EulerFrame frame : frames) {
+      INFO("sequence " << static_cast<int>(seq) << " frame " << static_cast<int>(frame));
+      CHECK(all_nan(to_euler(nan_q, seq, frame)));
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (const T bad : {nan_v<T>(), inf_v<T>(), -inf_v<T>()}) {
+          Vector3<T> angles{T(0.1), T(0.2), T(0.3)};
+          angles[i] = bad;
+          CHECK(all_nan(from_euler<T>(angles, seq, frame)));
+        }
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("B37: from_euler with a huge angle reduces it exactly", "[bad_input][B37]",
+                   float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const T a = huge<T>();
+  // cos and sin of a / 2 (exact) in long double rounded to T, as in B14; the other two
+  // factors are the identity, so the product adds no rounding.
+  const L half = static_cast<L>(a) / 2;
+  const T c = static_cast<T>(std::cos(half)), s = static_cast<T>(std::sin(half));
+  const U yaw = from_euler<T>(Vector3<T>{a, 0, 0}, EulerAxes::ZYX, EulerFrame::intrinsic);
+  INFO("Rz(huge) " << yaw << ", want w " << c << ", z " << s);
+  CHECK(test::ulp_distance(yaw.w(), c) <= 1);
+  CHECK(yaw.x() == 0);
+  CHECK(yaw.y() == 0);
+  CHECK(test::ulp_distance(yaw.z(), s) <= 1);
+  const U roll = from_euler<T>(Vector3<T>{0, 0, a}, EulerAxes::ZYX, EulerFrame::intrinsic);
+  INFO("Rx(huge) " << roll << ", want w " << c << ", x " << s);
+  CHECK(test::ulp_distance(roll.w(), c) <= 1);
+  CHECK(test::ulp_distance(roll.x(), s) <= 1);
+  CHECK(roll.y() == 0);
+  CHECK(roll.z() == 0);
 }

@@ -1,6 +1,7 @@
-// slerp, slerp_long, nlerp, angular_distance, average, squad and random rotations,
-// against long-double closed forms, the pow form (b a^-1)^t a, Eigen's eigensolver and a
-// statistical test of uniformity.
+// hamilton/interpolation.hpp: slerp, slerp_long, nlerp, angular_distance, squad and
+// random rotations, against long-double closed forms, the pow form (b a^-1)^t a and a
+// statistical test of uniformity; and the degenerate input (rows of
+// docs/degenerate-input.md).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/io.hpp>
 
+#include "bad_input_support.hpp"
 #include "support.hpp"
 
 using hamilton::Quaternion;
@@ -308,61 +310,6 @@ TEMPLATE_TEST_CASE("angular_distance is the rotation angle of a^-1 b, accurate f
   CHECK(hamilton::angular_distance(U{}, U{}) == 0);
 }
 
-TEMPLATE_TEST_CASE("average is Markley's eigenvector and ignores signs", "[interpolation]", float,
-                   double, long double) {
-  using T = TestType;
-  using U = UnitQuaternion<T>;
-  auto g = test::rng(64);
-  std::uniform_real_distribution<T> wdist(T(0.1), T(2));
-  for (int n = 0; n < 300; ++n) {
-    const U centre = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-    std::vector<U> qs;
-    std::vector<T> ws;
-    const int count = 2 + n % 30;
-    for (int i = 0; i < count; ++i) {
-      U q = centre *
-            from_rotation_vector<T>(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
-      if (i % 3 == 0) q = -q;  // signs must not matter
-      qs.push_back(q);
-      ws.push_back(wdist(g));
-    }
-    const U avg = hamilton::average<T>(qs, ws);
-    // Reference: Eigen's self-adjoint eigensolver on M = sum w q q^T, in long double.
-    Eigen::Matrix<long double, 4, 4> m = Eigen::Matrix<long double, 4, 4>::Zero();
-    for (std::size_t i = 0; i < qs.size(); ++i) {
-      const Eigen::Matrix<long double, 4, 1> v(qs[i].w(), qs[i].x(), qs[i].y(), qs[i].z());
-      m += static_cast<long double>(ws[i]) * v * v.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<long double, 4, 4>> es(m);
-    const Eigen::Matrix<long double, 4, 1> top = es.eigenvectors().col(3);
-    const U want = U::from_wxyz(static_cast<T>(top(0)), static_cast<T>(top(1)),
-                                static_cast<T>(top(2)), static_cast<T>(top(3)));
-    CHECK(rotation_diff(avg, want) <= 64 * test::eps<T>);
-    CHECK(avg.w() >= 0);
-    // Flipping every sign changes nothing.
-    std::vector<U> flipped;
-    for (const U& q : qs) flipped.push_back(-q);
-    CHECK(rotation_diff(hamilton::average<T>(flipped, ws), avg) <= 8 * test::eps<T>);
-  }
-  // Closed forms: one rotation; two rotations average to slerp's midpoint (the chordal
-  // mean of two is the normalised sum); equal weights == no weights.
-  const U a = test::random_unit_quaternion<UnitQuaternion<T>>(g),
-          b = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-  const std::array<U, 1> one{a};
-  CHECK(rotation_diff(hamilton::average<T>(one), a) <= 2 * test::eps<T>);
-  const std::array<U, 2> two{a, b};
-  CHECK(rotation_diff(hamilton::average<T>(two), hamilton::slerp(a, b, T(0.5))) <=
-        16 * test::eps<T>);
-  const std::array<T, 2> w2{T(3), T(3)};
-  CHECK(rotation_diff(hamilton::average<T>(two, w2), hamilton::average<T>(two)) <=
-        8 * test::eps<T>);
-  const std::array<T, 2> w10{T(1), T(0)};
-  CHECK(rotation_diff(hamilton::average<T>(two, w10), a) <= 4 * test::eps<T>);
-  CHECK(hamilton::average<T>(std::span<const U>{}) == U::identity());  // documented
-  const std::array<T, 2> w00{T(0), T(0)};
-  CHECK(hamilton::average<T>(two, w00) == U::identity());
-}
-
 TEST_CASE("random rotations are uniform: the angle has density (1 - cos t) / pi",
           "[interpolation]") {
   // Kolmogorov-Smirnov against F(t) = (t - sin t) / pi with N = 100000 draws from a fixed
@@ -432,85 +379,6 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
   }
   CHECK(hamilton::squad_spline(std::span<const U>{}, T(1)) == U::identity());
   CHECK(hamilton::squad_spline(ks, T(-1)) == keys[0]);
-}
-
-// batch::slerp is slerp, element for element and bit for bit (this target is built with
-// -ffp-contract=off, as the header's comment requires for that), over a length that is
-// no multiple of any register width, with every input the vector kernel hands back to
-// slerp mixed in at random positions: the ends, t outside [0, 1], NaN t, b = a, b = -a,
-// gaps too small for the plain norm, NaN components.
-TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs included",
-                   "[interpolation][batch]", float, double, long double) {
-  using T = TestType;
-  using U = UnitQuaternion<T>;
-  auto g = test::rng(70);
-  std::uniform_real_distribution<double> tdist(0.0, 1.0);
-  std::uniform_int_distribution<int> kind(0, 15);
-  const std::size_t n = 1037;
-  std::vector<U> a(n), b(n), out(n);
-  std::vector<T> t(n);
-  int special = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    a[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-    b[i] = test::random_unit_quaternion<UnitQuaternion<T>>(g);
-    t[i] = static_cast<T>(tdist(g));
-    switch (kind(g)) {
-      case 0:
-        t[i] = T(0);
-        break;
-      case 1:
-        t[i] = T(1);
-        break;
-      case 2:
-        t[i] = T(-0.5);
-        break;
-      case 3:
-        t[i] = T(1.5);
-        break;
-      case 4:
-        t[i] = std::numeric_limits<T>::quiet_NaN();
-        break;
-      case 5:
-        b[i] = a[i];
-        break;
-      case 6:
-        b[i] = -a[i];
-        break;
-      case 7:
-        b[i] = a[i] * U::from_axis_angle(Vector3<T>{0, 0, 1}, static_cast<T>(1e-30L));
-        break;
-      case 8:
-        b[i] = U::unchecked(Quaternion<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0});
-        break;
-      default:
-        continue;
-    }
-    ++special;
-  }
-  hamilton::batch::slerp<T>(a, b, t, out);
-  int mismatches = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const U want = hamilton::slerp(a[i], b[i], t[i]);
-    const bool same = std::memcmp(&want, &out[i], sizeof want) == 0;
-    if (!same) {
-      ++mismatches;
-      INFO("element " << i << ": a " << a[i] << " b " << b[i] << " t " << t[i] << " batch "
-                      << out[i] << " slerp " << want);
-      CHECK(same);
-    }
-  }
-  CHECK(mismatches == 0);
-  CHECK(special > 100);  // the special inputs really were exercised
-  // In place: out may be a (or b).
-  std::vector<U> in_place = a;
-  hamilton::batch::slerp<T>(in_place, b, t, in_place);
-  CHECK(std::memcmp(in_place.data(), out.data(), n * sizeof(U)) == 0);
-  // Spans of different lengths: only the common length is written.
-  std::vector<U> short_out(5, U{});
-  hamilton::batch::slerp<T>(a, b, std::span<const T>(t).first(3), short_out);
-  CHECK(std::memcmp(short_out.data(), out.data(), 3 * sizeof(U)) == 0);
-  CHECK(short_out[3] == U{});
-  CHECK(short_out[4] == U{});
 }
 
 // slerp at compile time against run time. For float and double with 0 < t < 1 slerp is
@@ -606,4 +474,238 @@ TEMPLATE_TEST_CASE("slerp for 0 < t < 1 is the same at compile time as at run ti
       CHECK(max_component_diff(ct.long_outside[i], run_time.long_outside[i]) <= bound);
     }
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Degenerate input: rows of the table in docs/degenerate-input.md (tests/bad_input_support.hpp).
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE("B51: interpolating between identical rotations gives that rotation for every t",
+                   "[bad_input][B51]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const std::vector<T> inside = interior_ts<T>();
+  REQUIRE(inside.front() == denorm_v<T>);
+  REQUIRE(inside.back() == 1 - eps<T> / 2);
+  auto g = test::rng(5101);
+  std::uniform_real_distribution<T> wide(T(-1000), T(1000)), unit(T(-1), T(1));
+  L worst_slerp = 0, worst_long = 0, worst_nlerp = 0;
+  for (int n = 0; n < 20; ++n) {
+    const U a = n == 0 ? some_rotation<T>() : test::random_unit_quaternion<U>(g);
+    INFO("a = " << a);
+    // slerp for 0 < t < 1: a itself, bit for bit.
+    std::size_t inexact = 0;
+    for (const T t : inside) inexact += !(hamilton::slerp(a, a, t) == a);
+    CHECK(inexact == 0);
+    // Elsewhere, and slerp_long everywhere: 2 ulp of each component; nlerp for |t| <= 1:
+    // 4 ulp.
+    std::vector<T> ts = {T(-1), T(-0.5), T(1.5), T(2), T(-7), T(1e6), T(-1e6)};
+    for (int k = 0; k < 50; ++k) ts.push_back(wide(g));
+    for (const T t : ts) worst_slerp = std::fmax(worst_slerp, qulps(hamilton::slerp(a, a, t), a));
+    for (int k = 0; k < 50; ++k) ts.push_back(unit(g));
+    for (std::size_t k = 0; k < inside.size(); k += 10) ts.push_back(inside[k]);
+    for (const T t : ts) {
+      worst_long = std::fmax(worst_long, qulps(hamilton::slerp_long(a, a, t), a));
+      if (std::fabs(t) <= 1)
+        worst_nlerp = std::fmax(worst_nlerp, qulps(hamilton::nlerp(a, a, t), a));
+      // nlerp's chord (1 - t) a + t a cancels: an error of about |t| eps for |t| > 1.
+      INFO("t = " << t);
+      CHECK(qdiff(hamilton::nlerp(a, a, t), a) <= eps<T> * std::fmax(1, std::fabs(t)));
+    }
+    CHECK(qdiff(hamilton::nlerp(a, a, T(1e6)), a) > 1e3 * eps<T>);  // the cancellation is real
+    CHECK(hamilton::angular_distance(a, a) == 0);
+  }
+  INFO("worst ulps: slerp outside (0, 1) " << worst_slerp << ", slerp_long " << worst_long
+                                           << ", nlerp for |t| <= 1 " << worst_nlerp);
+  CHECK(worst_slerp <= 2);
+  CHECK(worst_long <= 2);
+  CHECK(worst_nlerp <= 4);
+}
+
+TEMPLATE_TEST_CASE("B52: slerp and nlerp of a and -a give a for every t but 1, -a at t = 1",
+                   "[bad_input][B52]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U a = some_rotation<T>();
+  for (const T t : {T(0.3), T(0.5), T(-1), T(2)}) {
+    INFO("t = " << t);
+    CHECK(qdiff(hamilton::slerp(a, -a, t), a) <= eps<T>);
+    CHECK(qdiff(hamilton::nlerp(a, -a, t), a) <= eps<T>);
+  }
+  // 0 <= t < 1: a itself, bit for bit, for a and for random rotations.
+  auto g = test::rng(5200);
+  std::vector<T> ts = interior_ts<T>();
+  ts.push_back(T(0));
+  for (int n = 0; n < 20; ++n) {
+    const U q = n == 0 ? a : test::random_unit_quaternion<U>(g);
+    std::size_t inexact = 0;
+    for (const T t : ts) inexact += !(hamilton::slerp(q, -q, t) == q);
+    INFO("q = " << q);
+    CHECK(inexact == 0);
+  }
+  CHECK(hamilton::slerp(a, -a, T(1)) == -a);
+  CHECK(hamilton::nlerp(a, -a, T(1)) == -a);
+  CHECK(hamilton::angular_distance(a, -a) == 0);
+}
+
+TEMPLATE_TEST_CASE("B53: slerp_long of a and -a follows the arc through a i", "[bad_input][B53]",
+                   float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  // From 1 to -1: cos(t pi) + i sin(t pi).
+  CHECK(qdiff(hamilton::slerp_long(U::identity(), -U::identity(), T(0.5)), 0, 1, 0, 0) <= eps<T>);
+  CHECK(qdiff(hamilton::slerp_long(U::identity(), -U::identity(), T(0.25)), h_l, h_l, 0, 0) <=
+        eps<T>);
+  // From a: a (cos(t pi) + i sin(t pi)), at t = 1/2 the product a i.
+  const U a = some_rotation<T>();
+  const Quaternion<T> ai = a.quaternion() * Quaternion<T>{0, 1, 0, 0};
+  CHECK(qdiff(hamilton::slerp_long(a, -a, T(0.5)), ai.w(), ai.x(), ai.y(), ai.z()) <= 2 * eps<T>);
+  CHECK(hamilton::slerp_long(a, -a, T(1)) == -a);
+}
+
+TEMPLATE_TEST_CASE(
+    "B54: t outside [0, 1] extrapolates: slerp along the great circle, nlerp along the chord",
+    "[bad_input][B54]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U one = U::identity(), z90 = rz90<T>();
+  // slerp(1, Rz(90), t) = Rz(90 t): t = 2 a half-turn, t = -1 Rz(-90).
+  CHECK(qdiff(hamilton::slerp(one, z90, T(2)), 0, 0, 0, 1) <= 2 * eps<T>);
+  CHECK(qdiff(hamilton::slerp(one, z90, T(-1)), h_l, 0, 0, -h_l) <= 2 * eps<T>);
+  CHECK(qdiff(hamilton::slerp_long(one, z90, T(3)), -h_l, 0, 0, h_l) <= 2 * eps<T>);
+  // nlerp: ((1 - t) 1 + t Rz(90)) normalised.
+  for (const L t : {2.0L, -1.0L}) {
+    const L w = (1 - t) + t * h_l, z = t * h_l, n = std::sqrt(w * w + z * z);
+    INFO("t = " << static_cast<double>(t));
+    CHECK(qdiff(hamilton::nlerp(one, z90, static_cast<T>(t)), w / n, 0, 0, z / n) <= 2 * eps<T>);
+  }
+}
+
+TEMPLATE_TEST_CASE(
+    "B55: slerp with a huge finite t (also t theta overflowing) stays unit on the circle",
+    "[bad_input][B55]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U one = U::identity(), z90 = rz90<T>();
+  for (const T t : {T(1e30), T(-1e30), max_v<T>, -max_v<T> / 3}) {
+    INFO("t = " << t);
+    for (const U& q : {hamilton::slerp(one, z90, t), hamilton::slerp_long(one, z90, t)}) {
+      CHECK(unit_error(q) <= 4 * eps<T>);
+      CHECK(q.x() == 0);
+      CHECK(q.y() == 0);
+    }
+  }
+  // t theta overflowing (theta > 1, |t| > max / theta): the phase is t mod 2 pi / theta.
+  // Exactly known: from 1 to i, theta = atan2(1, 0) = pi/2 rounded, so the period is 4 in
+  // T as in fact, and slerp_long from 1 to -1, theta = pi, period 2. Every t this large is
+  // a multiple of 4, a whole number of periods: the result is 1.
+  const U i = U::unchecked({0, 1, 0, 0});
+  for (const T t : {max_v<T>, -max_v<T>, max_v<T> / T(1.25)}) {
+    INFO("t = " << t);
+    CHECK(hamilton::slerp(one, i, t) == one);
+    CHECK(hamilton::slerp_long(one, i, t) == one);
+    CHECK(hamilton::slerp_long(one, -one, t) == one);
+  }
+  // Other angles, from 1 to b = (cos phi, 0, 0, sin phi): slerp's theta is
+  // atan2(sin phi, cos phi) of b's components as stored (its p is exactly (0, 0, 0, sin
+  // phi) for a = 1), taken here from std::atan2 in T, because at this size the last bit of
+  // the period P = 2 pi / theta decides the phase. The reference: r = fmod(t, P), exact,
+  // and cos, sin of r theta in long double. slerp rounds r theta (< 2 pi) to T, 2 eps of
+  // phase at most; cos, sin, the quotient by sin phi and the normalisation 3 eps more.
+  const T two_pi = static_cast<T>(2 * pi_l);
+  for (const L phi : {1.2L, 1.4L, 1.5L, 2.0L, 2.5L, 3.0L}) {
+    const U b = U::unchecked({static_cast<T>(std::cos(phi)), 0, 0, static_cast<T>(std::sin(phi))});
+    const T theta = std::atan2(b.z(), b.w());
+    const T period = two_pi / theta;
+    for (const T t : {max_v<T>, -max_v<T>, static_cast<T>(0.9L * max_v<T>),
+                      static_cast<T>(-0.95L * max_v<T>)}) {
+      REQUIRE(std::fabs(static_cast<L>(t) * theta) > max_v<T>);  // t theta overflows
+      const L x = static_cast<L>(std::fmod(t, period)) * theta;
+      const U q = phi < pi_l / 2 ? hamilton::slerp(one, b, t) : hamilton::slerp_long(one, b, t);
+      INFO("phi " << static_cast<double>(phi) << ", t " << t << ": " << q << ", want phase "
+                  << static_cast<double>(x));
+      CHECK(qdiff(q, std::cos(x), 0, 0, std::sin(x)) <= 5 * eps<T>);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("B56: slerp of rotations a subnormal distance apart is the normalised chord",
+                   "[bad_input][B56]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  // |b - a|^2 below min/eps: a + t (b - a), normalised; here (1, t tiny, 0, 0).
+  const T tiny = runtime(std::is_same_v<T, float> ? T(1e-20f) : T(1e-160));
+  const U a = U::identity(), b = U::unchecked({1, tiny, 0, 0});
+  for (const T t : {T(0.25), T(0.5), T(0.9)}) {
+    INFO("t = " << t);
+    const U q = hamilton::slerp(a, b, t);
+    CHECK(q.w() == 1);
+    CHECK(std::fabs(q.x() - static_cast<L>(t) * tiny) <= eps<T> * t * tiny);
+    CHECK(q.y() == 0);
+    CHECK(q.z() == 0);
+  }
+}
+
+TEMPLATE_TEST_CASE("B57: slerp, slerp_long and nlerp with a NaN or infinite t are all NaN",
+                   "[bad_input][B57]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U a = some_rotation<T>(), b = rz90<T>();
+  for (const T t : {nan_v<T>(), inf_v<T>(), -inf_v<T>()}) {
+    INFO("t = " << t);
+    for (const U& other : {b, a, -a}) {
+      CHECK(all_nan(hamilton::slerp(a, other, t)));
+      CHECK(all_nan(hamilton::slerp_long(a, other, t)));
+      CHECK(all_nan(hamilton::nlerp(a, other, t)));
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("B58: interpolating with a NaN rotation is NaN, except at t = 0 and 1",
+                   "[bad_input][B58]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const U a = rz90<T>(), n = U::from_wxyz(nan_v<T>(), 0, 0, 0);
+  for (const T t : {T(0.5), T(2), T(-0.5)}) {
+    INFO("t = " << t);
+    CHECK(all_nan(hamilton::slerp(a, n, t)));
+    CHECK(all_nan(hamilton::slerp(n, a, t)));
+    CHECK(all_nan(hamilton::slerp_long(a, n, t)));
+    CHECK(all_nan(hamilton::nlerp(n, a, t)));
+  }
+  // The ends return the inputs as given, without looking at the other one.
+  CHECK(hamilton::slerp(a, n, T(0)) == a);
+  CHECK(hamilton::slerp(n, a, T(1)) == a);
+  CHECK(hamilton::nlerp(a, n, T(0)) == a);
+  CHECK(hamilton::slerp_long(n, a, T(1)) == a);
+  CHECK(std::isnan(hamilton::angular_distance(a, n)));
+  CHECK_FALSE(hamilton::is_same_rotation(a, n));
+  CHECK_FALSE(hamilton::is_same_rotation(n, n));
+}
+
+TEMPLATE_TEST_CASE("B74: squad_spline with no keys is 1; u outside [0, n - 1] or NaN is clamped",
+                   "[bad_input][B74]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  CHECK(hamilton::squad_spline(std::span<const U>{}, T(0.5)) == U::identity());
+  // The sheets: keys[0] . keys[1] < 0, so the path takes -keys[1] = Rz(90); then
+  // Rz(90) . keys[2] = -1.4 cos 45 < 0, so it arrives at -keys[2] = (0.6, 0, 0, 0.8), although
+  // keys[1] . keys[2] > 0 (a sign taken pairwise, not along the chain, would be wrong).
+  const U keys[] = {some_rotation<T>(), -rz90<T>(), U::unchecked({T(-0.6), 0, 0, T(-0.8)})};
+  CHECK(hamilton::squad_spline<T>(keys, T(-3)) == keys[0]);
+  CHECK(hamilton::squad_spline<T>(keys, -inf_v<T>()) == keys[0]);
+  CHECK(hamilton::squad_spline<T>(keys, T(0)) == keys[0]);
+  CHECK(hamilton::squad_spline<T>(keys, nan_v<T>()) == keys[0]);  // !(u > 0)
+  // From u = n - 1 on: the last key, on the sheet the path arrives on, and next to the
+  // path just before the end.
+  const U last = hamilton::squad_spline<T>(keys, T(7));
+  CHECK(last == -keys[2]);
+  CHECK(hamilton::squad_spline<T>(keys, T(2)) == last);
+  CHECK(hamilton::squad_spline<T>(keys, inf_v<T>()) == last);
+  const U before = hamilton::squad_spline<T>(keys, T(2) - T(1) / T(64));
+  INFO("the path at u = 2 - 1/64: " << before);
+  CHECK(hamilton::dot(before, last) > T(0.99));
+  const U one[] = {rz90<T>()};
+  CHECK(hamilton::squad_spline<T>(one, T(0.5)) == one[0]);
 }

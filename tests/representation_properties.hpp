@@ -128,6 +128,15 @@ void check_representation_properties(const char* name, To to, From from,
          std::isnan(back.z())));
 }
 
+/// A uniformly distributed unit vector (the vector part of random_ref_rotation,
+/// normalised).
+template <class T>
+hamilton::Vector3<T> random_unit(std::mt19937_64& g) {
+  const auto r = test::random_ref_rotation(g);
+  return hamilton::Vector3<T>{static_cast<T>(r.x), static_cast<T>(r.y), static_cast<T>(r.z)}
+      .normalized();
+}
+
 }  // namespace test
 
 #endif  // HAMILTON_TESTS_REPRESENTATION_PROPERTIES_HPP

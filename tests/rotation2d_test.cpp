@@ -1,4 +1,5 @@
-// hamilton/rotation2d.hpp and vector2.hpp: Rotation2D (unit complex numbers), Vector2, Matrix2.
+// hamilton/rotation2d.hpp and vector2.hpp: Rotation2D (unit complex numbers), Vector2,
+// Matrix2, and the degenerate input (rows of docs/degenerate-input.md).
 #include <cmath>
 #include <limits>
 #include <random>
@@ -7,6 +8,7 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/io.hpp>
 
+#include "bad_input_support.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix2;
@@ -106,4 +108,80 @@ TEST_CASE("Rotation2D converts to and from Eigen", "[rotation2d]") {
   CHECK((p - e * Eigen::Vector2d(1, 0)).norm() <= 4 * test::eps<double>);
   const Eigen::Matrix2d m = r.to_matrix();
   CHECK((m - e.toRotationMatrix()).norm() <= 4 * test::eps<double>);
+}
+
+// ---------------------------------------------------------------------------------------
+// Degenerate input: rows of the table in docs/degenerate-input.md (tests/bad_input_support.hpp).
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE(
+    "B69: Rotation2D from a zero complex number or a matrix with no rotational part is 1",
+    "[bad_input][B69]", float, double) {
+  using T = TestType;
+  using R = Rotation2D<T>;
+  using M2 = Matrix2<T>;
+  CHECK(R::from_complex(0, 0) == R::identity());
+  CHECK(R::from_complex(-T(0), -T(0)) == R::identity());
+  CHECK(R::from_matrix(M2{}) == R::identity());
+  CHECK(R::from_matrix(M2{1, 0, 0, -1}) == R::identity());  // a mirror
+  CHECK(R::from_matrix(M2{0, 1, 1, 0}) == R::identity());   // a mirror
+  STATIC_REQUIRE(R::from_matrix(M2{}) == R::identity());
+  // Singular with a rotational part: the nearest rotation.
+  CHECK(R::from_matrix(M2{1, 0, 0, 0}) == R::identity());
+  CHECK(R::from_matrix(M2{0, -1, 0, 0}) == R::unchecked(0, 1));
+}
+
+TEMPLATE_TEST_CASE("B70: Rotation2D from a NaN or infinite complex number or matrix is NaN",
+                   "[bad_input][B70]", float, double) {
+  using T = TestType;
+  using R = Rotation2D<T>;
+  using M2 = Matrix2<T>;
+  const T nan = nan_v<T>(), inf = inf_v<T>();
+  // A NaN real part beside a zero imaginary one: NaN (it was the identity: the larger of
+  // |re| and |im| is taken by a comparison that is false for NaN, which gave m = 0).
+  CHECK(all_nan(R::from_complex(nan, 0)));
+  CHECK(all_nan(R::from_complex(nan, -T(0))));
+  CHECK(all_nan(R::from_matrix(M2{nan, 0, 0, 1})));
+  // Every other NaN or infinite input: NaN.
+  CHECK(all_nan(R::from_complex(0, nan)));
+  CHECK(all_nan(R::from_complex(nan, 1)));
+  CHECK(all_nan(R::from_complex(1, nan)));
+  CHECK(all_nan(R::from_complex(inf, 0)));
+  CHECK(all_nan(R::from_complex(0, -inf)));
+  CHECK(all_nan(R::from_complex(nan, inf)));
+  CHECK(all_nan(R::from_matrix(M2{1, nan, 0, 1})));
+  CHECK(all_nan(R::from_matrix(M2{1, 0, inf, 1})));
+}
+
+TEMPLATE_TEST_CASE("B71: Rotation2D from huge or denormal complex numbers and matrices is unit",
+                   "[bad_input][B71]", float, double) {
+  using T = TestType;
+  using R = Rotation2D<T>;
+  using M2 = Matrix2<T>;
+  const T g = huge<T>();
+  const R a = R::from_complex(g, g);
+  CHECK(std::fabs(a.real() - h_l) <= eps<T>);
+  CHECK(std::fabs(a.imag() - h_l) <= eps<T>);
+  const T s = small_pow2<T>();
+  CHECK(R::from_complex(3 * s, 4 * s) == R::unchecked(T(3) / T(5), T(4) / T(5)));
+  CHECK(R::from_complex(-3 * s, 4 * s) == R::unchecked(-T(3) / T(5), T(4) / T(5)));
+  CHECK(R::from_matrix(M2{max_v<T>, 0, 0, max_v<T>}) == R::identity());  // halved first
+  CHECK(R::from_matrix(M2{0, -max_v<T>, max_v<T>, 0}) == R::unchecked(0, 1));
+  CHECK(R::from_matrix(M2{0, -2, 2, 0}) == R::unchecked(0, 1));
+}
+
+TEMPLATE_TEST_CASE(
+    "B72: Rotation2D from_angle and interpolate with NaN or inf are NaN; opposite turns ccw",
+    "[bad_input][B72]", float, double) {
+  using T = TestType;
+  using R = Rotation2D<T>;
+  CHECK(all_nan(R::from_angle(nan_v<T>())));
+  CHECK(all_nan(R::from_angle(inf_v<T>())));
+  CHECK(all_nan(hamilton::interpolate(R::identity(), R::from_angle(1), nan_v<T>())));
+  CHECK(all_nan(hamilton::interpolate(R::identity(), R::from_angle(1), inf_v<T>())));
+  // Exactly opposite: counter-clockwise, through i at t = 1/2.
+  const R half = hamilton::interpolate(R::identity(), R::unchecked(-1, 0), T(0.5));
+  CHECK(std::fabs(half.real()) <= eps<T>);
+  CHECK(half.imag() == 1);
 }

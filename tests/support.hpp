@@ -127,6 +127,23 @@ long double rotation_diff(const Q& a, const Q& b) {
   return std::fmin(plus, minus);
 }
 
+/// The largest component difference of q from the long-double reference r (q and -q
+/// differ). Works for any type with w(), x(), y(), z() (hamilton's quaternions).
+template <class Q>
+long double diff_to_ref(const Q& q, const RefQuat& r) {
+  return std::fmax(std::fmax(std::fabs(q.w() - r.w), std::fabs(q.x() - r.x)),
+                   std::fmax(std::fabs(q.y() - r.y), std::fabs(q.z() - r.z)));
+}
+
+/// The largest component difference of two quaternions, in long double (q and -q differ).
+template <class Q>
+long double qdiff(const Q& a, const Q& b) {
+  return std::fmax(std::fmax(std::fabs(static_cast<long double>(a.w()) - b.w()),
+                             std::fabs(static_cast<long double>(a.x()) - b.x())),
+                   std::fmax(std::fabs(static_cast<long double>(a.y()) - b.y()),
+                             std::fabs(static_cast<long double>(a.z()) - b.z())));
+}
+
 }  // namespace test
 
 #endif  // HAMILTON_TESTS_SUPPORT_HPP

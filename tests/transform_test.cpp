@@ -1,4 +1,5 @@
-// hamilton/transform.hpp: Transform (rigid motions, 4x4 matrices, Eigen::Isometry3).
+// hamilton/transform.hpp: Transform (rigid motions, 4x4 matrices, Eigen::Isometry3), and
+// the degenerate input (rows of docs/degenerate-input.md).
 #include <cmath>
 #include <limits>
 #include <random>
@@ -7,6 +8,7 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/io.hpp>
 
+#include "bad_input_support.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix4;
@@ -75,4 +77,43 @@ TEST_CASE("Transform converts to and from Eigen::Isometry3", "[transform]") {
     const Eigen::Matrix4d m = t.to_matrix();
     CHECK((m - iso.matrix()).norm() <= 8 * test::eps<double> * scale);
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Degenerate input: rows of the table in docs/degenerate-input.md (tests/bad_input_support.hpp).
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE(
+    "B73: Transform::from_matrix of a non-rigid 4x4 matrix: from_matrix of the block, t as given",
+    "[bad_input][B73]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  using M4 = Matrix4<T>;
+  // 2 Rz(90) with a projective bottom row (5, 0, 0, 7): Rz(90), t = (1, 2, 3).
+  M4 m;
+  m(0, 1) = -2;
+  m(1, 0) = 2;
+  m(2, 2) = 2;
+  m(0, 3) = 1;
+  m(1, 3) = 2;
+  m(2, 3) = 3;
+  m(3, 0) = 5;
+  m(3, 3) = 7;
+  const Transform<T> t = Transform<T>::from_matrix(m);
+  CHECK(qdiff(t.rotation(), h_l, 0, 0, h_l) <= 2 * eps<T>);
+  CHECK(t.translation() == Vector3<T>{1, 2, 3});
+  // The zero matrix: identity rotation, zero translation.
+  CHECK(Transform<T>::from_matrix(M4{}) == Transform<T>::identity());
+  // A reflected block: the rotation of -M (here diag(1, 1, -1) -> Rz(pi)).
+  M4 r = M4::identity();
+  r(2, 2) = -1;
+  CHECK(rotation_diff(Transform<T>::from_matrix(r).rotation(), U::unchecked({0, 0, 0, 1})) == 0);
+  // NaN in the block: NaN rotation, the translation still as given.
+  M4 n = M4::identity();
+  n(1, 1) = nan_v<T>();
+  n(0, 3) = 5;
+  const Transform<T> tn = Transform<T>::from_matrix(n);
+  CHECK(all_nan(tn.rotation()));
+  CHECK(tn.translation() == Vector3<T>{5, 0, 0});
 }
