@@ -15,7 +15,6 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/io.hpp>
 
-#include "representation_properties.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix3;
@@ -23,44 +22,6 @@ using hamilton::Quaternion;
 using hamilton::UnitQuaternion;
 using hamilton::Vector3;
 
-template class hamilton::UnitQuaternion<float>;
-template class hamilton::UnitQuaternion<double>;
-template class hamilton::UnitQuaternion<long double>;
-template class hamilton::Vector3<float>;
-template class hamilton::Vector3<double>;
-template class hamilton::Vector3<long double>;
-template class hamilton::Matrix3<float>;
-template class hamilton::Matrix3<double>;
-template class hamilton::Matrix3<long double>;
-
-namespace {
-
-template <class T>
-test::RefQuat to_ref(const UnitQuaternion<T>& q) {
-  return {q.w(), q.x(), q.y(), q.z()};
-}
-
-template <class T>
-long double max_abs_diff(const Matrix3<T>& a, const Matrix3<T>& b) {
-  return test::max_abs_diff_3x3(a, b);
-}
-
-template <class T>
-long double max_abs_diff(const Vector3<T>& a, const long double (&b)[3]) {
-  return std::fmax(std::fabs(a[0] - b[0]),
-                   std::fmax(std::fabs(a[1] - b[1]), std::fabs(a[2] - b[2])));
-}
-
-template <class T>
-Vector3<T> random_point(std::mt19937_64& g) {
-  std::uniform_real_distribution<T> d(T(-10), T(10));
-  return {d(g), d(g), d(g)};
-}
-
-using test::pi_l;
-
-using test::rotation_diff;
-}  // namespace
 // batch::compose and batch::rotate over structure-of-arrays views run the per-element
 // operations' arithmetic in SIMD lanes: equal bit for bit (this target is built with
 // -ffp-contract=off). 1037 elements: whole registers plus a scalar tail at every width.
