@@ -2,11 +2,12 @@
 """Polynomial coefficients for hamilton's trigonometry-free slerp (interpolation.hpp).
 
 Chebyshev interpolation in long double (numpy.longdouble, 64-bit significand on x86-64)
-of three functions on the ranges slerp needs, converted to monomials in u:
-  atan(r) / r   as P(u), u = r^2, r in [0, tan(pi/8)]
-  sin(x) / x    as S(u), u = x^2, x in [0, pi/2]
-  cos(x)        as C(u), u = x^2, x in [0, pi/2]
-Prints the C++ arrays of interpolation.hpp (lowest degree first; the degrees used there)
+of four functions on the ranges slerp needs, converted to monomials:
+  theta^2 / w       in w = |b' - a|^2 on [0, 2], theta = 2 asin(sqrt(w) / 2)  (angle2)
+  theta / sin theta in the same w                                          (inv_sinc)
+  sin(x) / x        in u = x^2, x in [0, pi/2]                             (sinc)
+  cos(x)            in u = x^2, x in [0, pi/2]                             (cos)
+Prints the C++ arrays of detail/slerp_tables.hpp (lowest degree first; the degrees used there)
 and the largest error of each polynomial as shipped: coefficients rounded to the target
 type and evaluated in it, on a dense grid.
 Run: /usr/bin/python3 tools/gen_slerp_polys.py
@@ -68,30 +69,44 @@ def estrin(coef, u):
     return estrin(coef[:m], u) + power * estrin(coef[m:], u)
 
 
-def over_root(fn):
-    """u -> fn(sqrt(u)) / sqrt(u), with its limit 1 at u = 0 (fn(0) = 0, fn'(0) = 1)."""
-    def f(u):
-        r = np.sqrt(u)
-        out = np.ones_like(u)
-        nz = r > 0
-        out[nz] = fn(r[nz]) / r[nz]
-        return out
-    return f
+def angle2_over_w(w):
+    """theta^2 / w, theta = 2 asin(sqrt(w) / 2) the angle between unit 4-vectors a chord
+    sqrt(w) apart (w = |b - a|^2 = 2 - 2 a.b); its limit 1 at w = 0."""
+    z = np.sqrt(w) / 2
+    out = np.ones_like(w)
+    nz = z > 0
+    out[nz] = (np.arcsin(z[nz]) / z[nz]) ** 2
+    return out
 
 
-atan_over_r = over_root(np.arctan)
-sin_over_x = over_root(np.sin)
+def theta_over_sin(w):
+    """theta / sin(theta) for the same theta (sin(theta) = sqrt(w (1 - w/4)))."""
+    z = np.sqrt(w) / 2
+    out = np.ones_like(w)
+    nz = z > 0
+    out[nz] = np.arcsin(z[nz]) / (z[nz] * np.sqrt(1 - z[nz] * z[nz]))
+    return out
 
 
 def cos_of_sqrt(u):
+    """cos(x) in u = x^2."""
     return np.cos(np.sqrt(u))
 
 
+def sin_over_x(u):
+    """sin(x) / x in u = x^2, its limit 1 at u = 0."""
+    x = np.sqrt(u)
+    out = np.ones_like(u)
+    nz = x > 0
+    out[nz] = np.sin(x[nz]) / x[nz]
+    return out
+
+
 def main():
-    tan_pi8 = np.tan(PI / 8)
-    # name, function, u range, degree for double, degree for float, error kind
-    jobs = [("atan", atan_over_r, tan_pi8 * tan_pi8, 11, 5, "relative"),
-            ("sinc", sin_over_x, (PI / 2) ** 2, 8, 4, "relative"),
+    # name, function, range of the variable, degree for double, degree for float, error kind
+    jobs = [("angle2", angle2_over_w, LD(2), 20, 9, "relative"),
+            ("inv_sinc", theta_over_sin, LD(2), 20, 9, "relative"),
+            ("sinc", sin_over_x, (PI / 2) ** 2, 8, 5, "relative"),
             ("cos", cos_of_sqrt, (PI / 2) ** 2, 8, 5, "absolute")]
     for ctype, dtype, pick, suffix in (("double", np.float64, 3, ""), ("float", np.float32, 4, "f")):
         print("struct SlerpPolys<%s>:" % ctype)

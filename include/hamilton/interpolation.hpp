@@ -28,19 +28,13 @@ namespace hamilton {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a,
                                                        const UnitQuaternion<T>& b, T t) noexcept {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    if (t > T(0) && t < T(1)) return detail::slerp_short_poly(a.quaternion(), b.quaternion(), t);
+  }
   if (t == T(0)) return a;
   if (t == T(1)) return b;
-  const Quaternion<T> qa = a.quaternion();
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (t > T(0) && t < T(1)) {
-      // The side of the double cover by a sign multiplication (a select, not a branch:
-      // for random inputs the sign is unpredictable); the same predicate as everywhere.
-      const T sign = dot(a, b) < T(0) ? T(-1) : T(1);
-      return detail::slerp_short_poly(qa, b.quaternion() * sign, t);
-    }
-  }
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
-  return detail::slerp_arc(qa, qb, t);
+  return detail::slerp_arc(a.quaternion(), qb, t);
 }
 
 /// Spherical linear interpolation along the arc actually given, from a to b as 4-vectors

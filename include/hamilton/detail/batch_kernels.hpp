@@ -1,5 +1,5 @@
 // hamilton/detail/batch_kernels.hpp - the SIMD machinery of batch.hpp: registers of
-// several scalars with their square root and transposition, the slerp tables broadcast to
+// several scalars with their transposition, the slerp tables broadcast to
 // registers, slerp over the lanes of a register, and the structure-of-arrays loop.
 #ifndef HAMILTON_DETAIL_BATCH_KERNELS_HPP
 #define HAMILTON_DETAIL_BATCH_KERNELS_HPP
@@ -22,8 +22,7 @@ namespace hamilton::detail {
 
 #if HAMILTON_SIMD
 
-// One SIMD register of T and its integer mask type, the one operation the extensions do
-// not provide, the square root (sqrtps/sqrtpd: correctly rounded, as std::sqrt), and the
+// One SIMD register of T, its integer mask type, and the
 // transposition between `width` quaternions in storage order and one register per
 // component (c[0] the x components, ..., c[3] the w components). Floats use 4 lanes
 // (SSE, also under AVX: the 8-lane transposition costs more than it gains here);
@@ -39,20 +38,6 @@ struct Pack {
   using I = std::conditional_t<sizeof(T) == sizeof(int), int, long long>;
   using M = Vec<I, width>;
   static_assert(sizeof(I) == sizeof(T));
-
-  // The compilers' builtins behind _mm_sqrt_ps/_pd and _mm256_sqrt_pd, which take these
-  // vector types directly: <immintrin.h> (36 000 preprocessed lines) is not needed.
-  static V sqrt(V v) noexcept {
-    if constexpr (sizeof(T) == sizeof(float)) {
-      return __builtin_ia32_sqrtps(v);
-    } else {
-#if defined(__AVX__)
-      return __builtin_ia32_sqrtpd256(v);
-#else
-      return __builtin_ia32_sqrtpd(v);
-#endif
-    }
-  }
 
   // With 4 lanes a 4 x 4 transposition (its own inverse); with 2 lanes each quaternion
   // fills two registers, (x, y) and (z, w).
@@ -105,15 +90,15 @@ struct SplatPolys {
     for (std::size_t i = 0; i < N; ++i) r[i] = V{} + c[i];
     return r;
   }
-  decltype(splat(SlerpPolys<T>::atan)) atan = splat(SlerpPolys<T>::atan);
+  decltype(splat(SlerpPolys<T>::angle2)) angle2 = splat(SlerpPolys<T>::angle2);
+  decltype(splat(SlerpPolys<T>::inv_sinc)) inv_sinc = splat(SlerpPolys<T>::inv_sinc);
   decltype(splat(SlerpPolys<T>::sinc)) sinc = splat(SlerpPolys<T>::sinc);
   decltype(splat(SlerpPolys<T>::cos)) cos = splat(SlerpPolys<T>::cos);
 };
 
 // slerp(a[i], b[i], t[i]) for the `width` elements from i: slerp_poly_core, one element
-// per lane. Lanes where that is not what slerp does (t not in (0, 1); |b' - a|^2 outside
-// the range where slerp takes the plain norm, which covers zero, tiny, NaN and inf) are
-// redone with slerp itself.
+// per lane. Lanes where that is not what slerp does (t not in (0, 1)) are redone with slerp
+// itself.
 template <class T>
 inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, const T* t,
                         UnitQuaternion<T>* out) noexcept {
@@ -139,13 +124,17 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
   V dv[4];
   for (int i = 0; i < 4; ++i)
     dv[i] = reinterpret_cast<V>(reinterpret_cast<M>(bv[i]) ^ flip) - av[i];
-  const V d2 = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2] + dv[3] * dv[3];  // as squared_norm()
+  const V w = (dv[0] * dv[0] + dv[1] * dv[1]) + (dv[2] * dv[2] + dv[3] * dv[3]);
   V q[4];
-  slerp_poly_core<T>(av, dv, P::sqrt(d2), d2, tv, *polys, P::sqrt, q);
+  slerp_poly_core<T>(
+      av, dv, w, tv, *polys,
+      [](M c, V x, V y) {
+        return reinterpret_cast<V>((c & reinterpret_cast<M>(x)) | (~c & reinterpret_cast<M>(y)));
+      },
+      q);
   P::store(out, q);
   // The rare lanes outside the kernel's domain, after the store (so that out may be a).
-  const M ok = (tv > T(0)) & (tv < T(1)) & (d2 >= lowest_safe_squared_norm<T>()) &
-               (d2 <= math::constants<T>::max());
+  const M ok = (tv > T(0)) & (tv < T(1));
   for (std::size_t l = 0; l < P::width; ++l) {
     if (ok[l] == 0) {
       out[l] =

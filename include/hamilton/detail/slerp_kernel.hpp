@@ -8,10 +8,11 @@
 #include <array>
 #include <bit>
 #include <cstddef>
+#include <cstring>
 #include <type_traits>
 
 #include "hamilton/config.hpp"
-#include "hamilton/detail/norm.hpp"
+#include "hamilton/detail/simd.hpp"
 #include "hamilton/detail/slerp_tables.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
@@ -109,60 +110,112 @@ HAMILTON_HOST_DEVICE constexpr V poly(const std::array<V, N>& c, V u) noexcept {
   return estrin<0, N>(c, u);
 }
 
-// The arithmetic of the shorter-arc slerp without trigonometric calls, on components in
-// storage order (x, y, z, w), for U = T or a SIMD register of T (the scalar type) (batch.hpp, one
-// element per lane, so that both give the same bits). Given a, diff = b' - a (b' on a's side), d =
-// |diff| > 0, n2 = the plain sum of squares of diff, t in (0, 1), the polynomial tables and a
-// square root: theta = 4 atan(d / (2 + e)) with e = |a + b'| (tan(theta/4) by the half-angle
-// formula, at most tan(pi/8)), and sin(t theta), cos(t theta) for t theta in [0, pi/2] from the
-// polynomials; q receives the renormalised result.
-template <class T, class U, class Polys, class Sqrt>
-HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U d, U n2,
-                                                    U t, const Polys& p, Sqrt sqrt,
+// The arithmetic of the shorter-arc slerp without trigonometric calls, square roots or
+// divisions, on components in storage order (x, y, z, w), for U = T or a SIMD register of T
+// (batch.hpp, one element per lane, so that both give the same bits). Given unit a, diff =
+// b' - a with b' = +-b on a's side (a.b' >= 0), w = |diff|^2 (the plain sum, pairwise in storage
+// order) and t in (0, 1):
+// - the angle between a and b' is theta = 2 asin(sqrt(w)/2) in [0, pi/2], and
+//   theta^2 = w angle2(w);
+// - slerp = a cos(t theta) + (b' - a cos(theta)) sin(t theta) / sin(theta), and since
+//   b' - a cos(theta) = diff + a w/2, slerp = a (cos(t theta) + k w/2) + diff k with
+//   k = sin(t theta) / sin(theta) = t sinc(t theta) inv_sinc(w).
+// Every term is accurate relative to its size: nothing cancels, nothing divides, and near
+// a == b' the result is a plus the small step diff k, so that small angles keep their
+// relative accuracy (down to subnormal gaps). q receives the result renormalised by one Newton
+// step, except for w == 0 (b' == a, or a gap whose squares underflow), where it is a + diff k
+// itself: a exactly for b' == a.
+template <class T, class U, class Polys, class Select>
+HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&diff)[4], U w, U t,
+                                                    const Polys& p, Select select,
                                                     U (&q)[4]) noexcept {
-  // |a + b'| from |a + b'|^2 + |b' - a|^2 = 2 |a|^2 + 2 |b'|^2 = 4: at least sqrt(2) on
-  // the shorter arc, so the subtraction loses nothing; independent of d's square root.
-  const U e = sqrt(T(4) - n2);
-  // One division for both quotients: r = d / (2 + e) and 1 / sin(theta) = 2 / (d e).
-  const U de = d * e;
-  const U inv = T(1) / ((T(2) + e) * de);
-  const U r = d * (de * inv);  // de * inv = 1 / (2 + e), about 1/4: no underflow
-  const U inv_s = T(2) * (T(2) + e) * inv;
-  const U theta = T(4) * r * poly(p.atan, r * r);
-  const U x = t * theta;
-  const U x2 = x * x;
-  const U k = x * poly(p.sinc, x2) * inv_s;  // sin(t theta) / sin(theta)
-  const U c = poly(p.cos, x2);
-  // The unit direction of b' orthogonal to a, times sin(theta), is diff + a d^2 / 2; d^2
-  // from the rounded d (underflow is harmless in this correction term).
-  const U h = (d * d) / T(2);
-  for (int i = 0; i < 4; ++i) q[i] = a[i] * c + (diff[i] + a[i] * h) * k;
+  const U theta2 = w * poly(p.angle2, w);
+  const U u = (t * t) * theta2;
+  const U k = (t * poly(p.sinc, u)) * poly(p.inv_sinc, w);
+  const U g = poly(p.cos, u) + k * (w * T(0.5));
+  for (int i = 0; i < 4; ++i) q[i] = a[i] * g + diff[i] * k;
   // |q| = 1 + delta with delta of a few ulp: 1/sqrt(|q|^2) = 3/2 - |q|^2/2 + O(delta^2),
   // so one Newton step from 1 renormalises to rounding without a square root or a
   // division. The sum in storage order, as squared_norm().
   const U f = T(1.5) - T(0.5) * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (U& qi : q) qi = qi * f;
+  const U scale = select(w == T(0), U{} + T(1), f);
+  for (U& qi : q) qi = qi * scale;
 }
 
-// The shorter-arc slerp for 0 < t < 1 and a.b >= 0 without trigonometric calls:
-// slerp_poly_core. Below |b' - a|^2 = min/eps (|b' - a| < 3e-16 for float, 1e-146 for
-// double) the chord itself, a + t (b' - a), normalised: sin(t theta)/sin(theta) differs
-// from t by a relative theta^2/6 < 1e-31 there, far below rounding, and the kernel's
-// 1/(d e) would overflow for subnormal d (a 1e-42 gap in float).
-// Pure arithmetic, so the same at compile time and at run time when the compiler does
-// not fuse multiply-adds (-ffp-contract=off; with contraction the two differ by a few
-// ulp).
+#if HAMILTON_SIMD
+// The tables of slerp_short_poly_simd: angle2 and inv_sinc side by side in the two lanes of a
+// register, and sinc and cos.
+template <class T>
+struct PairedSlerpPolys {
+  using V = Vec<T, 2>;
+  static_assert(std::size(SlerpPolys<T>::angle2) == std::size(SlerpPolys<T>::inv_sinc));
+  static_assert(std::size(SlerpPolys<T>::sinc) == std::size(SlerpPolys<T>::cos));
+  static constexpr std::size_t nw = std::size(SlerpPolys<T>::angle2);
+  static constexpr std::size_t nu = std::size(SlerpPolys<T>::sinc);
+  template <std::size_t N>
+  static constexpr std::array<V, N> pair(const T (&lo)[N], const T (&hi)[N]) noexcept {
+    std::array<V, N> r{};
+    for (std::size_t i = 0; i < N; ++i) r[i] = V{lo[i], hi[i]};
+    return r;
+  }
+  std::array<V, nw> w = pair(SlerpPolys<T>::angle2, SlerpPolys<T>::inv_sinc);
+  std::array<V, nu> u = pair(SlerpPolys<T>::sinc, SlerpPolys<T>::cos);
+};
+
+// slerp_short_poly at run time: slerp_poly_core's operations in the same order, so the same
+// bits, with the components in one register, each pair of polynomials in the lanes of another,
+// and both sides of the double cover formed at once (b - a and -b - a, selected by the sign of
+// dot(a, b) when it is known): about half the instructions, and a shorter chain.
+template <class T>
+inline UnitQuaternion<T> slerp_short_poly_simd(const Quaternion<T>& a, const Quaternion<T>& b,
+                                               T t) noexcept {
+  using V2 = Vec<T, 2>;
+  using V4 = Vec<T, 4>;
+  static constexpr PairedSlerpPolys<T> polys{};
+  V4 av, bv;
+  std::memcpy(&av, a.data(), sizeof av);
+  std::memcpy(&bv, b.data(), sizeof bv);
+  const V4 ab = av * bv;
+  const V4 dm = bv - av, dp = -bv - av;
+  const V4 m2 = dm * dm, p2 = dp * dp;
+  // Both sums of squares at once, (d0^2 + d1^2) + (d2^2 + d3^2) for each side.
+  const V4 h =
+      __builtin_shufflevector(m2, p2, 0, 2, 4, 6) + __builtin_shufflevector(m2, p2, 1, 3, 5, 7);
+  const bool flip = ab[3] + ab[0] + ab[1] + ab[2] < T(0);  // dot(a, b) < 0
+  const V4 diff = flip ? dp : dm;
+  const T w = flip ? h[2] + h[3] : h[0] + h[1];
+  const V2 pw = poly(polys.w, V2{w, w});
+  const T theta2 = w * pw[0];
+  const T u = (t * t) * theta2;
+  const V2 pu = poly(polys.u, V2{u, u});
+  const T k = (t * pu[0]) * pw[1];
+  const T g = pu[1] + k * (w * T(0.5));
+  V4 q = av * g + diff * k;
+  const V4 q2 = q * q;
+  const T f = T(1.5) - T(0.5) * (q2[0] + q2[1] + q2[2] + q2[3]);
+  q = q * (w == T(0) ? T(1) : f);
+  Quaternion<T> r;
+  std::memcpy(r.data(), &q, sizeof q);
+  return UnitQuaternion<T>::unchecked(r);
+}
+#endif
+
+// The shorter-arc slerp for 0 < t < 1 without trigonometric calls: slerp_poly_core, b as
+// given (the side of the double cover is chosen here, by dot(a, b) < 0 as everywhere). Pure
+// arithmetic, so the same at compile time and at run time when the compiler does not fuse
+// multiply-adds (-ffp-contract=off; with contraction the two differ by a few ulp).
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaternion<T>& a,
                                                                   const Quaternion<T>& b,
                                                                   T t) noexcept {
-  const Quaternion<T> diff = b - a;
-  const T d = diff.norm();
-  if (d == T(0)) return UnitQuaternion<T>::unchecked(a);
-  if (!(diff.squared_norm() >= lowest_safe_squared_norm<T>()))
-    return UnitQuaternion<T>(a + diff * t);
+#if HAMILTON_SIMD
+  if (!std::is_constant_evaluated()) return slerp_short_poly_simd(a, b, t);
+#endif
+  const T sign = dot(a, b) < T(0) ? T(-1) : T(1);
   const T av[4] = {a.x(), a.y(), a.z(), a.w()};
-  const T dv[4] = {diff.x(), diff.y(), diff.z(), diff.w()};
+  const T dv[4] = {b.x() * sign - av[0], b.y() * sign - av[1], b.z() * sign - av[2],
+                   b.w() * sign - av[3]};
+  const T w = (dv[0] * dv[0] + dv[1] * dv[1]) + (dv[2] * dv[2] + dv[3] * dv[3]);
   T q[4];
 #if defined(__CUDA_ARCH__)
   // Device code cannot read a host class's static arrays, only copy them in a constant
@@ -172,7 +225,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaterni
   constexpr SlerpPolys<T> polys{};
 #endif
   slerp_poly_core<T>(
-      av, dv, d, diff.squared_norm(), t, polys, [](T v) { return math::sqrt(v); }, q);
+      av, dv, w, t, polys, [](bool c, T x, T y) { return c ? x : y; }, q);
   return UnitQuaternion<T>::unchecked(Quaternion<T>{q[3], q[0], q[1], q[2]});
 }
 
