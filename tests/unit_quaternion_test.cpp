@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -1151,4 +1152,87 @@ TEMPLATE_TEST_CASE(
         eps<T>);
   CHECK(qdiff(U::from_two_vectors(V{max_v<T>, 0, 0}, V{0, 0, max_v<T>}), h_l, 0, -h_l, 0) <=
         eps<T>);
+}
+
+// ---------------------------------------------------------------------------------------
+// The operations built from arithmetic and square roots give the same bits at compile time
+// as at run time (this target is built with -ffp-contract=off; the run-time paths may use
+// other instructions, never other roundings): the product, rotate, to_matrix, from_matrix
+// (rotations, scaled rotations, reflections, perturbed and far-from-orthogonal matrices),
+// Quaternion::normalized and the normalising constructor. The inputs come from a linear
+// congruential generator run in both worlds.
+
+namespace {
+template <class T>
+struct ArithmeticProbe {
+  static constexpr std::size_t n = 48;
+  struct Out {
+    std::array<Quaternion<T>, n> product, normalized, from_matrix, from_scaled, from_reflection,
+        from_perturbed, from_general;
+    std::array<Vector3<T>, n> rotated;
+    std::array<Matrix3<T>, n> matrix;
+    std::array<UnitQuaternion<T>, n> constructed;
+  };
+  // Components in [-1, 1), from a 64-bit LCG (Knuth's MMIX constants).
+  static constexpr T next(std::uint64_t& s) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<T>(static_cast<double>(s >> 11) * 0x1p-52 - 1.0);
+  }
+  static constexpr Out compute() {
+    Out o{};
+    std::uint64_t s = 20261216;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Quaternion<T> qa{next(s), next(s), next(s), next(s)};
+      const Quaternion<T> qb{next(s), next(s), next(s), next(s)};
+      const UnitQuaternion<T> a(qa), b(qb);
+      const Vector3<T> p{next(s), next(s), next(s)};
+      o.product[i] = (a * b).quaternion();
+      o.normalized[i] = (qa * T(3.5)).normalized();
+      o.constructed[i] = UnitQuaternion<T>(qb * T(0.25));
+      o.rotated[i] = a.rotate(p);
+      const Matrix3<T> m = a.to_matrix();
+      o.matrix[i] = m;
+      o.from_matrix[i] = UnitQuaternion<T>::from_matrix(m).quaternion();
+      o.from_scaled[i] = UnitQuaternion<T>::from_matrix(m * T(2.75)).quaternion();
+      o.from_reflection[i] = UnitQuaternion<T>::from_matrix(-m).quaternion();
+      Matrix3<T> e = m;
+      e(0, 1) += T(1e-3) * next(s);
+      e(2, 0) += T(1e-3) * next(s);
+      o.from_perturbed[i] = UnitQuaternion<T>::from_matrix(e).quaternion();
+      Matrix3<T> g{};
+      for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t r = 0; r < 3; ++r) g(r, c) = next(s);
+      o.from_general[i] = UnitQuaternion<T>::from_matrix(g).quaternion();
+    }
+    return o;
+  }
+  static constexpr Out at_compile_time = compute();
+};
+
+template <class X>
+bool same_bits(const X& a, const X& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("product, rotate, the matrix conversions and normalisation: compile time "
+                   "equals run time bit for bit",
+                   "[rotation][constexpr]", float, double) {
+  using T = TestType;
+  using P = ArithmeticProbe<T>;
+  const auto& ct = P::at_compile_time;
+  const auto rt = P::compute();
+  for (std::size_t i = 0; i < P::n; ++i) {
+    INFO("probe " << i << " (LCG seed 20261216)");
+    CHECK(same_bits(ct.product[i], rt.product[i]));
+    CHECK(same_bits(ct.normalized[i], rt.normalized[i]));
+    CHECK(same_bits(ct.constructed[i], rt.constructed[i]));
+    CHECK(same_bits(ct.rotated[i], rt.rotated[i]));
+    CHECK(same_bits(ct.matrix[i], rt.matrix[i]));
+    CHECK(same_bits(ct.from_matrix[i], rt.from_matrix[i]));
+    CHECK(same_bits(ct.from_scaled[i], rt.from_scaled[i]));
+    CHECK(same_bits(ct.from_reflection[i], rt.from_reflection[i]));
+    CHECK(same_bits(ct.from_perturbed[i], rt.from_perturbed[i]));
+    CHECK(same_bits(ct.from_general[i], rt.from_general[i]));
+  }
 }

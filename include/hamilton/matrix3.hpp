@@ -197,6 +197,13 @@ HAMILTON_HOST_DEVICE constexpr T max_abs_entry(const Matrix3<T>& m) noexcept {
   return max_abs<9>(m.data());
 }
 
+// 3 sqrt(eps) of the floating type under T, a constant: where |M|_F^2 is this close to 3 the
+// matrix is a rotation to within about sqrt(eps), and sqrt(|M|_F^2 / 3) is replaced by its
+// Taylor polynomial (UnitQuaternion::from_matrix).
+template <class T>
+inline constexpr math::RealOf<T> unit_scale_band =
+    math::RealOf<T>(3) * math::sqrt(math::constants<math::RealOf<T>>::epsilon());
+
 // |M|_F^2, column by column.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T squared_frobenius(const Matrix3<T>& m) noexcept {

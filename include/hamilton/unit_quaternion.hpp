@@ -82,17 +82,20 @@ class UnitQuaternion {
     return unchecked(Quaternion<T>{sc.cos, u * sc.sin});
   }
 
-  /// The rotation of a rotation matrix, by Shepperd's largest-pivot method (J. Guidance
-  /// and Control 1(3), 1978), made scale-aware: with s = |M|_F / sqrt(3), the four values
-  /// s + m00 + m11 + m22, s + m00 - m11 - m22, ... are 4sw^2, 4sx^2, 4sy^2, 4sz^2 for M = sR,
-  /// so the largest (>= s) heads a row of the symmetric 4x4 matrix proportional to
-  /// (w, x, y, z), which is normalised. Hence:
+  /// The rotation of a rotation matrix, by Shepperd's pivot method (J. Guidance and
+  /// Control 1(3), 1978), made scale-aware: with s = |M|_F / sqrt(3), the four values
+  /// s + m00 + m11 + m22, s + m00 - m11 - m22, ... are 4sw^2, 4sx^2, 4sy^2, 4sz^2 for M = sR;
+  /// one of at least s (w's where the trace is >= 0, else that of the largest diagonal entry)
+  /// heads a row of the symmetric 4x4 matrix proportional to (w, x, y, z), which is
+  /// normalised. Hence:
   /// - a rotation, or a uniformly scaled one s R with s > 0, gives q exactly to rounding;
   /// - a perturbed rotation gives a nearby rotation; any finite matrix gives a unit result
   ///   (entries are rescaled first when they are huge or tiny);
   /// - a matrix with det < 0 (a reflection; -R for an improper orthogonal matrix) gives
   ///   the rotation of -M; the zero matrix gives the identity; NaN or inf entries give NaN.
-  /// The sign is that of the pivot (q or -q: the same rotation; see canonical()).
+  /// The sign is that of the pivot, which comes out positive (q or -q: the same rotation;
+  /// see canonical()). A matrix within about sqrt(eps) of a rotation in Frobenius norm pays
+  /// one square root and one division; other matrices one more square root.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_matrix(const Matrix3<T>& m) noexcept {
     if (!std::is_constant_evaluated()) {  // the common case, small enough to inline
       const T n2 = detail::squared_frobenius(m);
@@ -132,16 +135,24 @@ class UnitQuaternion {
                                                                         T n2) noexcept {
     Matrix3<T> r = m_in;
     if (r.determinant() < T(0)) r = -r;
-    const T s = math::sqrt(n2 * (T(1) / T(3)));
+    // s = |M|_F / sqrt(3), the scale of s R. For a rotation to within rounding (n2 = 3 (1 + e)
+    // with |e| <= sqrt(eps)) its Taylor polynomial 1 + 3 e / 6 is exact to eps/8 (the
+    // remainder is e^2/8), and the common case pays no square root for it.
+    const T dev = n2 - T(3);
+    const T s = math::abs(dev) <= T(detail::unit_scale_band<T>) ? T(1) + dev * (T(1) / T(6))
+                                                                : math::sqrt(n2 * (T(1) / T(3)));
     const T m00 = r(0, 0), m11 = r(1, 1), m22 = r(2, 2);
     const T tw = s + m00 + m11 + m22;  // 4 s w^2
     const T tx = s + m00 - m11 - m22;  // 4 s x^2
     const T ty = s - m00 + m11 - m22;  // 4 s y^2
     const T tz = s - m00 - m11 + m22;  // 4 s z^2
     T w, x, y, z;
-    // The largest t, compared on the diagonal alone (s cancels: tw >= tx is m11 + m22 >= 0,
-    // ...), so that the choice does not wait for the square root.
-    if (m11 + m22 >= T(0) && m00 + m22 >= T(0) && m00 + m11 >= T(0)) {  // 4 s w (w, x, y, z)
+    // A pivot of at least s (a component of at least 1/2 for a rotation, so nothing cancels),
+    // chosen on the diagonal alone so that the choice does not wait for s: w where the trace
+    // is >= 0 (tw >= s; a rotation by at most 120 degrees, the likelier branch for arbitrary
+    // rotations), else the largest diagonal entry (then tx - s = 2 m00 - trace >= -trace/3 > 0
+    // for x, and likewise for y and z).
+    if (m00 + m11 + m22 >= T(0)) {  // 4 s w (w, x, y, z)
       w = tw, x = r(2, 1) - r(1, 2), y = r(0, 2) - r(2, 0), z = r(1, 0) - r(0, 1);
     } else if (m00 >= m11 && m00 >= m22) {  // 4 s x (w, x, y, z)
       w = r(2, 1) - r(1, 2), x = tx, y = r(0, 1) + r(1, 0), z = r(0, 2) + r(2, 0);
@@ -150,8 +161,8 @@ class UnitQuaternion {
     } else {  // 4 s z (w, x, y, z)
       w = r(1, 0) - r(0, 1), x = r(0, 2) + r(2, 0), y = r(1, 2) + r(2, 1), z = tz;
     }
-    // The pivot is at least s > 0 (the four t sum to 4 s) and the entries are in the safe
-    // range, so the plain norm neither vanishes nor overflows: one division, then products.
+    // The pivot is at least s > 0 and the entries are in the safe range, so the plain norm neither
+    // vanishes nor overflows: one division, then products.
     const T inv = T(1) / math::sqrt(w * w + x * x + y * y + z * z);
     return unchecked(Quaternion<T>{w * inv, x * inv, y * inv, z * inv});
   }
