@@ -1,4 +1,19 @@
-find_package(Catch2 2.13 REQUIRED)
+# Catch2's main. Debian's libCatch2WithMain.a is compiled for the build machine, so a cross
+# build (the aarch64 preset) compiles its own from the header, taken from a copy of the
+# catch2 directory alone (-isystem /usr/include would shadow the cross compiler's libc).
+if(CMAKE_CROSSCOMPILING)
+  find_path(HAMILTON_CATCH2_INCLUDE catch2/catch.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH
+            REQUIRED)
+  file(COPY "${HAMILTON_CATCH2_INCLUDE}/catch2"
+       DESTINATION "${CMAKE_CURRENT_BINARY_DIR}/catch2-include")
+  add_library(hamilton_catch_main STATIC catch_main.cpp)
+  target_include_directories(hamilton_catch_main SYSTEM
+                             PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/catch2-include")
+  set(HAMILTON_CATCH_MAIN hamilton_catch_main)
+else()
+  find_package(Catch2 2.13 REQUIRED)
+  set(HAMILTON_CATCH_MAIN ${HAMILTON_CATCH_MAIN})
+endif()
 
 # Compile-only: a library of static_asserts over the constexpr surface and the layout.
 # Building it is the test, with every compiler CI uses; the second copy is compiled with
@@ -20,63 +35,67 @@ foreach(area math vector3 quaternion unit_quaternion rotation_vector batch eigen
              transform rotation2d orthonormalize interpolation average
              config autodiff)
   add_executable(${area}_test ${area}_test.cpp)
-  target_link_libraries(${area}_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
+  target_link_libraries(${area}_test PRIVATE hamilton::hamilton ${HAMILTON_CATCH_MAIN})
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${area}_test PRIVATE -ffp-contract=off)
   endif()
   add_test(NAME ${area} COMMAND ${area}_test)
 endforeach()
 
-# The README's example is examples/readme.cpp's marked region, verbatim.
-add_test(NAME readme_example_matches
-  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
-          "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/readme.cpp"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
+# Checks of the sources, the docs and the build that do not depend on the target machine:
+# in native builds only.
+if(NOT CMAKE_CROSSCOMPILING)
+  # The README's example is examples/readme.cpp's marked region, verbatim.
+  add_test(NAME readme_example_matches
+    COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+            "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/readme.cpp"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
 
-# Every C++ block of every docs/*.md page compiles (tests/check_doc_snippets.cmake: whole
-# programs as they stand, the other blocks each in a namespace of its own; a floor on the
-# count of compiled blocks).
-get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-list(GET _eigen_includes 0 _eigen_include)
-add_test(NAME doc_snippets_compile
-  COMMAND "${CMAKE_COMMAND}" "-DDOCS=${PROJECT_SOURCE_DIR}/docs"
-          "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
-          "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc_snippets"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_snippets.cmake")
+  # Every C++ block of every docs/*.md page compiles (tests/check_doc_snippets.cmake: whole
+  # programs as they stand, the other blocks each in a namespace of its own; a floor on the
+  # count of compiled blocks).
+  get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  list(GET _eigen_includes 0 _eigen_include)
+  add_test(NAME doc_snippets_compile
+    COMMAND "${CMAKE_COMMAND}" "-DDOCS=${PROJECT_SOURCE_DIR}/docs"
+            "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+            "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc_snippets"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_snippets.cmake")
 
-# Every row of the degenerate-input table (docs/degenerate-input.md) has its test in one
-# of tests/*_test.cpp (named and tagged by the row's id), and every such test its row.
-add_test(NAME bad_input_table_matches
-  COMMAND "${CMAKE_COMMAND}" "-DTABLE=${PROJECT_SOURCE_DIR}/docs/degenerate-input.md"
-          "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.cmake")
+  # Every row of the degenerate-input table (docs/degenerate-input.md) has its test in one
+  # of tests/*_test.cpp (named and tagged by the row's id), and every such test its row.
+  add_test(NAME bad_input_table_matches
+    COMMAND "${CMAKE_COMMAND}" "-DTABLE=${PROJECT_SOURCE_DIR}/docs/degenerate-input.md"
+            "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.cmake")
 
-# README.md stays a five-minute read: at most 250 lines.
-add_test(NAME readme_length
-  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md" -DMAX_LINES=250
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_length.cmake")
+  # README.md stays a five-minute read: at most 250 lines.
+  add_test(NAME readme_length
+    COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md" -DMAX_LINES=250
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_length.cmake")
 
-# Every relative link in README.md and docs/*.md names an existing file of the repository.
-add_test(NAME docs_links
-  COMMAND "${CMAKE_COMMAND}" "-DROOT=${PROJECT_SOURCE_DIR}"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake")
+  # Every relative link in README.md and docs/*.md names an existing file of the repository.
+  add_test(NAME docs_links
+    COMMAND "${CMAKE_COMMAND}" "-DROOT=${PROJECT_SOURCE_DIR}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake")
 
-# The headers' shape: every header in a layer, includes only downwards, no cycle.
-add_test(NAME include_graph
-  COMMAND "${CMAKE_COMMAND}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.cmake")
+  # The headers' shape: every header in a layer, includes only downwards, no cycle.
+  add_test(NAME include_graph
+    COMMAND "${CMAKE_COMMAND}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.cmake")
 
-# A class template named with a scalar that is not hamilton::Real does not compile, and
-# the compiler's message names the concept; the same file with double compiles.
-foreach(_case 1 2 3 4)
-  add_test(NAME compile_fail.scalar_${_case}
-    COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}"
-            "-DINCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN=${_eigen_include}"
-            "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/scalar.cpp" -DCASE=${_case}
-            "-DEXPECT=Real[<']" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_compile_fail.cmake")
-endforeach()
+  # A class template named with a scalar that is not hamilton::Real does not compile, and
+  # the compiler's message names the concept; the same file with double compiles.
+  foreach(_case 1 2 3 4)
+    add_test(NAME compile_fail.scalar_${_case}
+      COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}"
+              "-DINCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN=${_eigen_include}"
+              "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/scalar.cpp" -DCASE=${_case}
+              "-DEXPECT=Real[<']" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_compile_fail.cmake")
+  endforeach()
 
-add_subdirectory(consumer)
+  add_subdirectory(consumer)
+endif()
 
 # In the sanitizer presets: a program with undefined behaviour that must be caught, so
 # that a clean sanitized run means something.
@@ -96,7 +115,7 @@ endif()
 # are nvcc's notes on Eigen's defaulted members and on long double, which is double in
 # device code.
 find_program(HAMILTON_NVCC nvcc PATHS /usr/local/cuda/bin)
-if(HAMILTON_NVCC)
+if(HAMILTON_NVCC AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME cuda_device_compile
     COMMAND "${HAMILTON_NVCC}" -std=c++20 --expt-relaxed-constexpr -Werror all-warnings
             -diag-suppress 20012,20208 "-I${PROJECT_SOURCE_DIR}/include" "-I${_eigen_include}"
@@ -108,8 +127,10 @@ endif()
 
 # Printing: operator<< always; fmt::format through hamilton/fmt.hpp when {fmt} is found.
 add_executable(io_test print/io_test.cpp)
-target_link_libraries(io_test PRIVATE hamilton::hamilton Catch2::Catch2WithMain)
-find_package(fmt QUIET)
+target_link_libraries(io_test PRIVATE hamilton::hamilton ${HAMILTON_CATCH_MAIN})
+if(NOT CMAKE_CROSSCOMPILING)  # {fmt} is a compiled library of the build machine
+  find_package(fmt QUIET)
+endif()
 if(fmt_FOUND)
   target_link_libraries(io_test PRIVATE fmt::fmt)
   target_compile_definitions(io_test PRIVATE HAMILTON_TEST_FMT)
@@ -121,7 +142,7 @@ add_test(NAME io COMMAND io_test)
 # std::format through io.hpp's std::formatter: Debian 12's only <format> is libc++ 16's
 # (with -fexperimental-library), so a separate program built with clang++-16 -stdlib=libc++.
 find_program(HAMILTON_CLANG16 clang++-16)
-if(HAMILTON_CLANG16 AND EXISTS /usr/lib/llvm-16/include/c++/v1/format)
+if(HAMILTON_CLANG16 AND NOT CMAKE_CROSSCOMPILING AND EXISTS /usr/lib/llvm-16/include/c++/v1/format)
   add_test(NAME std_format
     COMMAND "${CMAKE_COMMAND}" "-DCXX=${HAMILTON_CLANG16}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
             "-DEIGEN=${_eigen_include}" "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/print/std_format_test.cpp"
