@@ -46,9 +46,15 @@ def ratio(a, b):
 
 
 def verdict(value, floor):
+    """A ratio floor is met at or above it; within 5 % below it is a tie (this machine's
+    noise between runs is of that order); a percentage floor (below 1) has no tie band."""
     if value is None:
         return "not measured"
-    return "met" if value >= floor else f"**missed** ({value:.2f}×)"
+    if value >= floor:
+        return "met"
+    if floor >= 1 and value >= 0.95 * floor:
+        return f"tie ({value:.2f}×)"
+    return f"**missed** ({value:.2f}×)"
 
 
 def bench_report(ctx, med):
@@ -111,16 +117,16 @@ def bench_report(ctx, med):
     out.append("| operation | scalar | Hamilton | HamiltonBatch | HamiltonEigenTyped | Eigen | Glm | Qvm | "
                "Hamilton / Eigen | Batch / Eigen | EigenTyped / Hamilton |")
     out.append("|---|---|---|---|---|---|---|---|---|---|---|")
-    single_floor = {"Rotate": 1.0, "ToMatrix": 1.0, "Normalize": 1.0, "FromMatrix": 0.9, "Slerp": 2.0}
+    single_floor = {"Rotate": 1.0, "ToMatrix": 1.0, "Normalize": 1.0, "FromMatrix": 1.0, "Slerp": 2.0}
     for op in ["Rotate", "ToMatrix", "FromMatrix", "Normalize", "Slerp"]:
         for s in ["float", "double"]:
             h, hb, he, e = (rate(med, op, i, s) for i in ["Hamilton", "HamiltonBatch", "HamiltonEigenTyped", "Eigen"])
             out.append(f"| {op} | {s} | {fmt_rate(h)} | {fmt_rate(hb)} | {fmt_rate(he)} | {fmt_rate(e)} | "
                        f"{fmt_rate(rate(med, op, 'Glm', s))} | {fmt_rate(rate(med, op, 'Qvm', s))} | {ratio(h, e)} | "
                        f"{ratio(hb, e)} | {ratio(he, h)} |")
-            best = max(x for x in [h, hb] if x is not None) if (h or hb) else None
             if op == "Slerp":
-                floors.append((f"Slerp ≥ 2× Eigen, best hamilton path ({s})", best / e if best and e else None, 2.0))
+                floors.append((f"Slerp_Hamilton (per element) ≥ 2× Eigen ({s})", h / e if h and e else None, 2.0))
+                floors.append((f"Slerp_HamiltonBatch ≥ 3× Eigen ({s})", hb / e if hb and e else None, 3.0))
             elif h and e:
                 floors.append((f"{op}_Hamilton ≥ {single_floor[op]}× Eigen ({s})", h / e, single_floor[op]))
             if he and h:

@@ -384,10 +384,10 @@ TEMPLATE_TEST_CASE("squad passes through the keys with continuous angular veloci
 // slerp at compile time against run time. For float and double with 0 < t < 1 slerp is
 // pure arithmetic (the polynomial kernel: multiplications and additions only; at run time in
 // SIMD registers, in the same order), so without fused multiply-adds (this target:
-// -ffp-contract=off) the two agree bit for bit. Elsewhere (t outside [0, 1], slerp_long, long double) constant evaluation uses
-// math.hpp's own atan2, sin and cos, and run time std::'s, each within 1 ulp of the exact
-// value: theta may differ by 2 ulp <= 4 eps (theta <= pi), the phase t theta by 4 |t| eps,
-// and cos and sin by 1 ulp each, so the components by at most 4 (1 + |t|) eps.
+// -ffp-contract=off) the two agree bit for bit. Elsewhere (t outside [0, 1], slerp_long, long
+// double) constant evaluation uses math.hpp's own atan2, sin and cos, and run time std::'s, each
+// within 1 ulp of the exact value: theta may differ by 2 ulp <= 4 eps (theta <= pi), the phase t
+// theta by 4 |t| eps, and cos and sin by 1 ulp each, so the components by at most 4 (1 + |t|) eps.
 namespace {
 template <class T>
 struct CompileTimeSlerp {

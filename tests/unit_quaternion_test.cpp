@@ -1215,9 +1215,10 @@ bool same_bits(const X& a, const X& b) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("product, rotate, the matrix conversions and normalisation: compile time "
-                   "equals run time bit for bit",
-                   "[rotation][constexpr]", float, double) {
+TEMPLATE_TEST_CASE(
+    "product, rotate, the matrix conversions and normalisation: compile time "
+    "equals run time bit for bit",
+    "[rotation][constexpr]", float, double) {
   using T = TestType;
   using P = ArithmeticProbe<T>;
   const auto& ct = P::at_compile_time;

@@ -8,10 +8,9 @@
 
 #include <cstddef>
 
-#if !defined(HAMILTON_NO_SIMD) && !defined(__CUDACC__) &&                   \
-    (defined(__GNUC__) || defined(__clang__)) &&                            \
-    (((defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)) || \
-     defined(__aarch64__))
+#if !defined(HAMILTON_NO_SIMD) && !defined(__CUDACC__) && \
+    (defined(__GNUC__) || defined(__clang__)) &&          \
+    (((defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)) || defined(__aarch64__))
 #define HAMILTON_SIMD 1
 #else
 #define HAMILTON_SIMD 0
