@@ -12,7 +12,7 @@ if(CMAKE_CROSSCOMPILING)
   set(HAMILTON_CATCH_MAIN hamilton_catch_main)
 else()
   find_package(Catch2 2.13 REQUIRED)
-  set(HAMILTON_CATCH_MAIN ${HAMILTON_CATCH_MAIN})
+  set(HAMILTON_CATCH_MAIN Catch2::Catch2WithMain)
 endif()
 
 # Compile-only: a library of static_asserts over the constexpr surface and the layout.
