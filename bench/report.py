@@ -97,12 +97,17 @@ def bench_report(ctx, med):
     out.append("FmaPeak measures multiply-add slots per second in the batch paths' vector width (12 independent "
                "chains of acc = acc·a + b; one FMA per slot when the build has FMA, else a multiplication and an "
                "addition on separate pipes). Compose needs 16 slots per product (its 16 multiplications), the "
-               "per-element rotate 15, so peak = FmaPeak / 16 (or / 15).\n")
+               "per-element rotate 15, slerp 65 (float) or 95 (double), its multiplications: the dot product, "
+               "|b' - a|^2, the four Estrin polynomials with their shared powers, and the combination and "
+               "renormalisation; so peak = FmaPeak / slots. Slerp has no square root or division, so this peak "
+               "is its limit too.\n")
     out.append("| operation | N | scalar | measured | FMA-bound peak | fraction of peak |")
     out.append("|---|---|---|---|---|---|")
-    for op, slots in [("Compose", 16), ("Rotate", 15)]:
+    for op, slots_of in [("Compose", {"float": 16, "double": 16}), ("Rotate", {"float": 15, "double": 15}),
+                         ("Slerp", {"float": 65, "double": 95})]:
         for n in sorted({k[3] for k in med if k[0] == op and k[1] == "HamiltonBatch"}, key=lambda x: x or 0):
             for s in ["float", "double"]:
+                slots = slots_of[s]
                 r = rate(med, op, "HamiltonBatch", s, n)
                 fb = med.get(("FmaPeak", None, s, None))
                 peak = fb["items_per_second"] / slots if fb else None
