@@ -9,9 +9,8 @@
 // same arithmetic runs on several elements per SIMD register instead: on x86-64 with
 // SSE2 (the baseline) 4 floats or 2 doubles, with AVX (compiled with -mavx or later)
 // 4 doubles; on aarch64 (NEON) 4 floats or 2 doubles. Where no such instructions are known
-// (other architectures, or with
-// HAMILTON_NO_SIMD defined) and in constant evaluation, the loops call the per-element
-// functions.
+// (other architectures, or with HAMILTON_NO_SIMD defined) and in constant evaluation, the
+// loops call the per-element functions.
 //
 // Results equal the per-element functions' bit for bit when the compiler does not fuse
 // multiply-adds (-ffp-contract=off; otherwise both differ from each other by rounding):
