@@ -191,7 +191,7 @@ TEMPLATE_TEST_CASE("slerp: ends exact, extrapolation on the same circle, q and -
 }
 
 // Seeds in fuzz/corpus/interpolation/regression-*: a subnormal gap of 1.9e-42 between a
-// and b (where 1/(d e) would overflow in float), and a finite t whose t theta overflows.
+// and b (whose squares underflow to zero in float), and a finite t whose t theta overflows.
 // Both give unit results; the first the interpolant of the chord to rounding.
 TEMPLATE_TEST_CASE(
     "slerp of subnormal gaps and of t so large that t theta overflows is finite and unit",
