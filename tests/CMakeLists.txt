@@ -27,6 +27,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_compile_options(hamilton_constexpr_test_avx PRIVATE -mavx2 -mfma)
 endif()
 
+# Compile-only: constant tables of 4096 from_axis_angle and slerp results, each a single
+# constant expression within the compilers' default evaluation limits (none is raised here).
+add_library(hamilton_constexpr_tables_test OBJECT static/constexpr_tables_test.cpp)
+target_link_libraries(hamilton_constexpr_tables_test PRIVATE hamilton::hamilton)
+
 # One executable per public header (tests/<header>_test.cpp), and eigen (Eigen interop
 # across types) and autodiff. The math tests call the constexpr implementations at run time
 # and compare them bit for bit with compile-time results, which needs the compiler not to

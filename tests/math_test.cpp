@@ -86,6 +86,28 @@ TEMPLATE_TEST_CASE("constexpr sqrt is correctly rounded over the whole finite ra
   CHECK(hd::sqrt_ce(T(4)) == T(2));
 }
 
+// The hardest cases for rounding a wider approximation: for odd k, x = 1 + k eps is the
+// square of the midpoint 1 + k eps/2 less (k eps/2)^2, so sqrt(x) lies within about
+// eps^2 of a midpoint, where an approximation good to the wider format's precision alone
+// may round either way (likewise 4 - 2k eps, 2 + 2k eps, and their scalings by 4^j).
+TEMPLATE_TEST_CASE("constexpr sqrt is correctly rounded next to midpoints", "[math]", float, double,
+                   long double) {
+  using T = TestType;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  int wrong = 0;
+  for (int k = 1; k < 2000; k += 2) {
+    const T xs[4] = {T(1) + T(k) * eps, T(4) - T(2 * k) * eps, T(2) + T(2 * k) * eps,
+                     (T(1) + T(k) * eps) * T(1024)};
+    for (const T x : xs) {
+      for (const T scale : {T(1), T(0x1p-60), T(0x1p60)}) {
+        const T xv = x * scale;
+        if (hd::sqrt_ce(xv) != std::sqrt(xv)) ++wrong;
+      }
+    }
+  }
+  CHECK(wrong == 0);
+}
+
 TEMPLATE_TEST_CASE("constexpr sin and cos are within 1 ulp of std for every finite argument",
                    "[math]", float, double, long double) {
   using T = TestType;

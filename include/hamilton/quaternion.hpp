@@ -147,22 +147,34 @@ class Quaternion {
 
   /// Adds b component-wise.
   HAMILTON_HOST_DEVICE constexpr Quaternion& operator+=(const Quaternion& b) noexcept {
-    for (std::size_t i = 0; i < 4; ++i) c_[i] += b.c_[i];
+    c_[0] += b.c_[0];
+    c_[1] += b.c_[1];
+    c_[2] += b.c_[2];
+    c_[3] += b.c_[3];
     return *this;
   }
   /// Subtracts b component-wise.
   HAMILTON_HOST_DEVICE constexpr Quaternion& operator-=(const Quaternion& b) noexcept {
-    for (std::size_t i = 0; i < 4; ++i) c_[i] -= b.c_[i];
+    c_[0] -= b.c_[0];
+    c_[1] -= b.c_[1];
+    c_[2] -= b.c_[2];
+    c_[3] -= b.c_[3];
     return *this;
   }
   /// Multiplies each component by s.
   HAMILTON_HOST_DEVICE constexpr Quaternion& operator*=(T s) noexcept {
-    for (T& c : c_) c *= s;
+    c_[0] *= s;
+    c_[1] *= s;
+    c_[2] *= s;
+    c_[3] *= s;
     return *this;
   }
   /// Divides each component by s (s = 0 is not checked: IEEE inf or NaN).
   HAMILTON_HOST_DEVICE constexpr Quaternion& operator/=(T s) noexcept {
-    for (T& c : c_) c /= s;
+    c_[0] /= s;
+    c_[1] /= s;
+    c_[2] /= s;
+    c_[3] /= s;
     return *this;
   }
   /// *this = *this * b, the Hamilton product with b on the right.

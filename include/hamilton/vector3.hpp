@@ -141,22 +141,30 @@ class Vector3 {
 
   /// Adds b component-wise.
   HAMILTON_HOST_DEVICE constexpr Vector3& operator+=(const Vector3& b) noexcept {
-    for (std::size_t i = 0; i < 3; ++i) v_[i] += b.v_[i];
+    v_[0] += b.v_[0];
+    v_[1] += b.v_[1];
+    v_[2] += b.v_[2];
     return *this;
   }
   /// Subtracts b component-wise.
   HAMILTON_HOST_DEVICE constexpr Vector3& operator-=(const Vector3& b) noexcept {
-    for (std::size_t i = 0; i < 3; ++i) v_[i] -= b.v_[i];
+    v_[0] -= b.v_[0];
+    v_[1] -= b.v_[1];
+    v_[2] -= b.v_[2];
     return *this;
   }
   /// Multiplies each component by s.
   HAMILTON_HOST_DEVICE constexpr Vector3& operator*=(T s) noexcept {
-    for (T& c : v_) c *= s;
+    v_[0] *= s;
+    v_[1] *= s;
+    v_[2] *= s;
     return *this;
   }
   /// Divides each component by s (s = 0 is not checked: IEEE inf or NaN).
   HAMILTON_HOST_DEVICE constexpr Vector3& operator/=(T s) noexcept {
-    for (T& c : v_) c /= s;
+    v_[0] /= s;
+    v_[1] /= s;
+    v_[2] /= s;
     return *this;
   }
 

@@ -4,6 +4,7 @@
 #ifndef HAMILTON_DETAIL_MATH_DD_HPP
 #define HAMILTON_DETAIL_MATH_DD_HPP
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -234,11 +235,89 @@ HAMILTON_HOST_DEVICE constexpr T scale2_any(T x, int k) noexcept {
 // a dd result (about 2^-128 relative).
 inline constexpr L series_tolerance = pow2_any<L>(-130);
 
+// The short constant-evaluation paths of float and double (sqrt here, sin and cos in
+// math_series.hpp) work in long double and need it to carry at least 11 more bits than T,
+// so that rounding the long double result to T is correct but for results within 2^-11
+// ulp of a midpoint. Their point is the cost of a constant expression: a few dozen
+// evaluation steps where the general paths take thousands (Clang's default limit is
+// 2^20 steps per constant expression, GCC's 2^25 operations).
+template <class T>
+inline constexpr bool has_short_ce_path =
+    (std::is_same_v<T, float> ||
+     std::is_same_v<T, double>)&&std::numeric_limits<T>::is_iec559&& std::numeric_limits<L>::digits
+    >= std::numeric_limits<T>::digits + 11;
+
+// The correctly rounded square root of m in [1, 4) from y, its long double approximation to
+// within a few long double ulp: among r = y rounded to T and its two neighbours, the one whose
+// square is nearest m. The residual m - c^2 is exact: c^2 = p + e exactly, and m - p is exact by
+// Sterbenz's lemma.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T nearest_root(T m, L y) noexcept {
+  const T r = static_cast<T>(y);
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T up = r + (r >= T(2) ? T(2) * eps : eps);
+  const T down = r - (r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2)));
+  auto residual = [m](T c) {
+    const dd<T> sq = two_prod(c, c);
+    const T res = (m - sq.hi) - sq.lo;
+    return res < T(0) ? -res : res;
+  };
+  const T res_r = residual(r), res_up = residual(up), res_down = residual(down);
+  const T best = res_up < res_r ? up : r;
+  return res_down < (res_up < res_r ? res_up : res_r) ? down : best;
+}
+
+#if !defined(__CUDA_ARCH__)
+// sqrt of a finite x > 0 for has_short_ce_path types: the exponent and the significand
+// from the bits, m = x 4^-k in [1, 4) (subnormal x scaled by 2^64 first), four Newton steps
+// in long double from the chord (2 + m)/3 (relative errors 5.7e-2, 1.5e-3, 1.1e-6, 6e-13,
+// then below 1e-24), and the exact scaling by 2^k. The last step leaves y within 2 long
+// double ulp (2^-62) of sqrt(m), so y rounded to T is correctly rounded unless y lies
+// within 2^-60 of the midpoint between two T values; only then is the side of the midpoint
+// decided exactly, by the sign of m - mid^2 (mid^2 as an exact long double pair, m - its
+// high part exact by Sterbenz's lemma; mid^2 never equals m, as it has more than 53 bits).
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T sqrt_short(T x) noexcept {
+  using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+  static_assert(sizeof(U) == sizeof(T));
+  constexpr int stored = std::numeric_limits<T>::digits - 1;
+  constexpr int bias = std::numeric_limits<T>::max_exponent - 1;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const bool subnormal = x < std::numeric_limits<T>::min();
+  const U bits = __builtin_bit_cast(U, subnormal ? x * (pow2_small<T>(32) * pow2_small<T>(32)) : x);
+  const int e = static_cast<int>(bits >> stored) - bias;  // x (scaled) = 1.f 2^e
+  const int k = (e - (e & 1)) / 2;                        // floor(e / 2)
+  const T m = __builtin_bit_cast(
+      T, (bits & ((U{1} << stored) - 1)) | (static_cast<U>(bias + e - 2 * k) << stored));
+  const L ml = m;
+  L y = (L(2) + ml) / L(3);
+  y = (y + ml / y) / L(2);
+  y = (y + ml / y) / L(2);
+  y = (y + ml / y) / L(2);
+  y = (y + ml / y) / L(2);
+  T r = static_cast<T>(y);  // in [1, 2]
+  const L above = static_cast<L>(r) + L(r >= T(2) ? eps : eps / T(2));
+  const L below = static_cast<L>(r) - L(r > T(2) ? eps : (r > T(1) ? eps / T(2) : eps / T(4)));
+  const L mid = y > static_cast<L>(r) ? above : below;
+  const L gap = y > mid ? y - mid : mid - y;
+  if (gap <= L(1) / (pow2_small<L>(60))) {
+    const dd<L> sq = two_prod(mid, mid);
+    const L beyond = (ml - sq.hi) - sq.lo;  // > 0: sqrt(m) > mid
+    if (mid == above && beyond > L(0)) r += r >= T(2) ? T(2) * eps : eps;
+    if (mid == below && beyond < L(0)) r -= r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2));
+  }
+  return r * __builtin_bit_cast(T, static_cast<U>(bias + (subnormal ? k - 32 : k)) << stored);
+}
+#endif
+
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T sqrt_ce(T x) noexcept {
   if (is_nan(x)) return x;
   if (x < T(0)) return quiet_nan<T>();
   if (x == T(0) || x == infinity<T>()) return x;  // keeps the sign of -0
+#if !defined(__CUDA_ARCH__)
+  if constexpr (has_short_ce_path<T>) return sqrt_short(x);
+#endif
   // x = m * 4^k with m in [1, 4); every step is an exact power-of-two scaling.
   T m = x;
   int k = 0;
@@ -267,25 +346,7 @@ HAMILTON_HOST_DEVICE constexpr T sqrt_ce(T x) noexcept {
     if (!(next < y)) break;
     y = next;
   }
-  // Among r and its two neighbours pick the one whose square is nearest m. The residual
-  // m - c^2 is exact: c^2 = p + e exactly and m - p is exact by Sterbenz's lemma.
-  const T r = static_cast<T>(y);
-  constexpr T eps = std::numeric_limits<T>::epsilon();
-  const T up = r + (r >= T(2) ? T(2) * eps : eps);
-  const T down = r - (r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2)));
-  auto residual = [m](T c) {
-    const dd<T> sq = two_prod(c, c);
-    const T res = (m - sq.hi) - sq.lo;
-    return res < T(0) ? -res : res;
-  };
-  T best = r;
-  T best_res = residual(r);
-  if (const T res = residual(up); res < best_res) {
-    best = up;
-    best_res = res;
-  }
-  if (const T res = residual(down); res < best_res) best = down;
-  return scale2_any(best, k);
+  return scale2_any(nearest_root(m, y), k);
 }
 
 template <class T>

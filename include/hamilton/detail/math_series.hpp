@@ -44,6 +44,97 @@ HAMILTON_HOST_DEVICE constexpr reduced reduce_any(L ax) noexcept {  // ax finite
   return reduce_half_pi(ax);
 }
 
+// ---------------------------------------------------------------------------------------
+// The short path of sin and cos for has_short_ce_path types (float, double) and |x| below
+// 2^20: all in long double, each result rounded once to T. x = n pi/2 + r with |r| <= pi/4
+// (to rounding of n) by Cody and Waite with four 24-bit pieces of pi/2, every n * piece exact
+// (n < 2^20), and the rest of pi/2 as one long double: the first two subtractions are exact
+// (they fit 64 bits), each later one rounds relative to its result, and the rest's error is
+// below 2^-116 absolute, so r carries about 2^-62 relative error even for the closest
+// approaches of these arguments to a multiple of pi/2. Then the Taylor polynomials to
+// r^21 (sin) and r^20 (cos), whose truncation errors are below 2^-77 for |r| <= pi/4.
+// The long double result is within a few long double ulp, so rounding it to T is within
+// 1/2 + 2^-9 ulp of the exact value.
+inline constexpr L short_reduction_limit = pow2_small<L>(20);
+inline constexpr L half_pi_rest = [] {
+  L sum = L(0);
+  for (int i = 10; i >= 4; --i) sum += half_pi_pieces[i];
+  return sum;
+}();
+
+// 1/n! for n <= 21, rounded to long double (each a few long double ulp off).
+inline constexpr auto inverse_factorials = [] {
+  struct table {
+    L v[22];
+  } t{};
+  L f = L(1);
+  for (int n = 0; n < 22; ++n) {
+    if (n > 0) f /= static_cast<L>(n);
+    t.v[n] = f;
+  }
+  return t;
+}();
+
+HAMILTON_HOST_DEVICE constexpr L sin_taylor(L r) noexcept {
+  const L* c = inverse_factorials.v;
+  const L z = r * r;
+  return r +
+         (r * z) *
+             (-c[3] +
+              z * (c[5] +
+                   z * (-c[7] +
+                        z * (c[9] +
+                             z * (-c[11] +
+                                  z * (c[13] +
+                                       z * (-c[15] + z * (c[17] + z * (-c[19] + z * c[21])))))))));
+}
+
+HAMILTON_HOST_DEVICE constexpr L cos_taylor(L r) noexcept {
+  const L* c = inverse_factorials.v;
+  const L z = r * r;
+  return L(1) +
+         z * (-c[2] +
+              z * (c[4] +
+                   z * (-c[6] +
+                        z * (c[8] +
+                             z * (-c[10] +
+                                  z * (c[12] +
+                                       z * (-c[14] + z * (c[16] + z * (-c[18] + z * c[20])))))))));
+}
+
+struct reduced_short {
+  int quadrant;
+  L r;
+};
+
+HAMILTON_HOST_DEVICE constexpr reduced_short reduce_short(L ax) noexcept {  // 0 <= ax < 2^20
+  if (ax <= quarter_pi_dd.hi) return {0, ax};
+  constexpr L two_over_pi = L(1) / half_pi_dd.hi;
+  const auto n = static_cast<std::uint32_t>(ax * two_over_pi + L(0.5));
+  const L nl = static_cast<L>(n);
+  const L r = ((((ax - nl * half_pi_pieces[0]) - nl * half_pi_pieces[1]) - nl * half_pi_pieces[2]) -
+               nl * half_pi_pieces[3]) -
+              nl * half_pi_rest;
+  return {static_cast<int>(n & 3u), r};
+}
+
+// {sin, cos} of |x| in long double, quadrant applied; x finite, |x| < 2^20.
+HAMILTON_HOST_DEVICE constexpr SinCos<L> sin_cos_short(L ax) noexcept {
+  const reduced_short red = reduce_short(ax);
+  const L s = sin_taylor(red.r);
+  const L c = cos_taylor(red.r);
+  switch (red.quadrant) {
+    case 1:
+      return {c, -s};
+    case 2:
+      return {-s, -c};
+    case 3:
+      return {-c, s};
+    default:
+      return {s, c};
+  }
+}
+
 // Which series to sum and with which sign: sin(x) = s(r), c(r), -s(r), -c(r) for
 // quadrants 0..3; cos(x) is sin shifted by one quadrant.
 HAMILTON_HOST_DEVICE constexpr dd<L> sin_of_reduced(const reduced& red) noexcept {
@@ -64,6 +155,13 @@ HAMILTON_HOST_DEVICE constexpr T sin_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
   if (x == T(0)) return x;  // keeps the sign of zero
   const bool neg = x < T(0);
+  if constexpr (has_short_ce_path<T>) {
+    const L ax = neg ? -static_cast<L>(x) : static_cast<L>(x);
+    if (ax < short_reduction_limit) {
+      const L s = sin_cos_short(ax).sin;
+      return static_cast<T>(neg ? -s : s);
+    }
+  }
   const dd<L> s = sin_of_reduced(reduce_any(neg ? -static_cast<L>(x) : static_cast<L>(x)));
   return static_cast<T>(neg ? -s.hi : s.hi);
 }
@@ -71,6 +169,10 @@ HAMILTON_HOST_DEVICE constexpr T sin_ce(T x) noexcept {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return quiet_nan<T>();
+  if constexpr (has_short_ce_path<T>) {
+    const L ax = x < T(0) ? -static_cast<L>(x) : static_cast<L>(x);
+    if (ax < short_reduction_limit) return static_cast<T>(sin_cos_short(ax).cos);
+  }
   reduced red = reduce_any(x < T(0) ? -static_cast<L>(x) : static_cast<L>(x));
   red.quadrant = (red.quadrant + 1) & 3;
   return static_cast<T>(sin_of_reduced(red).hi);
@@ -82,6 +184,13 @@ HAMILTON_HOST_DEVICE constexpr SinCos<T> sin_cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return {quiet_nan<T>(), quiet_nan<T>()};
   if (x == T(0)) return {x, T(1)};
   const bool neg = x < T(0);
+  if constexpr (has_short_ce_path<T>) {
+    const L ax = neg ? -static_cast<L>(x) : static_cast<L>(x);
+    if (ax < short_reduction_limit) {
+      const SinCos<L> sc = sin_cos_short(ax);
+      return {static_cast<T>(neg ? -sc.sin : sc.sin), static_cast<T>(sc.cos)};
+    }
+  }
   const reduced red = reduce_any(neg ? -static_cast<L>(x) : static_cast<L>(x));
   const dd<L> s = sin_series(red.r);
   const dd<L> c = cos_series(red.r);

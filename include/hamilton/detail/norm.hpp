@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "hamilton/math.hpp"
 
@@ -18,12 +19,15 @@ HAMILTON_HOST_DEVICE constexpr T lowest_safe_squared_norm() noexcept {
   return math::constants<T>::min() / math::constants<T>::epsilon();
 }
 
+template <class T>
+inline constexpr T lowest_safe_squared_norm_v = lowest_safe_squared_norm<T>();
+
 // True when a sum of squares n2 was computed without overflow and without losing
 // relative precision to underflow (see above). NaN gives false.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool squared_norm_is_safe(T n2) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    return n2 >= lowest_safe_squared_norm<T>() && n2 <= math::constants<T>::max();
+    return n2 >= lowest_safe_squared_norm_v<T> && n2 <= std::numeric_limits<T>::max();
   } else {
     return true;  // non-standard scalars (autodiff): the plain formula, keeps derivatives
   }
@@ -48,17 +52,37 @@ HAMILTON_HOST_DEVICE constexpr T max_abs(const T (&c)[N]) noexcept {
 
 // In constant evaluation GCC refuses any operation that overflows, so the plain sum of
 // squares may only be formed when no square can overflow: this says whether every |c[i]|
-// is small enough for that (and large enough that nothing is lost to underflow).
+// is small enough for that (and the largest large enough that nothing is lost to
+// underflow); NaN gives false. One expression over the components: in constant evaluation
+// each statement and each loop iteration counts against the compilers' step limits, and
+// this test runs in every normalisation.
+// (The bounds are variables, not constexpr locals, which constant evaluation would
+// recompute in every call.)
+template <class T>
+inline constexpr T largest_safe_component = math::sqrt(math::constants<T>::max()) / T(4);
+template <class T>
+inline constexpr T smallest_safe_component = math::sqrt(lowest_safe_squared_norm_v<T>);
+template <class T, std::size_t N, std::size_t... I>
+HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N],
+                                                     std::index_sequence<I...>) noexcept {
+  constexpr T hi = largest_safe_component<T>;
+  constexpr T lo = smallest_safe_component<T>;
+  return ((c[I] <= hi && c[I] >= -hi) && ...) && ((c[I] >= lo || c[I] <= -lo) || ...);
+}
 template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N]) noexcept {
   if constexpr (math::StandardFloat<T>) {
-    const T m = max_abs(c);
-    constexpr T hi = math::sqrt(math::constants<T>::max()) / T(4);
-    constexpr T lo = math::sqrt(lowest_safe_squared_norm<T>());
-    return m <= hi && m >= lo;
+    return squares_in_range(c, std::make_index_sequence<N>{});
   } else {
     return true;
   }
+}
+
+// c[0]^2 + c[1]^2 + ..., summed from the left.
+template <class T, std::size_t N, std::size_t... I>
+HAMILTON_HOST_DEVICE constexpr T sum_of_squares(const T (&c)[N],
+                                                std::index_sequence<I...>) noexcept {
+  return (... + (c[I] * c[I]));
 }
 
 // The fast path shared by every norm and normalisation: true, with n2 = sum c[i]^2, when
@@ -68,8 +92,7 @@ HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N]) noexcept {
 template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr bool plain_squared_norm(const T (&c)[N], T& n2) noexcept {
   HAMILTON_IF_CONSTANT_EVALUATED(if (!squares_in_range(c)) return false;)
-  n2 = T(0);
-  for (std::size_t i = 0; i < N; ++i) n2 += c[i] * c[i];
+  n2 = sum_of_squares(c, std::make_index_sequence<N>{});
   return squared_norm_is_safe(n2);
 }
 

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #include "hamilton/config.hpp"
 #include "hamilton/detail/simd.hpp"
@@ -97,11 +98,37 @@ HAMILTON_HOST_DEVICE constexpr U estrin(const C& c, U u) noexcept {
   }
 }
 
+// The same sums level by level, for constant evaluation: level 0 pairs c[2i] + u c[2i+1],
+// level j pairs its inputs with u^(2^j), an odd last input is carried up unchanged. This is
+// the tree of estrin() above (its left part at every split is the largest power of two
+// below the length, which is what bottom-up pairing gives), so every operation and every
+// rounding is the same; but each level is one expression, where the recursion costs
+// constant evaluation a call per node (each call counts against the step limits).
+template <class U, std::size_t N>
+struct EstrinRow {  // a plain array: std::array's operator[] would cost a call per access
+  U v[N];
+};
+template <std::size_t N, class C, class U, std::size_t... I>
+HAMILTON_HOST_DEVICE constexpr EstrinRow<U, sizeof...(I)> estrin_level(
+    const C (&c)[N], U p, std::index_sequence<I...>) noexcept {
+  return {{(2 * I + 1 < N ? c[2 * I] + p * c[2 * I + 1 < N ? 2 * I + 1 : 0]
+                          : U{} + c[2 * I])...}};  // U{} +: as estrin() for one coefficient
+}
+template <std::size_t N, class C, class U>
+HAMILTON_HOST_DEVICE constexpr U estrin_levels(const C (&c)[N], U p) noexcept {
+  if constexpr (N == 1) {
+    return c[0];  // reached only from a level's results
+  } else {
+    return estrin_levels(estrin_level(c, p, std::make_index_sequence<(N + 1) / 2>{}).v, p * p);
+  }
+}
+
 // The polynomial sum c[i] u^i. U is T, or a SIMD register of T (batch.hpp, which passes
 // coefficients already broadcast to registers, as a std::array).
 template <class T, std::size_t N, class U>
 HAMILTON_HOST_DEVICE constexpr U poly(const T (&c)[N], U u) noexcept {
   static_assert(N >= 2);
+  if (std::is_constant_evaluated()) return estrin_levels<N>(c, u);
   return estrin<0, N>(c, u);
 }
 template <class V, std::size_t N>
@@ -133,13 +160,19 @@ HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&d
   const U u = (t * t) * theta2;
   const U k = (t * poly(p.sinc, u)) * poly(p.inv_sinc, w);
   const U g = poly(p.cos, u) + k * (w * T(0.5));
-  for (int i = 0; i < 4; ++i) q[i] = a[i] * g + diff[i] * k;
+  q[0] = a[0] * g + diff[0] * k;  // written out, not a loop: see estrin_levels
+  q[1] = a[1] * g + diff[1] * k;
+  q[2] = a[2] * g + diff[2] * k;
+  q[3] = a[3] * g + diff[3] * k;
   // |q| = 1 + delta with delta of a few ulp: 1/sqrt(|q|^2) = 3/2 - |q|^2/2 + O(delta^2),
   // so one Newton step from 1 renormalises to rounding without a square root or a
   // division. The sum in storage order, as squared_norm().
   const U f = T(1.5) - T(0.5) * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   const U scale = select(w == T(0), U{} + T(1), f);
-  for (U& qi : q) qi = qi * scale;
+  q[0] = q[0] * scale;
+  q[1] = q[1] * scale;
+  q[2] = q[2] * scale;
+  q[3] = q[3] * scale;
 }
 
 #if HAMILTON_SIMD
@@ -211,10 +244,16 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_short_poly(const Quaterni
 #if HAMILTON_SIMD
   if (!std::is_constant_evaluated()) return slerp_short_poly_simd(a, b, t);
 #endif
-  const T sign = dot(a, b) < T(0) ? T(-1) : T(1);
-  const T av[4] = {a.x(), a.y(), a.z(), a.w()};
-  const T dv[4] = {b.x() * sign - av[0], b.y() * sign - av[1], b.z() * sign - av[2],
-                   b.w() * sign - av[3]};
+  // The components through data() (x, y, z, w), once: in constant evaluation every
+  // accessor call counts against the step limits. The sign test is dot(a, b) < 0, in
+  // dot()'s order.
+  const T* pa = a.data();
+  const T* pb = b.data();
+  const T sign =
+      pa[3] * pb[3] + pa[0] * pb[0] + pa[1] * pb[1] + pa[2] * pb[2] < T(0) ? T(-1) : T(1);
+  const T av[4] = {pa[0], pa[1], pa[2], pa[3]};
+  const T dv[4] = {pb[0] * sign - av[0], pb[1] * sign - av[1], pb[2] * sign - av[2],
+                   pb[3] * sign - av[3]};
   const T w = (dv[0] * dv[0] + dv[1] * dv[1]) + (dv[2] * dv[2] + dv[3] * dv[3]);
   T q[4];
 #if defined(__CUDA_ARCH__)
