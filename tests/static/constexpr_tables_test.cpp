@@ -9,6 +9,7 @@
 // 2 pi i/4096; the second interpolates from the identity to the rotation by 2 rad about the
 // same axis, so that t = i/4096 gives (cos t, sin t (2, 3, 6)/7).
 #include <array>
+#include <cstddef>
 #include <limits>
 
 #include "hamilton/interpolation.hpp"
@@ -19,7 +20,7 @@ namespace {
 using hamilton::UnitQuaternion;
 using hamilton::Vector3;
 
-constexpr int entries = 4096;
+constexpr std::size_t entries = 4096;
 
 template <class T>
 using Table = std::array<UnitQuaternion<T>, entries>;
@@ -27,7 +28,7 @@ using Table = std::array<UnitQuaternion<T>, entries>;
 template <class T>
 constexpr Table<T> axis_angle_table() {
   Table<T> t{};
-  for (int i = 0; i < entries; ++i) {
+  for (std::size_t i = 0; i < entries; ++i) {
     t[i] = UnitQuaternion<T>::from_axis_angle(Vector3<T>{T(2), T(3), T(6)},
                                               T(i) * (T(2) * hamilton::math::pi<T>) / T(entries));
   }
@@ -40,7 +41,7 @@ constexpr Table<T> slerp_table() {
   const UnitQuaternion<T> a{};
   const UnitQuaternion<T> b =
       UnitQuaternion<T>::from_axis_angle(Vector3<T>{T(2), T(3), T(6)}, T(2));
-  for (int i = 0; i < entries; ++i) t[i] = hamilton::slerp(a, b, T(i) / T(entries));
+  for (std::size_t i = 0; i < entries; ++i) t[i] = hamilton::slerp(a, b, T(i) / T(entries));
   return t;
 }
 

@@ -248,7 +248,7 @@ inline constexpr bool has_short_ce_path =
     >= std::numeric_limits<T>::digits + 11;
 
 // The correctly rounded square root of m in [1, 4) from y, its long double approximation to
-// within a few long double ulp: among r = y rounded to T and its two neighbours, the one whose
+// within a few long double ulp (the general path below): among r = y rounded to T and its two neighbours, the one whose
 // square is nearest m. The residual m - c^2 is exact: c^2 = p + e exactly, and m - p is exact by
 // Sterbenz's lemma.
 template <class T>
@@ -271,11 +271,12 @@ HAMILTON_HOST_DEVICE constexpr T nearest_root(T m, L y) noexcept {
 // sqrt of a finite x > 0 for has_short_ce_path types: the exponent and the significand
 // from the bits, m = x 4^-k in [1, 4) (subnormal x scaled by 2^64 first), four Newton steps
 // in long double from the chord (2 + m)/3 (relative errors 5.7e-2, 1.5e-3, 1.1e-6, 6e-13,
-// then below 1e-24), and the exact scaling by 2^k. The last step leaves y within 2 long
-// double ulp (2^-62) of sqrt(m), so y rounded to T is correctly rounded unless y lies
-// within 2^-60 of the midpoint between two T values; only then is the side of the midpoint
-// decided exactly, by the sign of m - mid^2 (mid^2 as an exact long double pair, m - its
-// high part exact by Sterbenz's lemma; mid^2 never equals m, as it has more than 53 bits).
+// then below 1e-24), and the exact scaling by 2^k. The last step leaves y within 2^-62 of
+// sqrt(m) (that error plus two roundings of a 64-bit or wider long double), so y rounded
+// to T is correctly rounded unless y lies within 2^-60 of the midpoint between two T
+// values; only then is the side of the midpoint decided exactly, by the sign of m - mid^2
+// (mid^2 as an exact long double pair, m - its high part exact by Sterbenz's lemma; mid^2
+// never equals m, as it has more significant bits than T).
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T sqrt_short(T x) noexcept {
   using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;

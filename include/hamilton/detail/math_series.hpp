@@ -53,7 +53,8 @@ HAMILTON_HOST_DEVICE constexpr reduced reduce_any(L ax) noexcept {  // ax finite
 // below 2^-116 absolute, so r carries about 2^-62 relative error even for the closest
 // approaches of these arguments to a multiple of pi/2. Then the Taylor polynomials to
 // r^21 (sin) and r^20 (cos), whose truncation errors are below 2^-77 for |r| <= pi/4.
-// The long double result is within a few long double ulp, so rounding it to T is within
+// The long double result is within about 2^-62 relative (a few ulp of the x87 format; the
+// polynomials' truncation bounds it for wider formats), so rounding it to T is within
 // 1/2 + 2^-9 ulp of the exact value.
 inline constexpr L short_reduction_limit = pow2_small<L>(20);
 inline constexpr L half_pi_rest = [] {
