@@ -137,6 +137,26 @@ TEMPLATE_TEST_CASE("constexpr sin and cos are within 1 ulp of std for every fini
   CHECK(es_wide.ulps <= 1.0L);
   CHECK(ec_wide.ulps <= 1.0L);
 
+  // The short paths of float and double (|x| < 2^20) against the long double functions:
+  // within half an ulp plus 2^-8 (the short paths' own 2^-9 and the reference's error).
+  if constexpr (hd::has_short_ce_path<T>) {
+    auto g2 = test::rng(3);
+    long double worst = 0;
+    const auto ulps_from = [](T got, long double want) {
+      const long double ulp =
+          std::ldexp(1.0L, std::ilogb(want) - std::numeric_limits<T>::digits + 1);
+      return std::fabs(static_cast<long double>(got) - want) / ulp;
+    };
+    for (int i = 0; i < cases; ++i) {
+      const T a = log_uniform<T>(g2, -30, 20);
+      const long double al = a;
+      worst = std::max(
+          {worst, ulps_from(hd::sin_ce(a), std::sin(al)), ulps_from(hd::cos_ce(a), std::cos(al))});
+    }
+    std::printf("sin, cos %-8s short path vs long double: max %.4Lf ulp\n", type_name<T>(), worst);
+    CHECK(worst <= 0.5L + 1.0L / 256);
+  }
+
   // Arguments next to multiples of pi/2, where reduction cancels the most.
   const T pi = hm::pi<T>;
   for (int k = 1; k < 2000; ++k) {
