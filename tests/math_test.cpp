@@ -87,9 +87,10 @@ TEMPLATE_TEST_CASE("constexpr sqrt is correctly rounded over the whole finite ra
 }
 
 // The hardest cases for rounding a wider approximation: for odd k, x = 1 + k eps is the
-// square of the midpoint 1 + k eps/2 less (k eps/2)^2, so sqrt(x) lies within about
-// eps^2 of a midpoint, where an approximation good to the wider format's precision alone
-// may round either way (likewise 4 - 2k eps, 2 + 2k eps, and their scalings by 4^j).
+// square of the midpoint 1 + k eps/2 less (k eps/2)^2, so sqrt(x) lies within k^2 eps^2/8
+// of a midpoint, where an approximation good to the wider format's precision alone may
+// round either way (likewise 4 - 2k eps, below the midpoint 2 - k eps/2); also 2 + 2k eps
+// (not near midpoints) and scalings by powers of 4.
 TEMPLATE_TEST_CASE("constexpr sqrt is correctly rounded next to midpoints", "[math]", float, double,
                    long double) {
   using T = TestType;

@@ -238,19 +238,21 @@ inline constexpr L series_tolerance = pow2_any<L>(-130);
 // The short constant-evaluation paths of float and double (sqrt here, sin and cos in
 // math_series.hpp) work in long double and need it to carry at least 11 more bits than T,
 // so that rounding the long double result to T is correct but for results within 2^-11
-// ulp of a midpoint. Their point is the cost of a constant expression: a few dozen
-// evaluation steps where the general paths take thousands (Clang's default limit is
-// 2^20 steps per constant expression, GCC's 2^25 operations).
+// ulp of a midpoint, and an IEEE long double (not IBM's double-double). Their point is the cost of
+// a constant expression: a few dozen evaluation steps where the general paths take thousands
+// (Clang's default limit is 2^20 steps per constant expression, GCC's 2^25 operations).
 template <class T>
-inline constexpr bool has_short_ce_path =
-    (std::is_same_v<T, float> ||
-     std::is_same_v<T, double>)&&std::numeric_limits<T>::is_iec559&& std::numeric_limits<L>::digits
-    >= std::numeric_limits<T>::digits + 11;
+inline constexpr bool has_short_ce_path = [] {
+  using TL = std::numeric_limits<T>;
+  using LL = std::numeric_limits<L>;
+  const bool narrow = std::is_same_v<T, float> || std::is_same_v<T, double>;
+  return narrow && TL::is_iec559 && LL::is_iec559 && LL::digits >= TL::digits + 11;
+}();
 
 // The correctly rounded square root of m in [1, 4) from y, its long double approximation to
-// within a few long double ulp (the general path below): among r = y rounded to T and its two neighbours, the one whose
-// square is nearest m. The residual m - c^2 is exact: c^2 = p + e exactly, and m - p is exact by
-// Sterbenz's lemma.
+// within a few long double ulp (the general path below): among r = y rounded to T and its two
+// neighbours, the one whose square is nearest m. The residual m - c^2 is exact: c^2 = p + e
+// exactly, and m - p is exact by Sterbenz's lemma.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T nearest_root(T m, L y) noexcept {
   const T r = static_cast<T>(y);

@@ -101,25 +101,38 @@ HAMILTON_HOST_DEVICE constexpr U estrin(const C& c, U u) noexcept {
 // The same sums level by level, for constant evaluation: level 0 pairs c[2i] + u c[2i+1],
 // level j pairs its inputs with u^(2^j), an odd last input is carried up unchanged. This is
 // the tree of estrin() above (its left part at every split is the largest power of two
-// below the length, which is what bottom-up pairing gives), so every operation and every
-// rounding is the same; but each level is one expression, where the recursion costs
-// constant evaluation a call per node (each call counts against the step limits).
+// below the length, which is what bottom-up pairing gives), with the same operands, powers
+// and roundings, the U{} + of its one-coefficient leaves included; but each level is one
+// expression, where the recursion costs constant evaluation a call per node (each call
+// counts against the step limits).
 template <class U, std::size_t N>
 struct EstrinRow {  // a plain array: std::array's operator[] would cost a call per access
   U v[N];
 };
-template <std::size_t N, class C, class U, std::size_t... I>
+template <bool Leaves, std::size_t N, class C, class U>
+HAMILTON_HOST_DEVICE constexpr U estrin_input(const C (&c)[N], std::size_t i) noexcept {
+  if constexpr (Leaves) {
+    return U{} + c[i];  // as estrin() for one coefficient
+  } else {
+    return c[i];
+  }
+}
+template <bool Leaves, std::size_t N, class C, class U, std::size_t... I>
 HAMILTON_HOST_DEVICE constexpr EstrinRow<U, sizeof...(I)> estrin_level(
     const C (&c)[N], U p, std::index_sequence<I...>) noexcept {
-  return {{(2 * I + 1 < N ? c[2 * I] + p * c[2 * I + 1 < N ? 2 * I + 1 : 0]
-                          : U{} + c[2 * I])...}};  // U{} +: as estrin() for one coefficient
+  return {{(2 * I + 1 < N ? estrin_input<Leaves, N, C, U>(c, 2 * I) +
+                                p * estrin_input<Leaves, N, C, U>(c, 2 * I + 1 < N ? 2 * I + 1 : 0)
+                          : estrin_input<Leaves, N, C, U>(c, 2 * I))...}};
 }
-template <std::size_t N, class C, class U>
+template <bool Leaves, std::size_t N, class C, class U>
 HAMILTON_HOST_DEVICE constexpr U estrin_levels(const C (&c)[N], U p) noexcept {
   if constexpr (N == 1) {
     return c[0];  // reached only from a level's results
+  } else if constexpr (N == 2) {
+    return estrin_input<Leaves, N, C, U>(c, 0) + p * estrin_input<Leaves, N, C, U>(c, 1);
   } else {
-    return estrin_levels(estrin_level(c, p, std::make_index_sequence<(N + 1) / 2>{}).v, p * p);
+    return estrin_levels<false>(
+        estrin_level<Leaves>(c, p, std::make_index_sequence<(N + 1) / 2>{}).v, p * p);
   }
 }
 
@@ -128,7 +141,7 @@ HAMILTON_HOST_DEVICE constexpr U estrin_levels(const C (&c)[N], U p) noexcept {
 template <class T, std::size_t N, class U>
 HAMILTON_HOST_DEVICE constexpr U poly(const T (&c)[N], U u) noexcept {
   static_assert(N >= 2);
-  if (std::is_constant_evaluated()) return estrin_levels<N>(c, u);
+  if (std::is_constant_evaluated()) return estrin_levels<true>(c, u);
   return estrin<0, N>(c, u);
 }
 template <class V, std::size_t N>
