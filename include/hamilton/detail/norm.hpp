@@ -63,8 +63,8 @@ inline constexpr T largest_safe_component = math::sqrt(math::constants<T>::max()
 template <class T>
 inline constexpr T smallest_safe_component = math::sqrt(lowest_safe_squared_norm_v<T>);
 template <class T, std::size_t N, std::size_t... I>
-HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N],
-                                                     std::index_sequence<I...>) noexcept {
+HAMILTON_HOST_DEVICE constexpr bool squares_in_range(
+    const T (&c)[N], std::index_sequence<I...> /*indices*/) noexcept {
   constexpr T hi = largest_safe_component<T>;
   constexpr T lo = smallest_safe_component<T>;
   return ((c[I] <= hi && c[I] >= -hi) && ...) && ((c[I] >= lo || c[I] <= -lo) || ...);
@@ -81,7 +81,7 @@ HAMILTON_HOST_DEVICE constexpr bool squares_in_range(const T (&c)[N]) noexcept {
 // c[0]^2 + c[1]^2 + ..., summed from the left.
 template <class T, std::size_t N, std::size_t... I>
 HAMILTON_HOST_DEVICE constexpr T sum_of_squares(const T (&c)[N],
-                                                std::index_sequence<I...>) noexcept {
+                                                std::index_sequence<I...> /*indices*/) noexcept {
   return (... + (c[I] * c[I]));
 }
 

@@ -119,7 +119,7 @@ HAMILTON_HOST_DEVICE constexpr U estrin_input(const C (&c)[N], std::size_t i) no
 }
 template <bool Leaves, std::size_t N, class C, class U, std::size_t... I>
 HAMILTON_HOST_DEVICE constexpr EstrinRow<U, sizeof...(I)> estrin_level(
-    const C (&c)[N], U p, std::index_sequence<I...>) noexcept {
+    const C (&c)[N], U p, std::index_sequence<I...> /*indices*/) noexcept {
   return {{(2 * I + 1 < N ? estrin_input<Leaves, N, C, U>(c, 2 * I) +
                                 p * estrin_input<Leaves, N, C, U>(c, 2 * I + 1 < N ? 2 * I + 1 : 0)
                           : estrin_input<Leaves, N, C, U>(c, 2 * I))...}};
