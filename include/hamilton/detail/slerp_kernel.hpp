@@ -109,27 +109,22 @@ template <class U, std::size_t N>
 struct EstrinRow {  // a plain array: std::array's operator[] would cost a call per access
   U v[N];
 };
-template <bool Leaves, std::size_t N, class C, class U>
-HAMILTON_HOST_DEVICE constexpr U estrin_input(const C (&c)[N], std::size_t i) noexcept {
-  if constexpr (Leaves) {
-    return U{} + c[i];  // as estrin() for one coefficient
-  } else {
-    return c[i];
-  }
-}
+// Leaves: the inputs are the coefficients, each taken as U{} + c[i] as estrin() takes one
+// coefficient (a conditional in the expression, not a call, which would cost a step).
 template <bool Leaves, std::size_t N, class C, class U, std::size_t... I>
 HAMILTON_HOST_DEVICE constexpr EstrinRow<U, sizeof...(I)> estrin_level(
     const C (&c)[N], U p, std::index_sequence<I...> /*indices*/) noexcept {
-  return {{(2 * I + 1 < N ? estrin_input<Leaves, N, C, U>(c, 2 * I) +
-                                p * estrin_input<Leaves, N, C, U>(c, 2 * I + 1 < N ? 2 * I + 1 : 0)
-                          : estrin_input<Leaves, N, C, U>(c, 2 * I))...}};
+  return {{(2 * I + 1 < N ? (Leaves ? U{} + c[2 * I] : U(c[2 * I])) +
+                                p * (Leaves ? U{} + c[2 * I + 1 < N ? 2 * I + 1 : 0]
+                                            : U(c[2 * I + 1 < N ? 2 * I + 1 : 0]))
+                          : (Leaves ? U{} + c[2 * I] : U(c[2 * I])))...}};
 }
 template <bool Leaves, std::size_t N, class C, class U>
 HAMILTON_HOST_DEVICE constexpr U estrin_levels(const C (&c)[N], U p) noexcept {
   if constexpr (N == 1) {
     return c[0];  // reached only from a level's results
   } else if constexpr (N == 2) {
-    return estrin_input<Leaves, N, C, U>(c, 0) + p * estrin_input<Leaves, N, C, U>(c, 1);
+    return (Leaves ? U{} + c[0] : U(c[0])) + p * (Leaves ? U{} + c[1] : U(c[1]));
   } else {
     return estrin_levels<false>(
         estrin_level<Leaves>(c, p, std::make_index_sequence<(N + 1) / 2>{}).v, p * p);
