@@ -13,10 +13,10 @@ set(layer_1 math.hpp detail/math_dd.hpp detail/math_reduce.hpp detail/math_serie
 set(layer_2 vector2.hpp vector3.hpp matrix3.hpp detail/eigen_shape.hpp detail/norm.hpp)
 set(layer_3 quaternion.hpp detail/eigen4.hpp)
 set(layer_4 unit_quaternion.hpp detail/rotation_kernels.hpp)
-set(layer_5 euler.hpp rotation_vector.hpp rotation2d.hpp transform.hpp orthonormalize.hpp)
+set(layer_5 euler.hpp rotation_vector.hpp rotation2d.hpp transform.hpp orthonormalize.hpp mrp.hpp gibbs.hpp)
 set(layer_6 interpolation.hpp average.hpp batch.hpp detail/batch_kernels.hpp detail/slerp_kernel.hpp
-    detail/slerp_tables.hpp so3.hpp kinematics.hpp)
-set(layer_7 se3.hpp dual_quaternion.hpp)
+    detail/slerp_tables.hpp so3.hpp kinematics.hpp alignment.hpp)
+set(layer_7 se3.hpp dual_quaternion.hpp rotation_spline.hpp)
 set(layer_8 detail/print.hpp io.hpp fmt.hpp ceres.hpp hamilton.hpp)
 set(layers 0 1 2 3 4 5 6 7 8)
 

@@ -20,6 +20,7 @@
 #ifndef HAMILTON_EULER_HPP
 #define HAMILTON_EULER_HPP
 
+#include <array>
 #include <limits>
 
 #include "hamilton/math.hpp"
@@ -64,6 +65,21 @@ template <class T>
                                                                  EulerAxes seq,
                                                                  EulerFrame frame) noexcept {
   return detail::quaternion_to_euler(q, seq, frame);
+}
+
+/// The rotation with Davenport angles about the axes n1, n2, n3 (need not be unit; they are
+/// normalised): intrinsic (a, b, c) is R_n1(a) R_n2(b) R_n3(c), extrinsic (a, b, c) is
+/// R_n3(c) R_n2(b) R_n1(a), as from_euler (which is the case of coordinate axes). The
+/// product is defined for any axes, so from_davenport does not check perpendicularity
+/// (to_davenport needs it). A zero axis contributes the identity; NaN gives all NaN.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_davenport(
+    const Vector3<T>& angles, const std::array<Vector3<T>, 3>& axes, EulerFrame frame) noexcept {
+  const auto q1 = UnitQuaternion<T>::from_axis_angle(axes[0], angles[0]);
+  const auto q2 = UnitQuaternion<T>::from_axis_angle(axes[1], angles[1]);
+  const auto q3 = UnitQuaternion<T>::from_axis_angle(axes[2], angles[2]);
+  const UnitQuaternion<T> q = frame == EulerFrame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  return UnitQuaternion<T>(q.quaternion());
 }
 
 // The conversions: the axes of each sequence, the elementary rotations, and the method of
@@ -214,6 +230,81 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
 }
 
 }  // namespace detail
+
+/// The canonical Davenport angles of q about the axes n1, n2, n3 (normalised here), which
+/// must satisfy n1 _|_ n2 and n2 _|_ n3 to 16 eps (HAMILTON_ASSERT; past it, all NaN, as for
+/// a zero, infinite or NaN axis). With lambda in (-pi, pi] the angle about n2 from n1 to n3
+/// (for intrinsic sequences the axes are taken in reverse, n3 to n1): the first and third
+/// angles are in (-pi, pi] and the middle angle in [lambda, lambda + pi] for lambda <= 0,
+/// [lambda - pi, lambda] for lambda > 0 (the half-length-pi interval that holds 0), which
+/// for coordinate axes is to_euler's [0, pi] (proper) or [-pi/2, pi/2] (Tait-Bryan). At
+/// gimbal lock (middle angle at an end of its range, to rounding) the third angle is 0, as
+/// to_euler. The middle angle is accurate to a few eps absolute (to_euler's Tait-Bryan
+/// middle angle is accurate to a few eps relative, which near 0 is better).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_davenport(
+    const UnitQuaternion<T>& q, const std::array<Vector3<T>, 3>& axes, EulerFrame frame) noexcept {
+  const bool extrinsic = frame == EulerFrame::extrinsic;
+  // The extrinsic form: intrinsic (n1, n2, n3) with angles (a, b, c) is extrinsic
+  // (n3, n2, n1) with angles (c, b, a).
+  const Vector3<T> e1 = (extrinsic ? axes[0] : axes[2]).normalized();
+  const Vector3<T> e2 = axes[1].normalized();
+  const Vector3<T> e3 = (extrinsic ? axes[2] : axes[0]).normalized();
+  const T tol = T(16) * math::constants<T>::epsilon();
+  const bool valid = e1.squared_norm() > T(0.5) && e2.squared_norm() > T(0.5) &&
+                     e3.squared_norm() > T(0.5) && math::abs(e1.dot(e2)) <= tol &&
+                     math::abs(e2.dot(e3)) <= tol;
+  HAMILTON_ASSERT(valid, "to_davenport: the axes must be nonzero with n1 _|_ n2 and n2 _|_ n3");
+  if (!valid || math::detail::is_nan(q.w())) {
+    const T nan = math::constants<T>::quiet_nan();
+    return {nan, nan, nan};
+  }
+  const Vector3<T> e12 = e1.cross(e2);
+  const T lambda = math::atan2(-e12.dot(e3), e1.dot(e3));  // e3 = R_e2(lambda) e1
+  // q' = R_e2(-lambda) q, in the frame (e1, e2, e1 x e2): the proper sequence (x, y, x).
+  const auto half = math::sin_cos(lambda / T(2));
+  const Quaternion<T> p = Quaternion<T>{half.cos, e2 * (-half.sin)} * q.quaternion();
+  const Vector3<T> pv = p.vec();
+  const T a = p.w(), b = pv.dot(e1), c = pv.dot(e2), d = pv.dot(e12);
+  const T r_ab = detail::hypot2(a, b);
+  const T r_cd = detail::hypot2(c, d);
+  const T beta = T(2) * math::atan2(r_cd, r_ab);  // in [0, pi]
+  const T half_sum = math::atan2(b, a);
+  const T half_diff = math::atan2(d, c);
+  const T eps = math::constants<T>::epsilon();
+  const bool locked_sum = r_cd <= eps * r_ab;   // beta = 0
+  const bool locked_diff = r_ab <= eps * r_cd;  // beta = pi
+  T x1, x3;                                     // the extrinsic first and third angles
+  if (locked_sum || locked_diff) {
+    // Only x1 + x3 (beta = 0) or x3 - x1 (beta = pi) is defined; the user's third angle
+    // is 0. The outer half turns of the lambda > 0 form below do not change the coupled
+    // angle, so they are left out here.
+    const T coupled = locked_sum ? T(2) * half_sum : T(2) * half_diff;
+    if (extrinsic) {
+      x3 = T(0);
+      x1 = locked_sum ? coupled : -coupled;
+    } else {
+      x1 = T(0);
+      x3 = coupled;
+    }
+  } else {
+    x1 = half_sum - half_diff;
+    x3 = half_sum + half_diff;
+  }
+  T middle = beta + lambda;
+  if (lambda > T(0)) {
+    // The other solution: R_e1(x3 + pi) R_e2(-beta) R_e1(x1 + pi) is the same rotation
+    // (the half turn about e1 reverses e2), with the middle angle lambda - beta.
+    middle = lambda - beta;
+    if (!(locked_sum || locked_diff)) {
+      x1 += math::constants<T>::pi();
+      x3 += math::constants<T>::pi();
+    }
+  }
+  x1 = detail::wrap_angle(detail::wrap_angle(x1));
+  x3 = detail::wrap_angle(detail::wrap_angle(x3));
+  return extrinsic ? Vector3<T>{x1, middle, x3} : Vector3<T>{x3, middle, x1};
+}
 
 }  // namespace hamilton
 

@@ -11,35 +11,45 @@
 //   unit_quaternion.hpp  UnitQuaternion<T> (rotations: axis-angle, matrices, two-vector
 //                        alignment, pow, swing-twist, random)
 //   rotation_vector.hpp  from_rotation_vector, to_rotation_vector
-//   euler.hpp            from_euler, to_euler (all 12 sequences, both frames)
+//   euler.hpp            from_euler, to_euler (all 12 sequences, both frames);
+//                        from_davenport, to_davenport (any three admissible axes)
+//   mrp.hpp              to_mrp, from_mrp, mrp_shadow (modified Rodrigues parameters)
+//   gibbs.hpp            to_gibbs, from_gibbs (Gibbs vector)
 //   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
 //   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
 //   orthonormalize.hpp   orthonormalize, orthogonality_error
-//   interpolation.hpp    slerp, slerp_long, nlerp, squad, angular_distance
+//   interpolation.hpp    slerp, slerp_long, nlerp, squad, squad_spline (and its angular
+//                        rate), angular_distance, make_continuous
 //   average.hpp          average
+//   alignment.hpp        align_vectors (Wahba), from_two_vector_pairs (TRIAD), look_at
 //   batch.hpp            batch::slerp, compose, rotate over arrays, vectorised
 //   so3.hpp              so3::hat, vee, exp, log, Jacobians, adjoint, plus, minus
 //   kinematics.hpp       quaternion derivatives, angular velocities, integrators
 //   se3.hpp              se3::Twist, Matrix6, exp, log, Jacobians, adjoint, plus, minus;
 //                        interpolate, interpolate_decoupled (poses)
 //   dual_quaternion.hpp  UnitDualQuaternion<T>, sclerp, blend
+//   rotation_spline.hpp  RotationSpline<T> (C^2 in time, SciPy's method)
 //   io.hpp               operator<< and std::formatter (not included here, to keep
 //                        <ostream> out)
 //   fmt.hpp              fmt::formatter (opt-in, needs {fmt})
 #ifndef HAMILTON_HAMILTON_HPP
 #define HAMILTON_HAMILTON_HPP
 
+#include "hamilton/alignment.hpp"
 #include "hamilton/average.hpp"
 #include "hamilton/batch.hpp"
 #include "hamilton/dual_quaternion.hpp"
 #include "hamilton/euler.hpp"
+#include "hamilton/gibbs.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/kinematics.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
+#include "hamilton/mrp.hpp"
 #include "hamilton/orthonormalize.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rotation2d.hpp"
+#include "hamilton/rotation_spline.hpp"
 #include "hamilton/rotation_vector.hpp"
 #include "hamilton/se3.hpp"
 #include "hamilton/so3.hpp"

@@ -1,0 +1,290 @@
+// hamilton/alignment.hpp - rotations from vectors: Wahba's problem (align_vectors), TRIAD
+// (from_two_vector_pairs) and the camera's look_at.
+//
+// Convention, SciPy's Rotation.align_vectors: the rotation C takes b to a, and minimises the
+// loss 1/2 sum w_i |a_i - C b_i|^2. align_vectors solves it by Davenport's q-method (Markley
+// and Crassidis, "Fundamentals of Spacecraft Attitude Determination and Control", 2014,
+// section 5.5): with the attitude profile matrix B = sum w_i a_i b_i^T, the loss is
+// 1/2 sum w_i (|a_i|^2 + |b_i|^2) - q^T K q, where, for hamilton's active rotation,
+//   K = [ tr B   z^T           ]   z = (B32 - B23, B13 - B31, B21 - B12),  S = B + B^T,
+//       [ z      S - (tr B) I  ]
+// so the optimal q is the eigenvector of K's largest eigenvalue (detail/eigen4.hpp, the
+// Jacobi solver of average()).
+#ifndef HAMILTON_ALIGNMENT_HPP
+#define HAMILTON_ALIGNMENT_HPP
+
+#include <cstddef>
+#include <span>
+
+#include "hamilton/config.hpp"
+#include "hamilton/detail/eigen4.hpp"
+#include "hamilton/detail/rotation_kernels.hpp"
+#include "hamilton/math.hpp"
+#include "hamilton/matrix3.hpp"
+#include "hamilton/quaternion.hpp"
+#include "hamilton/unit_quaternion.hpp"
+#include "hamilton/vector3.hpp"
+
+namespace hamilton {
+
+/// The result of align_vectors.
+template <class T>
+struct Alignment {
+  UnitQuaternion<T> rotation;  ///< C, taking b to a; w >= 0
+  /// sqrt(sum w_i |a_i - C b_i|^2) = sqrt(2 loss), from the residuals (exact data gives a
+  /// few eps of the vectors' size, where SciPy 1.10's sqrt(sum w (|a|^2 + |b|^2) - 2 sum s)
+  /// cancels). Pairs with an infinite weight are left out of the sum.
+  T rssd;
+  /// SciPy's sensitivity matrix, mean(w) / zeta (kappa I + B B^T) with zeta and kappa the
+  /// symmetric functions (s1 + s2)(s2 + s3)(s3 + s1) and s1 s2 + s2 s3 + s3 s1 of B's
+  /// singular values with the last one's sign that of det B (taken from B and the optimal
+  /// q^T K q, with no SVD). Where the rotation is undetermined (one pair, collinear sets,
+  /// no data) zeta is 0 and entries are infinite or NaN, as IEEE's division gives them;
+  /// with an infinite weight they are all NaN.
+  Matrix3<T> sensitivity;
+};
+
+namespace detail {
+
+// The rotation about the unit axis u that best turns the vectors pb_i = u x b_i onto
+// pa_i = u x a_i (weights w_i), as an angle: maximising sum w_i a_i . R_u(phi) b_i gives
+// phi = atan2(sum w u . (pb x pa), sum w pb . pa). 0 when the sums vanish.
+template <class T>
+struct TwistSums {
+  T sin = T(0), cos = T(0);
+  HAMILTON_HOST_DEVICE constexpr void add(const Vector3<T>& u, const Vector3<T>& a,
+                                          const Vector3<T>& b, T w) noexcept {
+    const Vector3<T> pa = u.cross(a);
+    const Vector3<T> pb = u.cross(b);
+    // A pair along u (to rounding) says nothing about the angle about u.
+    const T tol = T(4) * math::constants<T>::epsilon();
+    if (!(pa.norm() > tol * a.norm()) || !(pb.norm() > tol * b.norm())) return;
+    sin += w * u.dot(pb.cross(pa));
+    cos += w * pb.dot(pa);
+  }
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
+    if (sin == T(0) && cos == T(0)) return T(0);
+    return math::atan2(sin, cos);
+  }
+};
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr bool has_nan(const Vector3<T>& v) noexcept {
+  return math::detail::is_nan(v[0]) || math::detail::is_nan(v[1]) || math::detail::is_nan(v[2]);
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Matrix3<T> nan_matrix3() noexcept {
+  const T n = math::constants<T>::quiet_nan();
+  return {n, n, n, n, n, n, n, n, n};
+}
+
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T frobenius_dot(const Matrix3<T>& a, const Matrix3<T>& b) noexcept {
+  T s = T(0);
+  for (std::size_t i = 0; i < 9; ++i) s += a.data()[i] * b.data()[i];
+  return s;
+}
+
+// B has rank <= 1 to rounding: every 2x2 minor (the cofactors) is below eps |B|^2.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr bool rank_at_most_one(const Matrix3<T>& m) noexcept {
+  T cof = T(0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::size_t i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const T c = m(i1, j1) * m(i2, j2) - m(i1, j2) * m(i2, j1);
+      cof += c * c;
+    }
+  }
+  const T f2 = squared_frobenius(m);
+  const T tol = T(16) * math::constants<T>::epsilon();
+  return cof <= tol * tol * f2 * f2;
+}
+
+// The q-method on B (entries in range): the eigenvector of K's largest eigenvalue.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> q_method(const Matrix3<T>& b) noexcept {
+  const T tr = b.trace();
+  const T z[3] = {b(2, 1) - b(1, 2), b(0, 2) - b(2, 0), b(1, 0) - b(0, 1)};
+  T k[4][4] = {};
+  k[0][0] = tr;
+  for (std::size_t i = 0; i < 3; ++i) {
+    k[0][i + 1] = k[i + 1][0] = z[i];
+    for (std::size_t j = 0; j < 3; ++j) k[i + 1][j + 1] = b(i, j) + b(j, i) - (i == j ? tr : T(0));
+  }
+  return UnitQuaternion<T>(largest_eigenvector4(k)).canonical();
+}
+
+}  // namespace detail
+
+/// The rotation C (b to a) that minimises 1/2 sum w_i |a_i - C b_i|^2 (Wahba's problem,
+/// SciPy's Rotation.align_vectors), by Davenport's q-method; with its rssd and SciPy's
+/// sensitivity matrix (see Alignment). Weights are optional (all 1) and, if given, as many
+/// as the pairs; a and b must have the same length (HAMILTON_ASSERT; past it, the first
+/// min(sizes) pairs, and missing weights count as 1). The vectors need not be unit.
+/// - Zero vectors and zero weights add nothing; with no data left (no pairs, all weights
+///   0, all vectors 0) the result is the identity.
+/// - One pair, or any set whose vectors all lie on one line through 0 on each side, leaves
+///   the turn about that line free: the result is then the smallest rotation that fits,
+///   from_two_vectors(b_k, +-a_k) of the pair k with the largest w |a| |b| (the sign that
+///   of sum w (a . a_k)(b . b_k)); one pair gives from_two_vectors(b, a), antiparallel
+///   pairs a half turn.
+/// - Infinite weights: the pairs that have them are fitted alone, with equal weights; if
+///   they leave the turn about a line free (one pair, or collinear), the finite pairs fix
+///   that turn by their best fit. So a single infinite-weight pair is aligned exactly.
+/// - A NaN in any vector or weight, a negative weight (HAMILTON_ASSERT), or an infinite
+///   vector component: rotation, rssd and sensitivity all NaN.
+/// Entries are scaled by the largest weight and vector lengths first, so no product
+/// overflows.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
+    std::span<const Vector3<T>> a, std::span<const Vector3<T>> b,
+    std::span<const T> weights = {}) noexcept {
+  HAMILTON_ASSERT(a.size() == b.size(), "align_vectors: as many vectors in a as in b");
+  HAMILTON_ASSERT(weights.empty() || weights.size() == a.size(),
+                  "align_vectors: as many weights as pairs");
+  const std::size_t n = a.size() < b.size() ? a.size() : b.size();
+  const T inf = math::constants<T>::infinity();
+  const auto weight = [&](std::size_t i) { return i < weights.size() ? weights[i] : T(1); };
+  const T nan = math::constants<T>::quiet_nan();
+  const Alignment<T> invalid{UnitQuaternion<T>::unchecked(detail::nan_quaternion<T>()), nan,
+                             detail::nan_matrix3<T>()};
+  // Validation and scales: the largest finite weight and the largest lengths.
+  T wmax = T(0), sa = T(0), sb = T(0), wsum = T(0);
+  bool any_inf = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const T w = weight(i);
+    HAMILTON_ASSERT(!(w < T(0)), "align_vectors: negative weight");
+    if (math::detail::is_nan(w) || w < T(0) || detail::has_nan(a[i]) || detail::has_nan(b[i])) {
+      return invalid;
+    }
+    const T na = a[i].norm(), nb = b[i].norm();
+    if (na == inf || nb == inf) return invalid;
+    wsum += w;
+    if (w == inf) {
+      any_inf = true;
+    } else if (w > wmax) {
+      wmax = w;
+    }
+    if (w > T(0)) {
+      sa = na > sa ? na : sa;
+      sb = nb > sb ? nb : sb;
+    }
+  }
+  // B over the finite weights, and B over the infinite ones (weight 1 each), both scaled.
+  Matrix3<T> bf{}, bi{};
+  std::size_t kf = n, ki = n;  // the pair of largest w |a| |b| in each set
+  T best_f = T(0), best_i = T(0);
+  const T ia = sa > T(0) ? T(1) / sa : T(0), ib = sb > T(0) ? T(1) / sb : T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T w = weight(i);
+    if (!(w > T(0))) continue;
+    const bool infinite = w == inf;
+    const T ws = infinite ? T(1) : w / wmax;
+    const Vector3<T> av = a[i] * ia, bv = b[i] * ib;
+    Matrix3<T>& m = infinite ? bi : bf;
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) m(r, c) += ws * av[r] * bv[c];
+    }
+    const T size = ws * av.norm() * bv.norm();
+    if (infinite && size > best_i) {
+      best_i = size;
+      ki = i;
+    } else if (!infinite && size > best_f) {
+      best_f = size;
+      kf = i;
+    }
+  }
+  // The smallest rotation for a set on one line (B of rank 1), from its largest pair k.
+  const auto collinear = [&](const Matrix3<T>& m, std::size_t k) {
+    const Vector3<T> ak = a[k].normalized(), bk = b[k].normalized();
+    const T s = (m * bk).dot(ak);  // sum w (a . a_k)(b . b_k)
+    return UnitQuaternion<T>::from_two_vectors(bk, s < T(0) ? -ak : ak);
+  };
+  UnitQuaternion<T> rot{};
+  const bool use_inf = ki < n;
+  const Matrix3<T>& primary = use_inf ? bi : bf;
+  const std::size_t kp = use_inf ? ki : kf;
+  if (kp < n) {
+    if (!detail::rank_at_most_one(primary)) {
+      rot = detail::q_method(primary);
+    } else {
+      rot = collinear(primary, kp);
+      if (use_inf && kf < n) {
+        // The turn about the primary line that best fits the finite pairs.
+        const Vector3<T> u = (rot * b[kp]).normalized();
+        detail::TwistSums<T> sums;
+        for (std::size_t i = 0; i < n; ++i) {
+          const T w = weight(i);
+          if (!(w > T(0)) || w == inf) continue;
+          sums.add(u, a[i] * ia, rot * (b[i] * ib), w / wmax);
+        }
+        rot = (UnitQuaternion<T>::from_axis_angle(u, sums.angle()) * rot).canonical();
+      } else {
+        rot = rot.canonical();
+      }
+    }
+  }
+  // rssd from the residuals, scaled by the larger length.
+  const T s = sa > sb ? sa : sb;
+  const T is = s > T(0) ? T(1) / s : T(0);
+  T r2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T w = weight(i);
+    if (!(w > T(0)) || w == inf) continue;
+    const Vector3<T> r = a[i] * is - rot * (b[i] * is);
+    r2 += (w / wmax) * r.squared_norm();
+  }
+  const T rssd = s * math::sqrt(wmax) * math::sqrt(r2);
+  // Sensitivity, from the scaled finite B: lambda = tr(R B^T) = s1 + s2 + s3 (signed),
+  // kappa = (lambda^2 - |B|^2) / 2, zeta = lambda kappa - det B.
+  Matrix3<T> sens = detail::nan_matrix3<T>();
+  if (!any_inf) {
+    const T lambda = detail::frobenius_dot(rot.to_matrix(), bf);
+    const T kappa = (lambda * lambda - detail::squared_frobenius(bf)) / T(2);
+    const T zeta = lambda * kappa - bf.determinant();
+    const T mean_w = (wsum / static_cast<T>(n)) / wmax;
+    sens = (Matrix3<T>::identity() * kappa + bf * bf.transpose()) * (mean_w / (zeta * sa * sb));
+  }
+  return {rot, rssd, sens};
+}
+
+/// The TRIAD rotation (Black, 1964): b1 goes exactly to a1's direction, and b2 into the
+/// half plane of a1 and a2 on a2's side (as near a2 as the first pair allows). Vectors
+/// need not be unit. If a2 or b2 is parallel to its first vector (to 4 eps) or zero, the
+/// second pair says nothing: the result is from_two_vectors(b1, a1). If a1 or b1 is zero,
+/// the first pair says nothing: from_two_vectors(b2, a2). NaN gives all NaN.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_two_vector_pairs(
+    const Vector3<T>& a1, const Vector3<T>& b1, const Vector3<T>& a2,
+    const Vector3<T>& b2) noexcept {
+  if (detail::has_nan(a1) || detail::has_nan(b1) || detail::has_nan(a2) || detail::has_nan(b2)) {
+    return UnitQuaternion<T>::unchecked(detail::nan_quaternion<T>());
+  }
+  if (a1 == Vector3<T>{} || b1 == Vector3<T>{}) return UnitQuaternion<T>::from_two_vectors(b2, a2);
+  const UnitQuaternion<T> r1 = UnitQuaternion<T>::from_two_vectors(b1, a1);
+  const Vector3<T> u = a1.normalized();
+  detail::TwistSums<T> sums;
+  sums.add(u, a2.normalized(), r1 * b2.normalized(), T(1));
+  return UnitQuaternion<T>::from_axis_angle(u, sums.angle()) * r1;
+}
+
+/// The camera rotation of glm's quatLookAtRH: R (0, 0, -1) is along `forward`, and
+/// R (0, 1, 0) lies in the plane of forward and up, on up's side (so R (1, 0, 0) is along
+/// forward x up). That is from_two_vector_pairs(forward, -z, up, y), hence:
+/// - up parallel to forward (to 4 eps) or zero: the smallest rotation taking (0, 0, -1) to
+///   forward, continuous in forward (glm returns NaN there);
+/// - a zero forward: the smallest rotation taking (0, 1, 0) to up (the identity for a zero
+///   up too);
+/// - NaN: all NaN.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> look_at(const Vector3<T>& forward,
+                                                         const Vector3<T>& up) noexcept {
+  return from_two_vector_pairs(forward, Vector3<T>{T(0), T(0), T(-1)}, up,
+                               Vector3<T>{T(0), T(1), T(0)});
+}
+
+}  // namespace hamilton
+
+#endif  // HAMILTON_ALIGNMENT_HPP
