@@ -42,9 +42,9 @@ target_link_libraries(hamilton_constexpr_tables_test PRIVATE hamilton::hamilton)
 # equalities ([constexpr], [ieee]) and the checks under test::ieee (tests/support.hpp) are
 # left out, as docs/accuracy.md's "Under -ffast-math" says. math_test is left out whole: it
 # runs the constant-evaluation algorithms at run time, which hamilton never does.
-set(HAMILTON_TEST_AREAS math vector3 quaternion unit_quaternion rotation_vector batch eigen
+set(HAMILTON_TEST_AREAS math vector3 quaternion unit_quaternion rotation_vector mrp gibbs batch eigen
     euler transform rotation2d orthonormalize interpolation average config autodiff so3 kinematics se3
-    dual_quaternion)
+    dual_quaternion alignment rotation_spline)
 set(HAMILTON_TEST_FILTER)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
 if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type}}" MATCHES "-ffast-math|-Ofast")

@@ -454,3 +454,166 @@ TEMPLATE_TEST_CASE("B37: from_euler with a huge angle reduces it exactly", "[bad
   CHECK(roll.y() == 0);
   CHECK(roll.z() == 0);
 }
+
+// ---------------------------------------------------------------------------------------
+// Davenport angles (from_davenport, to_davenport).
+
+namespace {
+template <class T>
+std::array<Vector3<T>, 3> coordinate_axes(EulerAxes a) {
+  const Vector3<T> e[3] = {Vector3<T>::unit_x(), Vector3<T>::unit_y(), Vector3<T>::unit_z()};
+  return {e[letter(a, 0)], e[letter(a, 1)], e[letter(a, 2)]};
+}
+// The angle difference modulo 2 pi, in [0, pi].
+template <class T>
+long double angle_gap(T a, T b) {
+  return std::fabs(std::remainder(static_cast<long double>(a) - b, 2 * pi_l));
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("to_davenport about coordinate axes agrees with to_euler on all 24 conventions",
+                   "[euler][davenport]", float, double, long double) {
+  using T = TestType;
+  const T e = test::eps<T>;
+  auto g = test::rng(61);
+  long double worst_proper = 0, worst_tb = 0, worst_rt = 0;
+  for (EulerAxes a : all_axes) {
+    for (EulerFrame f : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      const auto axes = coordinate_axes<T>(a);
+      for (int i = 0; i < 400; ++i) {
+        const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+        const Vector3<T> eu = hamilton::to_euler(q, a, f);
+        const Vector3<T> da = hamilton::to_davenport(q, axes, f);
+        // The outer angles are conditioned as 1 / sin of the distance to the lock.
+        const long double dist = is_proper(a) ? std::sin(static_cast<long double>(eu[1]))
+                                              : std::cos(static_cast<long double>(eu[1]));
+        for (int k = 0; k < 3; ++k) {
+          const long double gap = angle_gap(eu[k], da[k]) * (k == 1 ? 1 : std::fabs(dist));
+          (is_proper(a) ? worst_proper : worst_tb) =
+              std::fmax(is_proper(a) ? worst_proper : worst_tb, gap);
+        }
+        worst_rt =
+            std::fmax(worst_rt, test::rotation_diff(hamilton::from_davenport(da, axes, f), q));
+        CHECK(test::rotation_diff(hamilton::from_davenport(eu, axes, f),
+                                  hamilton::from_euler(eu, a, f)) <= 2 * e);
+      }
+      // The exact gimbal locks: the same third-angle-0 rule.
+      for (T middle :
+           is_proper(a) ? std::array<T, 2>{T(0), hamilton::math::pi<T>}
+                        : std::array<T, 2>{hamilton::math::pi<T> / 2, -hamilton::math::pi<T> / 2}) {
+        const auto q = hamilton::from_euler<T>({T(0.7), middle, T(-0.4)}, a, f);
+        const Vector3<T> eu = hamilton::to_euler(q, a, f);
+        const Vector3<T> da = hamilton::to_davenport(q, axes, f);
+        CHECK(da[2] == T(0));
+        CHECK(angle_gap(eu[0], da[0]) <= 8 * e);
+        CHECK(angle_gap(eu[1], da[1]) <= 8 * e);
+      }
+    }
+  }
+  std::printf(
+      "Davenport vs Euler, sizeof %zu: proper %.2Lg eps, Tait-Bryan %.2Lg eps (outer angles times "
+      "their distance to the lock), round trip %.2Lg eps\n",
+      sizeof(T), worst_proper / e, worst_tb / e, worst_rt / e);
+  CHECK(worst_proper <= 4 * e);
+  CHECK(worst_tb <= 16 * e);
+  CHECK(worst_rt <= 8 * e);
+}
+
+TEMPLATE_TEST_CASE("to_davenport about general axes: round trip and the canonical range",
+                   "[euler][davenport]", float, double, long double) {
+  using T = TestType;
+  const T e = test::eps<T>;
+  auto g = test::rng(62);
+  std::uniform_real_distribution<long double> lam(-pi_l, pi_l);
+  long double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    // n1, n2 orthonormal, n3 = R_n2(lambda) n1, the whole frame turned at random.
+    const auto frame = test::random_unit_quaternion<UnitQuaternion<long double>>(g);
+    const long double l = i == 0 ? pi_l : lam(g);  // i = 0: n3 = -n1
+    const Vector3<long double> n1 = frame * Vector3<long double>::unit_x();
+    const Vector3<long double> n2 = frame * Vector3<long double>::unit_y();
+    const Vector3<long double> n3 = UnitQuaternion<long double>::from_axis_angle(n2, l) * n1;
+    const auto cast = [](const Vector3<long double>& v) {
+      return Vector3<T>{static_cast<T>(v[0]), static_cast<T>(v[1]), static_cast<T>(v[2])};
+    };
+    const std::array<Vector3<T>, 3> axes{cast(n1), cast(n2), cast(n3)};
+    for (EulerFrame f : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+      // lambda as to_davenport sees it: from the first to the third extrinsic axis.
+      const long double lf = f == EulerFrame::extrinsic ? l : -l;
+      const long double lo = lf > 0 ? lf - pi_l : lf;
+      for (int k = 0; k < 20; ++k) {
+        const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+        const Vector3<T> d = hamilton::to_davenport(q, axes, f);
+        worst = std::fmax(worst, test::rotation_diff(hamilton::from_davenport(d, axes, f), q));
+        if (i > 0) {  // at lambda = pi (n3 = -n1) the rounded lambda may come out as -pi
+          CHECK(d[1] >= lo - 16 * e);
+          CHECK(d[1] <= lo + pi_l + 16 * e);
+        }
+        CHECK(std::fabs(d[0]) <= pi_l);
+        CHECK(std::fabs(d[2]) <= pi_l);
+      }
+    }
+  }
+  std::printf("Davenport, general axes, sizeof %zu: round trip %.2Lg eps\n", sizeof(T), worst / e);
+  CHECK(worst <= 16 * e);
+  // By hand: axes x, y, then z turned 90 degrees about y (lambda = -pi/2 from x: z); a
+  // rotation by 0.3 about y alone has angles (0, 0.3, 0) in either frame.
+  const std::array<Vector3<T>, 3> xyz{Vector3<T>::unit_x(), Vector3<T>::unit_y(),
+                                      Vector3<T>::unit_z()};
+  const auto ry = UnitQuaternion<T>::from_axis_angle(Vector3<T>::unit_y(), T(0.3));
+  const Vector3<T> d = hamilton::to_davenport(ry, xyz, EulerFrame::intrinsic);
+  CHECK(std::fabs(d[0]) <= 4 * e);
+  CHECK(std::fabs(d[1] - T(0.3)) <= 4 * e);
+  CHECK(std::fabs(d[2]) <= 4 * e);
+}
+
+TEMPLATE_TEST_CASE("Davenport angles are constant expressions", "[euler][davenport][constexpr]",
+                   float, double) {
+  using T = TestType;
+  constexpr std::array<Vector3<T>, 3> xyx{Vector3<T>::unit_x(), Vector3<T>::unit_y(),
+                                          Vector3<T>::unit_x()};
+  constexpr UnitQuaternion<T> q =
+      hamilton::from_davenport<T>({0, T(0.5), 0}, xyx, EulerFrame::intrinsic);
+  constexpr Vector3<T> d = hamilton::to_davenport(q, xyx, EulerFrame::intrinsic);
+  static_assert(d[1] > T(0.4999) && d[1] < T(0.5001));
+  CHECK(d[1] == Catch::Detail::Approx(0.5));
+}
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE("B92: Davenport angles of NaN; from_davenport with any axes", "[bad_input][B92]",
+                   float, double) {
+  using T = TestType;
+  const Vector3<T> x = Vector3<T>::unit_x(), y = Vector3<T>::unit_y();
+  CHECK(all_nan(hamilton::to_davenport(UnitQuaternion<T>::unchecked({nan_v<T>(), 0, 0, 0}),
+                                       {x, y, x}, EulerFrame::intrinsic)));
+  CHECK(all_nan(hamilton::from_davenport<T>({nan_v<T>(), 0, 0}, {x, y, x}, EulerFrame::intrinsic)));
+  // from_davenport needs no perpendicularity: the product of the three turns; a zero axis
+  // contributes the identity.
+  const auto p = hamilton::from_davenport<T>(
+      {T(0.5), T(0.25), T(2)}, {x, Vector3<T>{1, 1, 0}, Vector3<T>{}}, EulerFrame::intrinsic);
+  const auto want = UnitQuaternion<T>::from_axis_angle(x, T(0.5)) *
+                    UnitQuaternion<T>::from_axis_angle(Vector3<T>{1, 1, 0}, T(0.25));
+  CHECK(rotation_diff(p, want) <= 2 * test::eps<T>);
+}
+
+TEMPLATE_TEST_CASE("B93: Davenport angles at gimbal lock: third angle 0", "[bad_input][B93]", float,
+                   double) {
+  using T = TestType;
+  const T e = test::eps<T>;
+  // Axes x, z turned by -45 degrees about y (n3 = R_y(-pi/4) x, lambda = -pi/4) and y:
+  // intrinsic, the middle angle's range is [-pi/4, 3 pi/4] for the reversed axes. At
+  // b = 3 pi/4 - ... use the extrinsic frame: lambda = -pi/4, range [-pi/4, 3 pi/4].
+  const Vector3<T> n3 =
+      UnitQuaternion<T>::from_axis_angle(Vector3<T>::unit_y(), -hamilton::math::pi<T> / 4) *
+      Vector3<T>::unit_x();
+  const std::array<Vector3<T>, 3> axes{Vector3<T>::unit_x(), Vector3<T>::unit_y(), n3};
+  for (T middle : {-hamilton::math::pi<T> / 4, 3 * hamilton::math::pi<T> / 4}) {
+    const auto q =
+        hamilton::from_davenport<T>({T(0.7), middle, T(-0.4)}, axes, EulerFrame::extrinsic);
+    const Vector3<T> d = hamilton::to_davenport(q, axes, EulerFrame::extrinsic);
+    CHECK(d[2] == T(0));
+    CHECK(std::fabs(d[1] - middle) <= 8 * e);
+    CHECK(rotation_diff(hamilton::from_davenport(d, axes, EulerFrame::extrinsic), q) <= 8 * e);
+  }
+}

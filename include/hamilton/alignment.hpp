@@ -39,8 +39,7 @@ struct Alignment {
   /// symmetric functions (s1 + s2)(s2 + s3)(s3 + s1) and s1 s2 + s2 s3 + s3 s1 of B's
   /// singular values with the last one's sign that of det B (taken from B and the optimal
   /// q^T K q, with no SVD). Where the rotation is undetermined (one pair, collinear sets,
-  /// no data) zeta is 0 and entries are infinite or NaN, as IEEE's division gives them;
-  /// with an infinite weight they are all NaN.
+  /// no data: B of rank <= 1) every entry is +inf; with an infinite weight all are NaN.
   Matrix3<T> sensitivity;
 };
 
@@ -198,17 +197,18 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   }
   // The smallest rotation for a set on one line (B of rank 1), from its largest pair k.
   const auto collinear = [&](const Matrix3<T>& m, std::size_t k) {
-    const Vector3<T> ak = a[k].normalized(), bk = b[k].normalized();
-    const T s = (m * bk).dot(ak);  // sum w (a . a_k)(b . b_k)
-    return UnitQuaternion<T>::from_two_vectors(bk, s < T(0) ? -ak : ak);
+    const T s = (m * b[k]).dot(a[k]);  // sum w (a . a_k)(b . b_k), scaled
+    return UnitQuaternion<T>::from_two_vectors(b[k], s < T(0) ? -a[k] : a[k]);
   };
   UnitQuaternion<T> rot{};
+  bool determined = false;  // whether the pairs fix the rotation (B of rank >= 2)
   const bool use_inf = ki < n;
   const Matrix3<T>& primary = use_inf ? bi : bf;
   const std::size_t kp = use_inf ? ki : kf;
   if (kp < n) {
     if (!detail::rank_at_most_one(primary)) {
       rot = detail::q_method(primary);
+      determined = true;
     } else {
       rot = collinear(primary, kp);
       if (use_inf && kf < n) {
@@ -240,7 +240,9 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   // Sensitivity, from the scaled finite B: lambda = tr(R B^T) = s1 + s2 + s3 (signed),
   // kappa = (lambda^2 - |B|^2) / 2, zeta = lambda kappa - det B.
   Matrix3<T> sens = detail::nan_matrix3<T>();
-  if (!any_inf) {
+  if (!any_inf && !determined) {
+    for (std::size_t i = 0; i < 9; ++i) sens.data()[i] = inf;
+  } else if (!any_inf) {
     const T lambda = detail::frobenius_dot(rot.to_matrix(), bf);
     const T kappa = (lambda * lambda - detail::squared_frobenius(bf)) / T(2);
     const T zeta = lambda * kappa - bf.determinant();

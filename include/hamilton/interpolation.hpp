@@ -1,4 +1,5 @@
-// hamilton/interpolation.hpp - slerp, nlerp, squad and angular distance (averaging:
+// hamilton/interpolation.hpp - slerp, nlerp, squad, the squad spline and its angular rate,
+// angular distance and sign continuity (averaging:
 // average.hpp; uniform random rotations: UnitQuaternion::random).
 #ifndef HAMILTON_INTERPOLATION_HPP
 #define HAMILTON_INTERPOLATION_HPP
@@ -14,6 +15,7 @@
 #include "hamilton/detail/slerp_kernel.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
+#include "hamilton/so3.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector3.hpp"
 
@@ -102,6 +104,41 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& 
   return slerp_long(outer, inner, T(2) * t * (T(1) - t));
 }
 
+namespace detail {
+
+// The rotation vector of the arc the 4-vector q spans from the identity, not the short
+// one: 2 atan2(|v|, w) v / |v|, of length up to 2 pi (the motion slerp_long follows).
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Vector3<T> arc_vector(const UnitQuaternion<T>& q) noexcept {
+  const Vector3<T> v = q.vec();
+  const T n = v.norm();
+  if (n == T(0)) return v * (T(2) / q.w());  // w = +-1 here; the limit 2 v / w
+  return v * (T(2) * math::atan2(n, q.w()) / n);
+}
+
+// Keys seg-1 .. seg+2 of a squad spline on one sheet (walking the sign chain from key 0),
+// the control points of segment seg and the key count.
+template <class T>
+struct SquadSegment {
+  UnitQuaternion<T> q0, q1, s0, s1;
+};
+template <class T>
+HAMILTON_HOST_DEVICE constexpr SquadSegment<T> squad_segment(
+    std::span<const UnitQuaternion<T>> keys, std::size_t seg) noexcept {
+  const std::size_t n = keys.size();
+  UnitQuaternion<T> chain = keys[0];
+  UnitQuaternion<T> k[4] = {};
+  for (std::size_t i = 0; i < n && i <= seg + 2; ++i) {
+    if (i > 0) chain = on_side_of(chain, keys[i]);
+    if (i + 1 >= seg && i <= seg + 2) k[i + 1 - seg] = chain;
+  }
+  const UnitQuaternion<T> s0 = seg == 0 ? k[1] : squad_control(k[0], k[1], k[2]);
+  const UnitQuaternion<T> s1 = seg + 2 >= n ? k[2] : squad_control(k[1], k[2], k[3]);
+  return {k[1], k[2], s0, s1};
+}
+
+}  // namespace detail
+
 /// The squad spline through keys at u = 0, 1, ..., n - 1 (uniform spacing): segment
 /// floor(u) with t = u - floor(u); consecutive keys are taken on the same side of the
 /// double cover (each flipped if needed), so the curve takes the shorter way between
@@ -123,16 +160,62 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(
   auto seg = static_cast<std::size_t>(u);  // u in (0, n - 1): floor
   if (seg + 2 > n) seg = n - 2;
   const T left = u - static_cast<T>(seg);
-  // Keys seg-1 .. seg+2 on a consistent sheet, walking the chain from key 0.
-  UnitQuaternion<T> chain = keys[0];
-  UnitQuaternion<T> k[4] = {};
-  for (std::size_t i = 0; i < n && i <= seg + 2; ++i) {
-    if (i > 0) chain = detail::on_side_of(chain, keys[i]);
-    if (i + 1 >= seg && i <= seg + 2) k[i + 1 - seg] = chain;
+  const detail::SquadSegment<T> k = detail::squad_segment(keys, seg);
+  return squad(k.q0, k.q1, k.s0, k.s1, left);
+}
+
+/// The angular rate of squad_spline(keys, u) with respect to u, in the body frame
+/// (R^T dR/du = [omega]x, RotationSpline's convention), exactly differentiated: with
+/// A = slerp_long(q0, q1, t), B = slerp_long(s0, s1, t), D = A^-1 B = Exp(phi) and
+/// h = 2 t (1 - t), the curve is A Exp(h phi), so
+///   omega = Exp(h phi)^-1 omega_A + Jr(h phi) (h' phi + h Jr(phi)^-1 (omega_B - D^-1 omega_A)),
+/// where omega_A and omega_B are the constant rates of the two slerps. For u in [0, n - 1]
+/// (u = n - 1 gives the last segment's end; at an interior key the rate is continuous);
+/// outside, where squad_spline is clamped, zero; fewer than two keys zero; NaN u or keys
+/// NaN. Cost: that of squad_spline and two Jacobians.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr Vector3<T> squad_spline_angular_rate(
+    std::span<const UnitQuaternion<T>> keys, T u) noexcept {
+  const std::size_t n = keys.size();
+  if (math::detail::is_nan(u)) {
+    const T nan = math::constants<T>::quiet_nan();
+    return {nan, nan, nan};
   }
-  const UnitQuaternion<T> s0 = seg == 0 ? k[1] : squad_control(k[0], k[1], k[2]);
-  const UnitQuaternion<T> s1 = seg + 2 >= n ? k[2] : squad_control(k[1], k[2], k[3]);
-  return squad(k[1], k[2], s0, s1, left);
+  if (n < 2 || u < T(0) || u > static_cast<T>(n - 1)) return {};
+  auto seg = static_cast<std::size_t>(u);
+  if (seg + 2 > n) seg = n - 2;
+  const T t = u - static_cast<T>(seg);
+  const detail::SquadSegment<T> k = detail::squad_segment(keys, seg);
+  const Vector3<T> wa = detail::arc_vector(k.q0.inverse() * k.q1);
+  const Vector3<T> wb = detail::arc_vector(k.s0.inverse() * k.s1);
+  const UnitQuaternion<T> a = slerp_long(k.q0, k.q1, t);
+  const UnitQuaternion<T> b = slerp_long(k.s0, k.s1, t);
+  const UnitQuaternion<T> d = a.inverse() * b;
+  const Vector3<T> phi = detail::arc_vector(d);
+  const T h = T(2) * t * (T(1) - t);
+  const T hd = T(2) - T(4) * t;
+  const Vector3<T> wd = wb - d.inverse() * wa;  // the body rate of D
+  const Vector3<T> psi = phi * h;
+  const Vector3<T> psi_dot = phi * hd + so3::right_jacobian_inverse(phi) * wd * h;
+  return so3::exp(psi).inverse() * wa + so3::right_jacobian(psi) * psi_dot;
+}
+
+/// Makes a sequence of quaternions continuous in sign, in place: each one is replaced by
+/// its negative (the same rotation) where its dot product with the one before (as it is
+/// after this pass) is negative, so consecutive quaternions have q_i . q_(i+1) >= 0 and
+/// the first is left as it is. Returns how many were flipped. A NaN quaternion is left as
+/// it is, and the one after it is compared with it, so not flipped.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr std::size_t make_continuous(
+    std::span<UnitQuaternion<T>> qs) noexcept {
+  std::size_t flipped = 0;
+  for (std::size_t i = 1; i < qs.size(); ++i) {
+    if (dot(qs[i - 1], qs[i]) < T(0)) {
+      qs[i] = -qs[i];
+      ++flipped;
+    }
+  }
+  return flipped;
 }
 
 }  // namespace hamilton

@@ -26,6 +26,7 @@
 #include "hamilton/config.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
+#include "hamilton/orthonormalize.hpp"  // detail::inverse3
 #include "hamilton/quaternion.hpp"
 #include "hamilton/so3.hpp"
 #include "hamilton/unit_quaternion.hpp"
@@ -45,19 +46,6 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> rate_nonlinear_term(const Vector3<T>& 
   const T b1 = T(-3) * k.g - k.e;
   const Vector3<T> cp = th.cross(thd);
   return (cp * (-a1) + th.cross(cp) * b1) * th.dot(thd) + thd.cross(cp) * k.b;
-}
-
-template <class T>
-HAMILTON_HOST_DEVICE constexpr Matrix3<T> inverse3(const Matrix3<T>& m) noexcept {
-  Matrix3<T> c;
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) {
-      const std::size_t i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      c(j, i) = m(i1, j1) * m(i2, j2) - m(i1, j2) * m(i2, j1);  // the adjugate
-    }
-  }
-  const T det = m(0, 0) * c(0, 0) + m(0, 1) * c(1, 0) + m(0, 2) * c(2, 0);
-  return c * (T(1) / det);
 }
 
 }  // namespace detail
