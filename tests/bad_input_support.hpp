@@ -1,4 +1,4 @@
-// Shared helpers of the degenerate-input tests, the rows B1..B87 of the table in
+// Shared helpers of the degenerate-input tests, the rows B1..B105 of the table in
 // docs/degenerate-input.md, each of which lives in the test file of the header it tests
 // (named by the row's id and tagged [bad_input][B<n>]; tests/check_bad_input_table.cmake
 // checks that every row has its test and every test its row). A file with such tests

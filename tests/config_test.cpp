@@ -213,3 +213,54 @@ TEST_CASE("B76: average with a negative weight or a wrong weight count fails HAM
   CHECK(got.x() == 0);
   CHECK(got.y() == 0);
 }
+
+TEST_CASE("B105: the preconditions of Davenport angles, align_vectors and RotationSpline",
+          "[bad_input][B105]") {
+  using V = Vector3<double>;
+  const V x{1, 0, 0}, y{0, 1, 0};
+  const auto q = UnitQuaternion<double>::from_axis_angle(V{1, 2, 3}, 0.5);
+  Vector3<double> d;
+  // to_davenport: axes not perpendicular, or zero: reported; all NaN.
+  CHECK(failures_of([&] {
+          d = hamilton::to_davenport(q, {x, V{1, 1, 0}, x}, hamilton::EulerFrame::intrinsic);
+        }) == 1);
+  CHECK(assert_last == "to_davenport: the axes must be nonzero with n1 _|_ n2 and n2 _|_ n3");
+  CHECK(all_nan(d));
+  CHECK(failures_of([&] {
+          d = hamilton::to_davenport(q, {x, y, V{}}, hamilton::EulerFrame::extrinsic);
+        }) == 1);
+  CHECK(all_nan(d));
+  // align_vectors: a negative weight: reported; all NaN.
+  const V a[] = {x, y};
+  const V b[] = {y, -x};
+  const double negative[] = {1, -1};
+  hamilton::Alignment<double> r{};
+  CHECK(failures_of([&] { r = hamilton::align_vectors<double>(a, b, negative); }) == 1);
+  CHECK(assert_last == "align_vectors: negative weight");
+  CHECK(all_nan(r.rotation));
+  CHECK(std::isnan(r.rssd));
+  // Spans of different lengths: reported; the first min(sizes) pairs, missing weights 1.
+  const V b3[] = {y, -x, x};
+  CHECK(failures_of([&] { r = hamilton::align_vectors<double>(a, b3); }) == 1);
+  CHECK(assert_last == "align_vectors: as many vectors in a as in b");
+  CHECK(r.rotation == hamilton::align_vectors<double>(a, b).rotation);
+  const double one[] = {1};
+  CHECK(failures_of([&] { r = hamilton::align_vectors<double>(a, b, one); }) == 1);
+  CHECK(assert_last == "align_vectors: as many weights as pairs");
+  CHECK(r.rotation == hamilton::align_vectors<double>(a, b).rotation);
+  // RotationSpline: times not strictly increasing, not finite, or not as many as the
+  // rotations: reported; not valid, and every evaluation NaN.
+  const UnitQuaternion<double> qs[] = {UnitQuaternion<double>{}, q, q};
+  const double repeated[] = {0, 1, 1};
+  const double with_inf[] = {0, 1, inf_v<double>()};
+  const double two[] = {0, 1};
+  for (const auto& times : {std::span<const double>(repeated), std::span<const double>(with_inf),
+                            std::span<const double>(two)}) {
+    hamilton::RotationSpline<double> s;
+    CHECK(failures_of([&] { s = hamilton::RotationSpline<double>(times, qs); }) >= 1);
+    CHECK(!s.valid());
+    CHECK(all_nan(s(0.5)));
+    CHECK(all_nan(s.angular_rate(0.5)));
+    CHECK(all_nan(s.angular_acceleration(0.5)));
+  }
+}

@@ -713,3 +713,106 @@ TEMPLATE_TEST_CASE("B74: squad_spline with no keys is 1; u outside [0, n - 1] or
   const U one[] = {rz90<T>()};
   CHECK(hamilton::squad_spline<T>(one, T(0.5)) == one[0]);
 }
+
+// ---------------------------------------------------------------------------------------
+// squad_spline_angular_rate and make_continuous.
+
+TEMPLATE_TEST_CASE("squad_spline_angular_rate is the derivative of squad_spline",
+                   "[interpolation][squad]", double, long double) {
+  using T = TestType;
+  auto g = test::rng(91);
+  std::vector<UnitQuaternion<T>> keys{test::random_unit_quaternion<UnitQuaternion<T>>(g)};
+  std::uniform_real_distribution<double> ang(0.3, 1.5);
+  for (int i = 0; i < 6; ++i) {
+    const auto axis = test::random_unit_vector<Vector3<T>>(g);
+    const UnitQuaternion<T> next =
+        keys.back() * UnitQuaternion<T>::from_axis_angle(axis, T(ang(g)));
+    keys.push_back(i % 2 ? next : -next);
+  }
+  const std::span<const UnitQuaternion<T>> k(keys);
+  std::uniform_real_distribution<double> u(0.0, 6.0);
+  long double worst = 0, jump = 0;
+  for (int i = 0; i < 300; ++i) {
+    const T x = T(u(g));
+    const T h = T(1e-5);
+    const auto q0 = hamilton::squad_spline(k, x);
+    const auto lg = [&](const UnitQuaternion<T>& q) {
+      return hamilton::so3::log(q0.inverse() * q);
+    };
+    const Vector3<T> num =
+        (lg(hamilton::squad_spline(k, x + h)) - lg(hamilton::squad_spline(k, x - h))) / (2 * h);
+    worst = std::fmax(worst, (num - hamilton::squad_spline_angular_rate(k, x)).norm());
+  }
+  // Continuous at the interior keys (squad is C^1).
+  for (int i = 1; i < 6; ++i) {
+    const T at = T(i);
+    const Vector3<T> before = hamilton::squad_spline_angular_rate(k, std::nextafter(at, T(0)));
+    jump = std::fmax(jump, (before - hamilton::squad_spline_angular_rate(k, at)).norm());
+  }
+  std::printf(
+      "squad_spline_angular_rate, sizeof %zu: vs central differences %.2Lg, jump at keys %.2Lg\n",
+      sizeof(T), worst, jump);
+  CHECK(worst <= 1e-8);
+  CHECK(jump <= 1e-12);
+}
+
+TEMPLATE_TEST_CASE("make_continuous flips signs so consecutive dot products are >= 0",
+                   "[interpolation]", float, double) {
+  using T = TestType;
+  auto g = test::rng(92);
+  std::vector<UnitQuaternion<T>> qs, orig;
+  for (int i = 0; i < 200; ++i) {
+    qs.push_back(test::random_unit_quaternion<UnitQuaternion<T>>(g));
+  }
+  orig = qs;
+  std::size_t expected = 0;
+  UnitQuaternion<T> prev = qs[0];
+  for (std::size_t i = 1; i < qs.size(); ++i) {  // the rule by hand, on a copy
+    if (hamilton::dot(prev, orig[i]) < 0) {
+      ++expected;
+      prev = -orig[i];
+    } else {
+      prev = orig[i];
+    }
+  }
+  CHECK(hamilton::make_continuous(std::span<UnitQuaternion<T>>(qs)) == expected);
+  CHECK(qs[0] == orig[0]);
+  for (std::size_t i = 1; i < qs.size(); ++i) {
+    CHECK(hamilton::dot(qs[i - 1], qs[i]) >= 0);
+    CHECK((qs[i] == orig[i] || qs[i] == -orig[i]));
+  }
+}
+
+using namespace bad_input;
+
+TEMPLATE_TEST_CASE("B101: make_continuous of nothing, one quaternion, and NaN", "[bad_input][B101]",
+                   float, double) {
+  using T = TestType;
+  std::vector<UnitQuaternion<T>> empty;
+  CHECK(hamilton::make_continuous(std::span<UnitQuaternion<T>>(empty)) == 0);
+  const auto r = some_rotation<T>();
+  std::vector<UnitQuaternion<T>> qs{r, UnitQuaternion<T>::unchecked({nan_v<T>(), 0, 0, 0}), -r, -r};
+  CHECK(hamilton::make_continuous(std::span<UnitQuaternion<T>>(qs)) == 0);
+  CHECK(qs[2] == -r);  // compared with the NaN before it: not flipped
+  std::vector<UnitQuaternion<T>> two{r, -r};
+  CHECK(hamilton::make_continuous(std::span<UnitQuaternion<T>>(two)) == 1);
+  CHECK(two[1] == r);
+}
+
+TEMPLATE_TEST_CASE("B102: squad_spline_angular_rate outside the keys, with few keys, NaN",
+                   "[bad_input][B102]", float, double) {
+  using T = TestType;
+  const UnitQuaternion<T> keys[] = {UnitQuaternion<T>{}, some_rotation<T>(),
+                                    UnitQuaternion<T>::from_axis_angle({0, 1, 0}, T(0.5))};
+  const std::span<const UnitQuaternion<T>> k(keys);
+  CHECK(hamilton::squad_spline_angular_rate(k, T(-0.5)) == Vector3<T>{});
+  CHECK(hamilton::squad_spline_angular_rate(k, T(2.5)) == Vector3<T>{});
+  CHECK(hamilton::squad_spline_angular_rate(k.first(1), T(0.5)) == Vector3<T>{});
+  CHECK(hamilton::squad_spline_angular_rate(k.first(0), T(0.5)) == Vector3<T>{});
+  CHECK(all_nan(hamilton::squad_spline_angular_rate(k, nan_v<T>())));
+  // Two keys: squad with the keys as their own control points is slerp, at the constant
+  // rate of the rotation vector between them.
+  const Vector3<T> r = hamilton::squad_spline_angular_rate(k.first(2), T(0.3));
+  CHECK((r - hamilton::to_rotation_vector(keys[0].inverse() * keys[1])).norm() <=
+        16 * test::eps<T>);
+}

@@ -36,6 +36,10 @@ template struct hamilton::se3::Twist<float>;
 template struct hamilton::se3::Twist<double>;
 template class hamilton::UnitDualQuaternion<float>;
 template class hamilton::UnitDualQuaternion<double>;
+template class hamilton::RotationSpline<float>;
+template class hamilton::RotationSpline<double>;
+template struct hamilton::Alignment<float>;
+template struct hamilton::Alignment<double>;
 
 namespace {
 
@@ -96,8 +100,31 @@ T use_lie_groups() {
          UnitDualQuaternion<T>::from_matrix(d.to_matrix()).translation()[1];
 }
 
+// The functions of issue 15: alignment, MRP, Gibbs, Davenport angles, sign continuity,
+// the squad spline's rate and RotationSpline.
+template <class T>
+T use_scipy_parity() {
+  using namespace hamilton;
+  const Vector3<T> x{T(1), T(0), T(0)}, y{T(0), T(1), T(0)}, z{T(0), T(0), T(1)};
+  const std::array<Vector3<T>, 3> as{x, y, z}, bs{y, z, x};
+  const std::array<T, 3> ws{T(1), T(2), T(3)};
+  const Alignment<T> al = align_vectors(std::span<const Vector3<T>>(as),
+                                        std::span<const Vector3<T>>(bs), std::span<const T>(ws));
+  const UnitQuaternion<T> t = from_two_vector_pairs(x, y, y, z) * look_at(x, y) * al.rotation;
+  const UnitQuaternion<T> r = from_mrp(mrp_shadow(to_mrp(t))) * from_gibbs(to_gibbs(t));
+  const Vector3<T> d = to_davenport(r, as, EulerFrame::intrinsic);
+  std::array<UnitQuaternion<T>, 3> qs{t, r, from_davenport(d, as, EulerFrame::extrinsic)};
+  const std::size_t flips = make_continuous(std::span<UnitQuaternion<T>>(qs));
+  const Vector3<T> w = squad_spline_angular_rate(std::span<const UnitQuaternion<T>>(qs), T(0.5));
+  const std::array<T, 3> times{T(0), T(1), T(2.5)};
+  const RotationSpline<T> s{std::span<const T>(times), std::span<const UnitQuaternion<T>>(qs)};
+  return al.rssd + al.sensitivity(0, 0) + w[0] + s(T(1.5)).w() + s.angular_rate(T(2))[0] +
+         s.angular_acceleration(T(0.5))[1] + static_cast<T>(flips);
+}
 }  // namespace
 
+float lint_use_parity_float() { return use_scipy_parity<float>(); }
+double lint_use_parity_double() { return use_scipy_parity<double>(); }
 float lint_use_lie_float() { return use_lie_groups<float>(); }
 double lint_use_lie_double() { return use_lie_groups<double>(); }
 float lint_use_float() { return use_free_functions<float>(); }

@@ -295,6 +295,41 @@ constexpr bool interpolation() {
   return true;
 }
 
+// Issue 15's functions: every one but RotationSpline (which allocates) in constant
+// evaluation, for float, double and long double.
+template <class T>
+constexpr bool scipy_parity() {
+  using V = Vector3<T>;
+  const V x{T(1), T(0), T(0)}, y{T(0), T(1), T(0)}, z{T(0), T(0), T(1)};
+  const UnitQuaternion<T> q = UnitQuaternion<T>::from_axis_angle(V{T(1), T(2), T(2)}, T(0.75));
+  // MRP and Gibbs: round trips to a few eps (the conversions are rational).
+  const T tol = T(8) * std::numeric_limits<T>::epsilon();
+  const auto near = [tol](const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
+    return (a.quaternion() - b.quaternion()).norm() <= tol ||
+           (a.quaternion() + b.quaternion()).norm() <= tol;
+  };
+  if (!near(hamilton::from_mrp(hamilton::to_mrp(q)), q)) return false;
+  if (!near(hamilton::from_mrp(hamilton::mrp_shadow(hamilton::to_mrp(q))), q)) return false;
+  if (!near(hamilton::from_gibbs(hamilton::to_gibbs(q)), q)) return false;
+  const std::array<V, 3> zyx{z, y, x};
+  const V d = hamilton::to_davenport(q, zyx, EulerFrame::intrinsic);
+  if (!near(hamilton::from_davenport(d, zyx, EulerFrame::intrinsic), q)) return false;
+  // Alignment: exact data give the rotation back.
+  const V as[] = {q * x, q * y, q * (x + z)};
+  const V bs[] = {x, y, x + z};
+  const auto al = hamilton::align_vectors<T>(as, bs);
+  if (!near(al.rotation, q) || !(al.rssd <= tol)) return false;
+  if (!near(hamilton::from_two_vector_pairs(q * x, x, q * y, y), q)) return false;
+  if (!near(hamilton::look_at(q * V{T(0), T(0), T(-1)}, q * y), q)) return false;
+  // Sign continuity and the squad rate (two keys: slerp's constant rate).
+  std::array<UnitQuaternion<T>, 2> keys{UnitQuaternion<T>{}, -q};
+  if (hamilton::make_continuous(std::span<UnitQuaternion<T>>(keys)) != 1) return false;
+  const V w = hamilton::squad_spline_angular_rate(std::span<const UnitQuaternion<T>>(keys), T(0.5));
+  return (w - hamilton::to_rotation_vector(q)).norm() <= tol;
+}
+
+static_assert(scipy_parity<float>() && scipy_parity<double>() && scipy_parity<long double>());
+
 static_assert(interpolation<float>() && interpolation<double>() && interpolation<long double>());
 
 static_assert(representations<float>() && representations<double>() &&
