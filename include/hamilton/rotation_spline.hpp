@@ -65,8 +65,10 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> rate_nonlinear_term(const Vector3<T>& 
 template <class T>
 class RotationSpline {
  public:
+  /// No rotations: the identity at every t.
   RotationSpline() = default;
 
+  /// The spline through rotations[i] at times[i] (copied); solves for the knot rates.
   RotationSpline(std::span<const T> times, std::span<const UnitQuaternion<T>> rotations) {
     HAMILTON_ASSERT(times.size() == rotations.size(), "RotationSpline: as many times as rotations");
     bool ok = times.size() == rotations.size();
@@ -83,7 +85,9 @@ class RotationSpline {
 
   /// Whether the times were valid (see the class comment).
   [[nodiscard]] bool valid() const noexcept { return valid_; }
+  /// The knot times (empty when not valid()).
   [[nodiscard]] std::span<const T> times() const noexcept { return times_; }
+  /// The knot rotations, as given (empty when not valid()).
   [[nodiscard]] std::span<const UnitQuaternion<T>> rotations() const noexcept { return rotations_; }
 
   /// The rotation at time t.
