@@ -402,3 +402,49 @@ TEMPLATE_TEST_CASE("B100: look_at with forward along up (glm#855), a zero forwar
         UnitQuaternion<T>::from_two_vectors({0, 1, 0}, {1, 0, 0}));
   CHECK(all_nan(hamilton::look_at<T>({nan_v<T>(), 0, 0}, {0, 1, 0})));
 }
+
+TEST_CASE("align_vectors at the ends of the range: the four inputs the fuzz target found",
+          "[alignment][ieee]") {
+  using V = Vector3<double>;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double h = std::sqrt(0.5);
+  // A subnormal length: the quarter turn about -z that takes y to x.
+  {
+    const V a[] = {{1e-309, 0, 0}};
+    const V b[] = {{0, 1, 0}};
+    const auto r = hamilton::align_vectors<double>(a, b);
+    CHECK(test::rotation_diff(r.rotation, UnitQuaternion<double>::from_wxyz(h, 0, 0, -h)) <= 2e-16);
+    CHECK(std::fabs(r.rssd - 1) <= 8e-16);  // |a - C b| = 1 - 1e-309, C rounded
+  }
+  // A huge b with an infinite weight, its turn fixed by a finite pair: -x to -y, z to z.
+  {
+    const V a[] = {{0, -1, 0}, {0, 0, 1}};
+    const V b[] = {{-1.3e308, 0, 0}, {0, 0, 1}};
+    const double w[] = {inf, 1};
+    const auto r = hamilton::align_vectors<double>(a, b, w);
+    CHECK(test::rotation_diff(r.rotation, UnitQuaternion<double>::from_wxyz(h, 0, 0, h)) <= 4e-16);
+  }
+  // rssd near the top of the range: exact data give 0, not inf * 0.
+  {
+    const V a[] = {{1e300, 0, 0}};
+    const double w[] = {1e20};
+    const auto r = hamilton::align_vectors<double>(a, a, w);
+    CHECK(r.rssd == 0);
+    // Two opposite pairs along x at 1e200 with weights 1e210: one fits, the other is off
+    // by 2e200, so rssd = sqrt(1e210) 2e200 = 2e305, representable.
+    const V a2[] = {{1e200, 0, 0}, {1e200, 0, 0}};
+    const V b2[] = {{1e200, 0, 0}, {-1e200, 0, 0}};
+    const double w2[] = {1e210, 1e210};
+    const auto r2 = hamilton::align_vectors<double>(a2, b2, w2);
+    CHECK(std::fabs(r2.rssd - 2e305) <= 1e291);
+  }
+  // A lone pair beside a heavier pair of zero vectors: the lone pair decides.
+  {
+    const V a[] = {{1, 0, 0}, {0, 0, 0}};
+    const V b[] = {{0, 1, 0}, {0, 1, 0}};
+    const double w[] = {1e-250, 1e100};
+    const auto r = hamilton::align_vectors<double>(a, b, w);
+    CHECK(test::rotation_diff(r.rotation, UnitQuaternion<double>::from_wxyz(h, 0, 0, -h)) <= 2e-16);
+    CHECK(std::fabs(r.rssd - 1e50) <= 1e35);
+  }
+}

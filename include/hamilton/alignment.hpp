@@ -132,8 +132,9 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> q_method(const Matrix3<T>& b) n
 /// - Infinite weights: the pairs that have them are fitted alone, with equal weights; if
 ///   they leave the turn about a line free (one pair, or collinear), the finite pairs fix
 ///   that turn by their best fit. So a single infinite-weight pair is aligned exactly.
-/// - A NaN in any vector or weight, a negative weight (HAMILTON_ASSERT), or an infinite
-///   vector component: rotation, rssd and sensitivity all NaN.
+/// - A NaN in any vector or weight, a negative weight (HAMILTON_ASSERT), or a vector whose
+///   length overflows (an infinite component, or finite ones beyond the largest finite
+///   length): rotation, rssd and sensitivity all NaN.
 /// Entries are scaled by the largest weight and vector lengths first, so no product
 /// overflows.
 template <class T>
@@ -149,7 +150,9 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   const T nan = math::constants<T>::quiet_nan();
   const Alignment<T> invalid{UnitQuaternion<T>::unchecked(detail::nan_quaternion<T>()), nan,
                              detail::nan_matrix3<T>()};
-  // Validation and scales: the largest finite weight and the largest lengths.
+  // Validation and scales: the largest finite weight and the largest lengths, over the
+  // pairs that contribute (positive weight, both vectors nonzero), so that no contributing
+  // weight ratio underflows for want of a larger one that contributes nothing.
   T wmax = T(0), sa = T(0), sb = T(0), wsum = T(0);
   bool any_inf = false;
   for (std::size_t i = 0; i < n; ++i) {
@@ -161,27 +164,31 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     const T na = a[i].norm(), nb = b[i].norm();
     if (na == inf || nb == inf) return invalid;
     wsum += w;
+    if (!(w > T(0)) || na == T(0) || nb == T(0)) continue;
     if (w == inf) {
       any_inf = true;
     } else if (w > wmax) {
       wmax = w;
     }
-    if (w > T(0)) {
-      sa = na > sa ? na : sa;
-      sb = nb > sb ? nb : sb;
-    }
+    sa = na > sa ? na : sa;
+    sb = nb > sb ? nb : sb;
   }
   // B over the finite weights, and B over the infinite ones (weight 1 each), both scaled.
   Matrix3<T> bf{}, bi{};
   std::size_t kf = n, ki = n;  // the pair of largest w |a| |b| in each set
   T best_f = T(0), best_i = T(0);
-  const T ia = sa > T(0) ? T(1) / sa : T(0), ib = sb > T(0) ? T(1) / sb : T(0);
+  // Divided, not multiplied by a reciprocal: 1 / sa overflows for a subnormal sa.
+  const auto scaled_a = [&](std::size_t i) { return sa > T(0) ? a[i] / sa : a[i]; };
+  const auto scaled_b = [&](std::size_t i) { return sb > T(0) ? b[i] / sb : b[i]; };
+  const auto contributes = [&](std::size_t i) {
+    return weight(i) > T(0) && !(a[i] == Vector3<T>{}) && !(b[i] == Vector3<T>{});
+  };
   for (std::size_t i = 0; i < n; ++i) {
+    if (!contributes(i)) continue;
     const T w = weight(i);
-    if (!(w > T(0))) continue;
     const bool infinite = w == inf;
     const T ws = infinite ? T(1) : w / wmax;
-    const Vector3<T> av = a[i] * ia, bv = b[i] * ib;
+    const Vector3<T> av = scaled_a(i), bv = scaled_b(i);
     Matrix3<T>& m = infinite ? bi : bf;
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) m(r, c) += ws * av[r] * bv[c];
@@ -213,12 +220,12 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
       rot = collinear(primary, kp);
       if (use_inf && kf < n) {
         // The turn about the primary line that best fits the finite pairs.
-        const Vector3<T> u = (rot * b[kp]).normalized();
+        const Vector3<T> u = (rot * scaled_b(kp)).normalized();
         detail::TwistSums<T> sums;
         for (std::size_t i = 0; i < n; ++i) {
           const T w = weight(i);
-          if (!(w > T(0)) || w == inf) continue;
-          sums.add(u, a[i] * ia, rot * (b[i] * ib), w / wmax);
+          if (!contributes(i) || w == inf) continue;
+          sums.add(u, scaled_a(i), rot * scaled_b(i), w / wmax);
         }
         rot = (UnitQuaternion<T>::from_axis_angle(u, sums.angle()) * rot).canonical();
       } else {
@@ -227,16 +234,27 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     }
   }
   // rssd from the residuals, scaled by the larger length.
-  const T s = sa > sb ? sa : sb;
-  const T is = s > T(0) ? T(1) / s : T(0);
+  // The lengths of pairs that contribute nothing to B still count in the residuals.
+  T s = sa > sb ? sa : sb;
+  T wr = wmax;
+  for (std::size_t i = 0; i < n; ++i) {
+    const T w = weight(i);
+    if (!(w > T(0)) || w == inf) continue;
+    const T na = a[i].norm(), nb = b[i].norm();
+    s = na > s ? na : s;
+    s = nb > s ? nb : s;
+    wr = w > wr ? w : wr;
+  }
   T r2 = T(0);
   for (std::size_t i = 0; i < n; ++i) {
     const T w = weight(i);
     if (!(w > T(0)) || w == inf) continue;
-    const Vector3<T> r = a[i] * is - rot * (b[i] * is);
-    r2 += (w / wmax) * r.squared_norm();
+    const Vector3<T> r = s > T(0) ? a[i] / s - rot * (b[i] / s) : Vector3<T>{};
+    r2 += (w / wr) * r.squared_norm();
   }
-  const T rssd = s * math::sqrt(wmax) * math::sqrt(r2);
+  // sqrt(r2) sqrt(wr) first: neither factor overflows, so the product with s overflows
+  // only when rssd itself does.
+  const T rssd = math::sqrt(r2) * math::sqrt(wr) * s;
   // Sensitivity, from the scaled finite B: lambda = tr(R B^T) = s1 + s2 + s3 (signed),
   // kappa = (lambda^2 - |B|^2) / 2, zeta = lambda kappa - det B.
   Matrix3<T> sens = detail::nan_matrix3<T>();

@@ -38,6 +38,14 @@ template <class T>
   return -(p / r) / r;
 }
 
+namespace detail {
+// |p|^2 may round to just above 1 for |p| <= 1: w = 1 - |p|^2 is then -eps, kept at 0.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr T non_negative(const T& x) noexcept {
+  return x < T(0) ? T(0) : x;
+}
+}  // namespace detail
+
 /// The rotation with MRP p, of either set (any |p|): for |p| <= 1,
 /// q = (1 - |p|^2, 2 p) / (1 + |p|^2); for |p| > 1 the same formula on the shadow
 /// mrp_shadow(p), so the result always has w >= 0 and no |p|^2 overflows. Unit to rounding.
