@@ -38,6 +38,9 @@ target_compile_definitions(hamilton_drift PRIVATE
 # The convergence of the attitude integrators against the step size (convergence.cpp).
 add_executable(hamilton_convergence convergence.cpp)
 target_link_libraries(hamilton_convergence PRIVATE hamilton::hamilton)
+# RotationSpline against squad_spline through the same keys (splines.cpp).
+add_executable(hamilton_splines splines.cpp)
+target_link_libraries(hamilton_splines PRIVATE hamilton::hamilton)
 if(HAMILTON_BUILD_TESTS)
   # The reference arithmetic against independent truth, and a short run of the whole study.
   add_test(NAME drift_self_check COMMAND hamilton_drift --self-check)

@@ -1,9 +1,9 @@
-"""Turns hamilton_bench's JSON, hamilton_drift's CSV and hamilton_convergence's CSV into
+"""Turns hamilton_bench's JSON, hamilton_drift's CSV, hamilton_convergence's and hamilton_splines' CSV into
 markdown tables and plots.
 
-Usage: /usr/bin/python3 bench/report.py DIR   (reads DIR/bench.json, DIR/drift.csv and
-DIR/convergence.csv where present; writes DIR/bench.md, DIR/drift.md, DIR/drift.png,
-DIR/convergence.md and DIR/convergence.png). Every ratio is between two medians
+Usage: /usr/bin/python3 bench/report.py DIR   (reads DIR/bench.json, DIR/drift.csv,
+DIR/convergence.csv and DIR/splines.csv where present; writes DIR/bench.md, DIR/drift.md,
+DIR/drift.png, DIR/convergence.md, DIR/convergence.png, DIR/splines.md and DIR/splines.png). Every ratio is between two medians
 of the same run.
 """
 import csv
@@ -407,6 +407,62 @@ def convergence_plot(rows, png):
     fig.savefig(png, dpi=90)
 
 
+def load_splines(path):
+    rows = list(csv.DictReader(path.open()))
+    for r in rows:
+        for k in ("t", "rate", "acceleration", "deviation"):
+            r[k] = float(r[k])
+    return rows
+
+
+def splines_report(rows):
+    """Per method: the largest rate, acceleration and deviation, and the largest change of
+    the acceleration across an interior key, between the samples on either side (0.005
+    apart: a C^2 curve changes by its jerk times that, squad's C^1 curve jumps)."""
+    out = ["RotationSpline and squad_spline through the same eight keys at unit spacing "
+           "(hamilton_splines; rates in rad per unit time, deviation in rad from the slerp "
+           "polyline through the keys).\n",
+           "| method | max rate | max acceleration | largest acceleration jump at a key | max deviation |",
+           "|---|---|---|---|---|"]
+    for m in ["rotation_spline", "squad_spline"]:
+        pts = sorted((r["t"], r) for r in rows if r["method"] == m)
+        jump = 0.0
+        for k in range(1, round(pts[-1][0])):
+            before = max((p for p in pts if p[0] < k), key=lambda p: p[0])[1]
+            after = min((p for p in pts if p[0] > k), key=lambda p: p[0])[1]
+            jump = max(jump, abs(after["acceleration"] - before["acceleration"]))
+        out.append(f"| {m} | {max(p[1]['rate'] for p in pts):.3f} | "
+                   f"{max(p[1]['acceleration'] for p in pts):.3f} | {jump:.3f} | "
+                   f"{max(p[1]['deviation'] for p in pts):.4f} |")
+    out.append("")
+    return "\n".join(out)
+
+
+def splines_plot(rows, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+    colours = {"rotation_spline": "tab:red", "squad_spline": "tab:blue"}
+    for m, c in colours.items():
+        pts = sorted((r["t"], r) for r in rows if r["method"] == m)
+        t = [p[0] for p in pts]
+        for ax, key in zip(axes, ["rate", "acceleration", "deviation"]):
+            ax.plot(t, [p[1][key] for p in pts], color=c, linewidth=1, label=m)
+    axes[0].set_ylabel("|angular rate| (rad/s)")
+    axes[1].set_ylabel("|angular acceleration| (rad/s²)")
+    axes[2].set_ylabel("angle to the slerp polyline (rad)")
+    axes[2].set_xlabel("t (keys at 0, 1, ..., 7)")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        for k in range(8):
+            ax.axvline(k, color="gray", linewidth=0.5, alpha=0.5)
+    axes[0].legend(fontsize=9)
+    fig.suptitle("hamilton_splines: RotationSpline (C²) and squad_spline (C¹) through the same keys")
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+
+
 def main():
     d = Path(sys.argv[1] if len(sys.argv) > 1 else "build/bench/results")
     if (d / "bench.json").exists():
@@ -430,6 +486,11 @@ def main():
         (d / "convergence.md").write_text(convergence_report(rows))
         convergence_plot(rows, d / "convergence.png")
         print(f"wrote {d / 'convergence.md'} and {d / 'convergence.png'}")
+    if (d / "splines.csv").exists():
+        rows = load_splines(d / "splines.csv")
+        (d / "splines.md").write_text(splines_report(rows))
+        splines_plot(rows, d / "splines.png")
+        print(f"wrote {d / 'splines.md'} and {d / 'splines.png'}")
 
 
 if __name__ == "__main__":

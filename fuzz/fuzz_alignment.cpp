@@ -9,9 +9,9 @@
 // takes b1's direction onto a1's, and look_at takes (0, 0, -1) onto forward's direction.
 // Negative weights break a precondition (HAMILTON_ASSERT): they are decoded only when the
 // check is compiled out (NDEBUG, as the fuzz preset builds), and must then give all NaN.
-// The corpus files regression-* hold four inputs this target found wrong in align_vectors
-// (subnormal lengths, a huge vector with an infinite weight, rssd overflowing, a lone pair
-// beside a heavier pair of zero vectors), all fixed.
+// The corpus files regression-* are inputs at the ends of the range: subnormal lengths, a
+// huge vector with an infinite weight, an rssd near overflow, a lone pair beside a heavier
+// pair of zero vectors.
 #include <array>
 #include <span>
 

@@ -46,10 +46,9 @@ void check_mrp(const hamilton::Vector3<T>& p, const hamilton::UnitQuaternion<T>&
   const bool infinite = std::isinf(p[0]) || std::isinf(p[1]) || std::isinf(p[2]);
   if (!infinite) FUZZ_CHECK(fuzz::all_nan(q) == has_nan(p), 0);
   if (infinite && !has_nan(p)) FUZZ_CHECK(q.w() == 1, q.w());  // the limit, the identity
-  // w >= 0 (as documented) to rounding: at |p| = 1 + O(eps), |p| can round to 1 and |p|^2
-  // above it, so (1 - |p|^2) / (1 + |p|^2) comes out as -eps / 2
+  // w >= 0 exactly, also at |p| = 1 + O(eps), where |p|^2 can round above 1
   // (regression-mrp-unit-sphere-rounding).
-  if (!fuzz::all_nan(q)) FUZZ_CHECK(q.w() >= -2 * eps, q.w());
+  if (!fuzz::all_nan(q)) FUZZ_CHECK(q.w() >= 0, q.w());
   if (fuzz::finite(p)) {
     // Back: p itself for |p| <= 1, else its shadow, computed here in long double (an
     // infinite |p| in T, from finite components, has the identity's 0 as its limit).

@@ -43,7 +43,7 @@ Eigen::Matrix<L, 3, 3> kabsch(const std::vector<Vector3<T>>& a, const std::vecto
   Eigen::Matrix<L, 3, 3> m = Eigen::Matrix<L, 3, 3>::Zero();
   for (std::size_t i = 0; i < a.size(); ++i) {
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) m(r, c) += L(w[i]) * L(a[i][r]) * L(b[i][c]);
+      for (int c = 0; c < 3; ++c) m(r, c) += L(w[i]) * L(a[i].data()[r]) * L(b[i].data()[c]);
     }
   }
   Eigen::JacobiSVD<Eigen::Matrix<L, 3, 3>> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -57,7 +57,8 @@ L matrix_gap(const UnitQuaternion<T>& q, const Eigen::Matrix<L, 3, 3>& m) {
   const auto r = q.to_matrix();
   L worst = 0;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) worst = std::fmax(worst, std::fabs(L(r(i, j)) - m(i, j)));
+    for (int j = 0; j < 3; ++j)
+      worst = std::fmax(worst, std::fabs(L(r.data()[3 * j + i]) - m(i, j)));
   }
   return worst;
 }
@@ -146,7 +147,7 @@ TEMPLATE_TEST_CASE("align_vectors against a long-double Kabsch solution and its 
     L r2 = 0, a2 = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const auto m = r.rotation.to_matrix();
-      for (int k = 0; k < 3; ++k) {
+      for (std::size_t k = 0; k < 3; ++k) {
         const L d =
             L(a[i][k]) - (L(m(k, 0)) * b[i][0] + L(m(k, 1)) * b[i][1] + L(m(k, 2)) * b[i][2]);
         r2 += L(w[i]) * d * d;
@@ -295,10 +296,10 @@ TEMPLATE_TEST_CASE("B95: an infinite weight aligns its pair exactly (SciPy#20555
   CHECK(rotation_diff(r.rotation, UnitQuaternion<T>::from_wxyz(0, 1, 0, 0)) <= 2 * test::eps<T>);
   CHECK(r.rssd <= 4 * test::eps<T>);
   CHECK(all_nan(r.sensitivity));
-  // A primary pair and two inconsistent others: the primary is exact, the turn about it
-  // the others' best fit (by hand: b's second and third vectors are x and z turned by
-  // +0.2 and -0.4 about y, so the best turn about y is their weighted mean -0.1... with
-  // weights 1 and 1 the angle is the mean of +0.2 and -0.4 as atan2 of summed sines).
+  // A primary pair along y and two others that disagree about the turn about y: b's second
+  // vector is R_y(0.2) x and its third R_y(-0.4) z, so alone they would be fitted by
+  // R_y(-0.2) and R_y(0.4). Together (equal weights) the best turn about y is the angle of
+  // the sum of their unit phasors: atan2(sin(-0.2) + sin 0.4, cos(-0.2) + cos 0.4) = 0.1.
   const T c2 = std::cos(T(0.2)), s2 = std::sin(T(0.2)), c4 = std::cos(T(0.4)),
           s4 = std::sin(T(0.4));
   const Vector3<T> a3[] = {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}};
@@ -306,7 +307,6 @@ TEMPLATE_TEST_CASE("B95: an infinite weight aligns its pair exactly (SciPy#20555
   const T w3[] = {inf, 1, 1};
   const auto r3 = hamilton::align_vectors<T>(a3, b3, w3);
   CHECK((r3.rotation * b3[0] - a3[0]).norm() <= 2 * test::eps<T>);
-  // R_y(phi) with phi maximising cos(phi + 0.2) + cos(phi - 0.4)... Ry(phi) b2 = (cos(phi-0.2)...)
   const T phi =
       std::atan2(std::sin(T(-0.2)) + std::sin(T(0.4)), std::cos(T(-0.2)) + std::cos(T(0.4)));
   CHECK(rotation_diff(r3.rotation, UnitQuaternion<T>::from_axis_angle({0, 1, 0}, phi)) <=
@@ -324,6 +324,7 @@ TEMPLATE_TEST_CASE("B96: collinear sets give the smallest rotation that fits, de
   const T h = std::sqrt(T(0.5));
   CHECK(rotation_diff(r.rotation, UnitQuaternion<T>::from_wxyz(h, 0, h, 0)) <= 2 * test::eps<T>);
   CHECK(hamilton::align_vectors<T>(a, b).rotation == r.rotation);
+  for (int i = 0; i < 9; ++i) CHECK(r.sensitivity.data()[i] == std::numeric_limits<T>::infinity());
   // The opposite majority: z to -x, a quarter turn about -y.
   const Vector3<T> an[] = {{-2, 0, 0}, {1, 0, 0}, {-3, 0, 0}};
   CHECK(rotation_diff(hamilton::align_vectors<T>(an, b).rotation,
@@ -392,9 +393,13 @@ TEMPLATE_TEST_CASE("B100: look_at with forward along up (glm#855), a zero forwar
   const T h = std::sqrt(T(0.5));
   const auto q = hamilton::look_at<T>({0, -1, 0}, {0, 1, 0});
   CHECK(rotation_diff(q, UnitQuaternion<T>::from_wxyz(h, -h, 0, 0)) <= 2 * test::eps<T>);
-  // Continuous where possible: a forward next to it, with up along the path, is close.
-  const auto near = hamilton::look_at<T>({0, -1, T(-1e-3)}, {0, 1, 0});
-  CHECK(rotation_diff(near, q) <= T(1e-3));
+  // On the degenerate set (up along forward) the result is the smallest rotation taking
+  // -z to forward, continuous as forward moves within that set (no choice is continuous
+  // from every direction of approach to it).
+  const Vector3<T> f2{0, -1, T(1e-3)};
+  CHECK(rotation_diff(hamilton::look_at<T>(f2, f2 * T(-2)),
+                      UnitQuaternion<T>::from_two_vectors({0, 0, -1}, f2)) <= 2 * test::eps<T>);
+  CHECK(rotation_diff(hamilton::look_at<T>(f2, f2 * T(-2)), q) <= T(1e-3));
   CHECK(hamilton::look_at<T>({0, 0, -1}, {0, 0, 0}) == UnitQuaternion<T>{});
   // A zero forward: the smallest rotation taking y to up.
   CHECK(hamilton::look_at<T>({0, 0, 0}, {0, 1, 0}) == UnitQuaternion<T>{});
@@ -446,5 +451,43 @@ TEST_CASE("align_vectors at the ends of the range: the four inputs the fuzz targ
     const auto r = hamilton::align_vectors<double>(a, b, w);
     CHECK(test::rotation_diff(r.rotation, UnitQuaternion<double>::from_wxyz(h, 0, 0, -h)) <= 2e-16);
     CHECK(std::fabs(r.rssd - 1e50) <= 1e35);
+  }
+}
+
+TEST_CASE(
+    "align_vectors: mixed scales, rank-1 B that is not collinear, infinite weight on zero vectors",
+    "[alignment][ieee]") {
+  using V = Vector3<double>;
+  const auto rt = UnitQuaternion<double>::from_axis_angle(V{1, -2, 0.5}, 2.0);
+  const V x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  // A heavy pair of tiny vectors beside light pairs of unit ones, on the scaled path
+  // (weights beyond 2^170): B's scaled entries are all about 1e-200, whose squares
+  // underflow unless B is normalised first. The three pairs fix the rotation.
+  {
+    const V a[] = {rt * x * 1e-100, rt * y, rt * z};
+    const V b[] = {x * 1e-100, y, z};
+    const double w[] = {1e60, 1e-140, 1e-140};
+    const auto r = hamilton::align_vectors<double>(a, b, w);
+    CHECK(test::rotation_diff(r.rotation, rt) <= 16 * test::eps<double>);
+    CHECK(std::isfinite(r.sensitivity(0, 0)));
+  }
+  // B = x x^T + 2 x z^T - 2 x z^T = x x^T has rank 1 without the pairs being collinear:
+  // the identity fits (objective 1); from_two_vectors(z, x) would give 0.
+  {
+    const V a[] = {x, x, -x};
+    const V b[] = {x, z, z};
+    const double w[] = {1, 2, 2};
+    CHECK(test::rotation_diff(hamilton::align_vectors<double>(a, b, w).rotation,
+                              UnitQuaternion<double>{}) <= 2 * test::eps<double>);
+  }
+  // An infinite weight on a pair of zero vectors: nothing to align exactly, the finite
+  // pairs decide, and the sensitivity is all NaN (as for any infinite weight).
+  {
+    const V a[] = {rt * x, rt * y, V{}};
+    const V b[] = {x, y, V{}};
+    const double w[] = {1, 1, std::numeric_limits<double>::infinity()};
+    const auto r = hamilton::align_vectors<double>(a, b, w);
+    CHECK(test::rotation_diff(r.rotation, rt) <= 8 * test::eps<double>);
+    for (int i = 0; i < 9; ++i) CHECK(std::isnan(r.sensitivity.data()[i]));
   }
 }

@@ -487,7 +487,7 @@ TEMPLATE_TEST_CASE("to_davenport about coordinate axes agrees with to_euler on a
         // The outer angles are conditioned as 1 / sin of the distance to the lock.
         const long double dist = is_proper(a) ? std::sin(static_cast<long double>(eu[1]))
                                               : std::cos(static_cast<long double>(eu[1]));
-        for (int k = 0; k < 3; ++k) {
+        for (std::size_t k = 0; k < 3; ++k) {
           const long double gap = angle_gap(eu[k], da[k]) * (k == 1 ? 1 : std::fabs(dist));
           (is_proper(a) ? worst_proper : worst_tb) =
               std::fmax(is_proper(a) ? worst_proper : worst_tb, gap);
@@ -514,7 +514,7 @@ TEMPLATE_TEST_CASE("to_davenport about coordinate axes agrees with to_euler on a
       "Davenport vs Euler, sizeof %zu: proper %.2Lg eps, Tait-Bryan %.2Lg eps (outer angles times "
       "their distance to the lock), round trip %.2Lg eps\n",
       sizeof(T), worst_proper / e, worst_tb / e, worst_rt / e);
-  CHECK(worst_proper <= 4 * e);
+  CHECK(worst_proper <= test::exact_or_eps<T>(4));  // the same arithmetic as to_euler's
   CHECK(worst_tb <= 16 * e);
   CHECK(worst_rt <= 8 * e);
 }
@@ -556,6 +556,17 @@ TEMPLATE_TEST_CASE("to_davenport about general axes: round trip and the canonica
   }
   std::printf("Davenport, general axes, sizeof %zu: round trip %.2Lg eps\n", sizeof(T), worst / e);
   CHECK(worst <= 16 * e);
+  // n3 = -n1: lambda = pi whatever the sign of the zeros in n3, so the middle angle is in
+  // [0, pi] for both spellings of -x.
+  for (const Vector3<T>& minus_x : {Vector3<T>{-1, 0, 0}, -Vector3<T>::unit_x()}) {
+    const std::array<Vector3<T>, 3> axes{Vector3<T>::unit_x(), Vector3<T>::unit_y(), minus_x};
+    for (int k = 0; k < 50; ++k) {
+      const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+      const Vector3<T> d = hamilton::to_davenport(q, axes, EulerFrame::extrinsic);
+      CHECK(d[1] >= T(0));
+      CHECK(d[1] <= hamilton::math::pi<T>);
+    }
+  }
   // By hand: axes x, y, then z turned 90 degrees about y (lambda = -pi/2 from x: z); a
   // rotation by 0.3 about y alone has angles (0, 0.3, 0) in either frame.
   const std::array<Vector3<T>, 3> xyz{Vector3<T>::unit_x(), Vector3<T>::unit_y(),
@@ -601,9 +612,8 @@ TEMPLATE_TEST_CASE("B93: Davenport angles at gimbal lock: third angle 0", "[bad_
                    double) {
   using T = TestType;
   const T e = test::eps<T>;
-  // Axes x, z turned by -45 degrees about y (n3 = R_y(-pi/4) x, lambda = -pi/4) and y:
-  // intrinsic, the middle angle's range is [-pi/4, 3 pi/4] for the reversed axes. At
-  // b = 3 pi/4 - ... use the extrinsic frame: lambda = -pi/4, range [-pi/4, 3 pi/4].
+  // Extrinsic axes x, y and n3 = R_y(-pi/4) x, so lambda = -pi/4 and the middle angle's
+  // range is [-pi/4, 3 pi/4]; its two ends are the locks.
   const Vector3<T> n3 =
       UnitQuaternion<T>::from_axis_angle(Vector3<T>::unit_y(), -hamilton::math::pi<T> / 4) *
       Vector3<T>::unit_x();

@@ -31,7 +31,7 @@ TEMPLATE_TEST_CASE("Gibbs vector against tan(theta/2) u in long double, round tr
     const L w = q.w();
     const L ref[3] = {q.x() / w, q.y() / w, q.z() / w};
     const L n = std::sqrt(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]);
-    for (int k = 0; k < 3; ++k)
+    for (std::size_t k = 0; k < 3; ++k)
       worst = std::fmax(worst, std::fabs(gv[k] - ref[k]) / std::fmax(n, L(1e-30)));
     CHECK(hamilton::to_gibbs(-q) == gv);
     worst_rt = std::fmax(worst_rt, test::rotation_diff(hamilton::from_gibbs(gv), q));

@@ -765,17 +765,11 @@ TEMPLATE_TEST_CASE("make_continuous flips signs so consecutive dot products are 
     qs.push_back(test::random_unit_quaternion<UnitQuaternion<T>>(g));
   }
   orig = qs;
-  std::size_t expected = 0;
-  UnitQuaternion<T> prev = qs[0];
-  for (std::size_t i = 1; i < qs.size(); ++i) {  // the rule by hand, on a copy
-    if (hamilton::dot(prev, orig[i]) < 0) {
-      ++expected;
-      prev = -orig[i];
-    } else {
-      prev = orig[i];
-    }
-  }
-  CHECK(hamilton::make_continuous(std::span<UnitQuaternion<T>>(qs)) == expected);
+  const std::size_t flips = hamilton::make_continuous(std::span<UnitQuaternion<T>>(qs));
+  std::size_t negated = 0;  // positions now holding -orig[i]
+  for (std::size_t i = 0; i < qs.size(); ++i) negated += qs[i] == -orig[i] ? 1 : 0;
+  CHECK(flips == negated);
+  CHECK(flips > 50);  // about half of random neighbours have a negative dot product
   CHECK(qs[0] == orig[0]);
   for (std::size_t i = 1; i < qs.size(); ++i) {
     CHECK(hamilton::dot(qs[i - 1], qs[i]) >= 0);

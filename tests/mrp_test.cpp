@@ -127,6 +127,16 @@ TEMPLATE_TEST_CASE("B88: MRP at the identity and at the half turn", "[bad_input]
   const auto back = hamilton::from_mrp(Vector3<T>{1, 0, 0});
   CHECK(back.w() == T(0));
   CHECK(back.x() == T(1));
+  // Next to the unit sphere |p|^2 can round above 1: w stays >= 0 (as documented).
+  auto g = test::rng(44);
+  for (int i = 0; i < 2000; ++i) {
+    const Vector3<T> u = test::random_unit_vector<Vector3<T>>(g);
+    for (T scale : {T(1), T(1) + test::eps<T>, T(1) - test::eps<T> / 2, T(1) + 2 * test::eps<T>}) {
+      const auto q = hamilton::from_mrp(u * scale);
+      CHECK(q.w() >= T(0));
+      CHECK(q.w() <= 8 * test::eps<T>);
+    }
+  }
   // The shadow of a point on the unit sphere is its antipode, the same half turn.
   CHECK(hamilton::mrp_shadow(Vector3<T>{0, 0, 1}) == Vector3<T>{0, 0, -1});
 }

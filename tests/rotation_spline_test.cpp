@@ -63,7 +63,7 @@ Gaps compare(const SplineCase& c) {
                                                   T(c.value[j][2]), T(c.value[j][3]));
     g.value = std::fmax(g.value, so3::log(ref.inverse() * s(t)).norm());
     const Vector3<T> r = s.angular_rate(t), a = s.angular_acceleration(t);
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < 3; ++k) {
       g.rate = std::fmax(g.rate, std::fabs(r[k] - c.rate[j][k]));
       g.accel = std::fmax(g.accel, std::fabs(a[k] - c.accel[j][k]));
     }
@@ -102,6 +102,7 @@ TEST_CASE("RotationSpline agrees with SciPy 1.10, to its solver's tolerance",
   CHECK(worst_small.rate <= 1e-9);
   CHECK(worst_small.accel <= 1e-8);
   // SciPy's own error there: its converged values differ from its default by as much.
+  CHECK(worst_large.value <= 5e-9);
   CHECK(worst_large.rate <= 2e-8);
   CHECK(worst_large.accel <= 1e-7);
 }
@@ -123,9 +124,9 @@ TEMPLATE_TEST_CASE("RotationSpline agrees with SciPy's method solved to its fixe
   // The data are double; float's own rounding is the limit there (the knot solve and the
   // rate scale about 1 rad/s, the accelerations up to about 5).
   const L e = std::fmax(L(test::eps<T>), L(test::eps<double>));
-  CHECK(worst.value <= 64 * e);
-  CHECK(worst.rate <= 256 * e);
-  CHECK(worst.accel <= 2048 * e);
+  CHECK(worst.value <= 16 * e);
+  CHECK(worst.rate <= 32 * e);
+  CHECK(worst.accel <= 256 * e);
 }
 
 TEMPLATE_TEST_CASE("RotationSpline passes through its knots with continuous rate and acceleration",
@@ -205,6 +206,7 @@ TEMPLATE_TEST_CASE("B103: RotationSpline with no rotation, one rotation, and NaN
   const RotationSpline<T> none;
   CHECK(none(T(1)) == UnitQuaternion<T>{});
   CHECK(none.angular_rate(T(1)) == Vector3<T>{});
+  CHECK(none.angular_acceleration(T(1)) == Vector3<T>{});
   const T t1[] = {2};
   const UnitQuaternion<T> q1[] = {some_rotation<T>()};
   const RotationSpline<T> one(t1, q1);

@@ -14,6 +14,7 @@
 #define HAMILTON_ALIGNMENT_HPP
 
 #include <cstddef>
+#include <limits>
 #include <span>
 
 #include "hamilton/config.hpp"
@@ -101,6 +102,17 @@ HAMILTON_HOST_DEVICE constexpr bool rank_at_most_one(const Matrix3<T>& m) noexce
   return cof <= tol * tol * f2 * f2;
 }
 
+// 2^(e/6), e the exponent range of T's floating type: components and weights up to this
+// bound keep every product w a_i b_j, every residual |a - C b|^2 w and their sums of up to
+// 2^(e/3) terms finite, so align_vectors can form them unscaled in one pass.
+template <class T>
+HAMILTON_HOST_DEVICE constexpr math::RealOf<T> direct_range() noexcept {
+  using R = math::RealOf<T>;
+  R x = R(1);
+  for (int i = 0; i < std::numeric_limits<R>::max_exponent / 6; ++i) x *= R(2);
+  return x;
+}
+
 // The q-method on B (entries in range): the eigenvector of K's largest eigenvalue.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> q_method(const Matrix3<T>& b) noexcept {
@@ -124,19 +136,23 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> q_method(const Matrix3<T>& b) n
 /// min(sizes) pairs, and missing weights count as 1). The vectors need not be unit.
 /// - Zero vectors and zero weights add nothing; with no data left (no pairs, all weights
 ///   0, all vectors 0) the result is the identity.
-/// - One pair, or any set whose vectors all lie on one line through 0 on each side, leaves
-///   the turn about that line free: the result is then the smallest rotation that fits,
-///   from_two_vectors(b_k, +-a_k) of the pair k with the largest w |a| |b| (the sign that
-///   of sum w (a . a_k)(b . b_k)); one pair gives from_two_vectors(b, a), antiparallel
-///   pairs a half turn.
+/// - One pair, or a set whose B has rank 1 (all a on one line and all b on one line, for
+///   example), leaves the turn about a line free: the result is then the smallest rotation
+///   that fits, from_two_vectors(v, u) for B ~ s u v^T (v along B's largest row, u along
+///   B v); one pair gives from_two_vectors(b, a) exactly, an antiparallel pair a half turn.
+/// - An optimum that is not unique for a B of full rank (K's largest eigenvalue repeated,
+///   as for B = -I) gives one of the optimal rotations; its sensitivity is then infinite,
+///   NaN or very large (zeta is 0 to rounding).
 /// - Infinite weights: the pairs that have them are fitted alone, with equal weights; if
-///   they leave the turn about a line free (one pair, or collinear), the finite pairs fix
+///   they leave the turn about a line free (one pair, or B of rank 1), the finite pairs fix
 ///   that turn by their best fit. So a single infinite-weight pair is aligned exactly.
 /// - A NaN in any vector or weight, a negative weight (HAMILTON_ASSERT), or a vector whose
 ///   length overflows (an infinite component, or finite ones beyond the largest finite
 ///   length): rotation, rssd and sensitivity all NaN.
-/// Entries are scaled by the largest weight and vector lengths first, so no product
-/// overflows.
+/// Inputs with every component and weight within 2^(e/6) (e the exponent range: 2^21 for
+/// float, 2^170 for double) are summed unscaled in one pass; others are scaled by the
+/// largest weight and lengths first, so no product overflows. Both give the rotation to
+/// rounding.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     std::span<const Vector3<T>> a, std::span<const Vector3<T>> b,
@@ -150,10 +166,51 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   const T nan = math::constants<T>::quiet_nan();
   const Alignment<T> invalid{UnitQuaternion<T>::unchecked(detail::nan_quaternion<T>()), nan,
                              detail::nan_matrix3<T>()};
-  // Validation and scales: the largest finite weight and the largest lengths, over the
-  // pairs that contribute (positive weight, both vectors nonzero), so that no contributing
-  // weight ratio underflows for want of a larger one that contributes nothing.
-  T wmax = T(0), sa = T(0), sb = T(0), wsum = T(0);
+  // The common case in one pass: every component within +-2^(e/6) and every weight in
+  // [0, 2^(e/6)] (which also excludes NaN, infinity and negative weights), so B is formed
+  // unscaled; B's largest entry must be normal (2^(-e/2) or more) and B of rank >= 2. Any
+  // other input takes the scaled path below, which gives the same rotation to rounding.
+  {
+    const T hi = T(detail::direct_range<T>());
+    Matrix3<T> m{};
+    T wsum = T(0);
+    bool direct = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const T w = weight(i);
+      const Vector3<T>& av = a[i];
+      const Vector3<T>& bv = b[i];
+      direct = direct && w >= T(0) && w <= hi && math::abs(av[0]) <= hi && math::abs(av[1]) <= hi &&
+               math::abs(av[2]) <= hi && math::abs(bv[0]) <= hi && math::abs(bv[1]) <= hi &&
+               math::abs(bv[2]) <= hi;
+      const Vector3<T> wa = av * w;
+      for (std::size_t r = 0; r < 3; ++r) {
+        for (std::size_t c = 0; c < 3; ++c) m(r, c) += wa[r] * bv[c];
+      }
+      wsum += w;
+    }
+    const T c = detail::max_abs_entry(m);
+    if (direct && c >= T(1) / (hi * hi * hi) && !detail::rank_at_most_one(m)) {
+      const Matrix3<T> bs = m * (T(1) / c);  // entries in [-1, 1], for the eigensolver
+      const UnitQuaternion<T> rot = detail::q_method(bs);
+      const Matrix3<T> r = rot.to_matrix();
+      T r2 = T(0);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vector3<T> d = a[i] - r * b[i];
+        r2 += weight(i) * d.squared_norm();
+      }
+      const T lambda = detail::frobenius_dot(r, bs);
+      const T kappa = (lambda * lambda - detail::squared_frobenius(bs)) / T(2);
+      const T zeta = lambda * kappa - bs.determinant();
+      const T mean_w = wsum / static_cast<T>(n);
+      return {rot, math::sqrt(r2),
+              (Matrix3<T>::identity() * kappa + bs * bs.transpose()) * (mean_w / (zeta * c))};
+    }
+  }
+  // The scaled path. Validation, and the scales: the largest finite weight and the largest
+  // lengths over the pairs that contribute (positive weight, both vectors nonzero), so
+  // that no contributing weight ratio underflows for want of a larger one that contributes
+  // nothing.
+  T wmax = T(0), sa = T(0), sb = T(0);
   bool any_inf = false;
   for (std::size_t i = 0; i < n; ++i) {
     const T w = weight(i);
@@ -163,26 +220,22 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     }
     const T na = a[i].norm(), nb = b[i].norm();
     if (na == inf || nb == inf) return invalid;
-    wsum += w;
+    any_inf = any_inf || w == inf;
     if (!(w > T(0)) || na == T(0) || nb == T(0)) continue;
-    if (w == inf) {
-      any_inf = true;
-    } else if (w > wmax) {
-      wmax = w;
-    }
+    if (w != inf && w > wmax) wmax = w;
     sa = na > sa ? na : sa;
     sb = nb > sb ? nb : sb;
   }
-  // B over the finite weights, and B over the infinite ones (weight 1 each), both scaled.
-  Matrix3<T> bf{}, bi{};
-  std::size_t kf = n, ki = n;  // the pair of largest w |a| |b| in each set
-  T best_f = T(0), best_i = T(0);
   // Divided, not multiplied by a reciprocal: 1 / sa overflows for a subnormal sa.
   const auto scaled_a = [&](std::size_t i) { return sa > T(0) ? a[i] / sa : a[i]; };
   const auto scaled_b = [&](std::size_t i) { return sb > T(0) ? b[i] / sb : b[i]; };
   const auto contributes = [&](std::size_t i) {
     return weight(i) > T(0) && !(a[i] == Vector3<T>{}) && !(b[i] == Vector3<T>{});
   };
+  // B over the finite weights, and B over the infinite ones (weight 1 each), both scaled;
+  // how many pairs each has, and the last of them.
+  Matrix3<T> bf{}, bi{};
+  std::size_t nf = 0, ni = 0, kf = n, ki = n;
   for (std::size_t i = 0; i < n; ++i) {
     if (!contributes(i)) continue;
     const T w = weight(i);
@@ -193,50 +246,61 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) m(r, c) += ws * av[r] * bv[c];
     }
-    const T size = ws * av.norm() * bv.norm();
-    if (infinite && size > best_i) {
-      best_i = size;
-      ki = i;
-    } else if (!infinite && size > best_f) {
-      best_f = size;
-      kf = i;
-    }
+    (infinite ? ni : nf) += 1;
+    (infinite ? ki : kf) = i;
   }
-  // The smallest rotation for a set on one line (B of rank 1), from its largest pair k.
-  const auto collinear = [&](const Matrix3<T>& m, std::size_t k) {
-    const T s = (m * b[k]).dot(a[k]);  // sum w (a . a_k)(b . b_k), scaled
-    return UnitQuaternion<T>::from_two_vectors(b[k], s < T(0) ? -a[k] : a[k]);
+  // Each B divided by its largest entry, so that mixed scales (heavy short pairs beside
+  // light long ones) cannot leave entries whose squares underflow in the rank test or the
+  // eigensolver. cf is kept for the sensitivity.
+  const T cf = detail::max_abs_entry(bf), ci = detail::max_abs_entry(bi);
+  if (cf > T(0)) bf = bf * (T(1) / cf);
+  if (ci > T(0)) bi = bi * (T(1) / ci);
+  // The smallest rotation for a set whose B has rank 1, B ~ s u v^T: v from B's largest
+  // row, u along B v, so that u^T C v = 1 and the objective tr(C^T B) is |s|. One pair
+  // gives from_two_vectors(b, a) itself. Returns the rotation and the a-side line u.
+  struct Line {
+    UnitQuaternion<T> rotation;
+    Vector3<T> u;
+  };
+  const auto line_fit = [&](const Matrix3<T>& m, std::size_t count, std::size_t k) -> Line {
+    if (count == 1) {
+      return {UnitQuaternion<T>::from_two_vectors(b[k], a[k]), scaled_a(k).normalized()};
+    }
+    std::size_t best = 0;
+    for (std::size_t r = 1; r < 3; ++r) {
+      if (m.row(r).squared_norm() > m.row(best).squared_norm()) best = r;
+    }
+    const Vector3<T> v = m.row(best).normalized();
+    const Vector3<T> u = (m * v).normalized();
+    return {UnitQuaternion<T>::from_two_vectors(v, u), u};
   };
   UnitQuaternion<T> rot{};
   bool determined = false;  // whether the pairs fix the rotation (B of rank >= 2)
-  const bool use_inf = ki < n;
+  const bool use_inf = ni > 0;
   const Matrix3<T>& primary = use_inf ? bi : bf;
-  const std::size_t kp = use_inf ? ki : kf;
-  if (kp < n) {
+  if (use_inf || nf > 0) {
     if (!detail::rank_at_most_one(primary)) {
       rot = detail::q_method(primary);
-      determined = true;
+      determined = !use_inf;
     } else {
-      rot = collinear(primary, kp);
-      if (use_inf && kf < n) {
+      const Line l = use_inf ? line_fit(bi, ni, ki) : line_fit(bf, nf, kf);
+      rot = l.rotation;
+      if (use_inf && nf > 0) {
         // The turn about the primary line that best fits the finite pairs.
-        const Vector3<T> u = (rot * scaled_b(kp)).normalized();
         detail::TwistSums<T> sums;
         for (std::size_t i = 0; i < n; ++i) {
           const T w = weight(i);
           if (!contributes(i) || w == inf) continue;
-          sums.add(u, scaled_a(i), rot * scaled_b(i), w / wmax);
+          sums.add(l.u, scaled_a(i), rot * scaled_b(i), w / wmax);
         }
-        rot = (UnitQuaternion<T>::from_axis_angle(u, sums.angle()) * rot).canonical();
-      } else {
-        rot = rot.canonical();
+        rot = UnitQuaternion<T>::from_axis_angle(l.u, sums.angle()) * rot;
       }
+      rot = rot.canonical();
     }
   }
-  // rssd from the residuals, scaled by the larger length.
-  // The lengths of pairs that contribute nothing to B still count in the residuals.
-  T s = sa > sb ? sa : sb;
-  T wr = wmax;
+  // rssd from the residuals, over the pairs of positive finite weight, scaled by the
+  // largest length among them and their largest weight (zero vectors included).
+  T s = T(0), wr = T(0);
   for (std::size_t i = 0; i < n; ++i) {
     const T w = weight(i);
     if (!(w > T(0)) || w == inf) continue;
@@ -255,8 +319,9 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   // sqrt(r2) sqrt(wr) first: neither factor overflows, so the product with s overflows
   // only when rssd itself does.
   const T rssd = math::sqrt(r2) * math::sqrt(wr) * s;
-  // Sensitivity, from the scaled finite B: lambda = tr(R B^T) = s1 + s2 + s3 (signed),
-  // kappa = (lambda^2 - |B|^2) / 2, zeta = lambda kappa - det B.
+  // Sensitivity, from the normalised finite B (B = wmax sa sb cf bf): lambda = tr(C^T bf),
+  // kappa = (lambda^2 - |bf|^2) / 2, zeta = lambda kappa - det bf, and
+  // mean(w) / (wmax sa sb cf zeta) (kappa I + bf bf^T).
   Matrix3<T> sens = detail::nan_matrix3<T>();
   if (!any_inf && !determined) {
     for (std::size_t i = 0; i < 9; ++i) sens.data()[i] = inf;
@@ -264,8 +329,11 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     const T lambda = detail::frobenius_dot(rot.to_matrix(), bf);
     const T kappa = (lambda * lambda - detail::squared_frobenius(bf)) / T(2);
     const T zeta = lambda * kappa - bf.determinant();
-    const T mean_w = (wsum / static_cast<T>(n)) / wmax;
-    sens = (Matrix3<T>::identity() * kappa + bf * bf.transpose()) * (mean_w / (zeta * sa * sb));
+    T mean_ratio = T(0);  // mean(w) / wmax
+    for (std::size_t i = 0; i < n; ++i) mean_ratio += weight(i) / wmax;
+    mean_ratio /= static_cast<T>(n);
+    sens = (Matrix3<T>::identity() * kappa + bf * bf.transpose()) *
+           ((((mean_ratio / sa) / sb) / cf) / zeta);
   }
   return {rot, rssd, sens};
 }

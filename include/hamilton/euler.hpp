@@ -260,7 +260,10 @@ template <class T>
     return {nan, nan, nan};
   }
   const Vector3<T> e12 = e1.cross(e2);
-  const T lambda = math::atan2(-e12.dot(e3), e1.dot(e3));  // e3 = R_e2(lambda) e1
+  // e3 = R_e2(lambda) e1, lambda in (-pi, pi]: atan2 gives -pi for n3 = -n1 with a -0
+  // sine, which is taken as pi so that the range does not depend on the sign of a zero.
+  T lambda = math::atan2(-e12.dot(e3), e1.dot(e3));
+  if (!(lambda > -math::constants<T>::pi())) lambda = math::constants<T>::pi();
   // q' = R_e2(-lambda) q, in the frame (e1, e2, e1 x e2): the proper sequence (x, y, x).
   const auto half = math::sin_cos(lambda / T(2));
   const Quaternion<T> p = Quaternion<T>{half.cos, e2 * (-half.sin)} * q.quaternion();

@@ -112,12 +112,17 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> arc_vector(const UnitQuaternion<T>& q) noexcept {
   const Vector3<T> v = q.vec();
   const T n = v.norm();
-  if (n == T(0)) return v * (T(2) / q.w());  // w = +-1 here; the limit 2 v / w
+  if (n == T(0)) {
+    // w = 1: the zero vector (the limit 2 v / w, which keeps autodiff derivatives). w = -1:
+    // the full turn slerp_long takes for b = -a, through a i, so about x.
+    if (q.w() < T(0)) return {T(2) * math::constants<T>::pi(), T(0), T(0)};
+    return v * (T(2) / q.w());
+  }
   return v * (T(2) * math::atan2(n, q.w()) / n);
 }
 
-// Keys seg-1 .. seg+2 of a squad spline on one sheet (walking the sign chain from key 0),
-// the control points of segment seg and the key count.
+// The keys and control points of segment seg of a squad spline, on one sheet (walking the
+// sign chain from key 0).
 template <class T>
 struct SquadSegment {
   UnitQuaternion<T> q0, q1, s0, s1;

@@ -39,7 +39,8 @@ template <class T>
 }
 
 namespace detail {
-// |p|^2 may round to just above 1 for |p| <= 1: w = 1 - |p|^2 is then -eps, kept at 0.
+// |p|^2 may round to just above 1 for |p| <= 1 (or |s| <= 1 on the shadow): w = 1 - |p|^2
+// is then -eps and is kept at 0, so the result has w >= 0 as documented. NaN passes.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T non_negative(const T& x) noexcept {
   return x < T(0) ? T(0) : x;
@@ -58,11 +59,11 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_mrp(const Vector3<T>& p) n
     const Vector3<T> s = -(p / r) / r;
     const T s2 = s.squared_norm();
     return UnitQuaternion<T>::unchecked(
-        Quaternion<T>{(T(1) - s2) / (T(1) + s2), s * (T(2) / (T(1) + s2))});
+        Quaternion<T>{detail::non_negative(T(1) - s2) / (T(1) + s2), s * (T(2) / (T(1) + s2))});
   }
   const T p2 = p.squared_norm();
   return UnitQuaternion<T>::unchecked(
-      Quaternion<T>{(T(1) - p2) / (T(1) + p2), p * (T(2) / (T(1) + p2))});
+      Quaternion<T>{detail::non_negative(T(1) - p2) / (T(1) + p2), p * (T(2) / (T(1) + p2))});
 }
 
 }  // namespace hamilton

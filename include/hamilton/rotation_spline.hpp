@@ -54,14 +54,17 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> rate_nonlinear_term(const Vector3<T>& 
 /// (non-uniform) with continuous angular rate and acceleration, by SciPy's RotationSpline
 /// method (see the header comment); values, rates and accelerations agree with SciPy 1.10
 /// to SciPy's own solver tolerance (tests/rotation_spline_test.cpp). The knot rates are
-/// iterated until a step changes them by at most 4 eps relative, or no longer shrinks,
-/// at most 64 times. It allocates (std::vector), so it is not constexpr.
+/// iterated until a step changes them by at most 4 eps relative, or, once below sqrt(eps),
+/// no longer shrinks; at most 64 times (iterations() tells how many). It allocates (std::vector),
+/// so it is not constexpr.
 /// - The sign of each R_i does not matter: segments take the short way, |r_i| <= pi.
 /// - t outside [t_0, t_(n-1)] extrapolates the first or last segment's cubic, as SciPy.
 /// - One rotation: that rotation at every t, zero rate and acceleration. None: the identity.
-/// - Times not strictly increasing, not finite, or not as many as the rotations
-///   (HAMILTON_ASSERT; past it, valid() is false) and a NaN t: value, rate and acceleration
-///   all NaN. A NaN rotation gives NaN on every segment its solve reaches.
+/// - Times not strictly increasing, not finite (or with a difference that overflows), or
+///   not as many as the rotations (HAMILTON_ASSERT; past it, valid() is false) and a NaN
+///   t: value, rate and acceleration all NaN. A NaN rotation gives NaN on every segment its
+///   solve reaches. Times so close that r_i / dt_i overflows give infinite or NaN rates, as
+///   IEEE's division does.
 template <class T>
 class RotationSpline {
  public:
@@ -73,7 +76,10 @@ class RotationSpline {
     HAMILTON_ASSERT(times.size() == rotations.size(), "RotationSpline: as many times as rotations");
     bool ok = times.size() == rotations.size();
     for (std::size_t i = 0; ok && i < times.size(); ++i) {
-      ok = math::abs(times[i]) <= math::constants<T>::max() && (i == 0 || times[i - 1] < times[i]);
+      // Finite, increasing, and with finite differences (t_0 = -max, t_1 = max is not).
+      ok = math::abs(times[i]) <= math::constants<T>::max() &&
+           (i == 0 ||
+            (times[i - 1] < times[i] && times[i] - times[i - 1] <= math::constants<T>::max()));
     }
     HAMILTON_ASSERT(ok, "RotationSpline: times must be finite and strictly increasing");
     valid_ = ok;
@@ -207,9 +213,12 @@ class RotationSpline {
           }
           w[e + 1] = next;
         }
-        if (!(change > T(4) * eps) || !(change < last)) break;
+        // Converged, or stalled at rounding: a step that no longer shrinks once the change
+        // is below sqrt(eps) (earlier steps may grow before the iteration settles).
+        if (!(change > T(4) * eps) || (change < math::sqrt(eps) && !(change < last))) break;
         last = change;
       }
+      if (iterations_ > 64) iterations_ = 64;
     }
     // Hermite cubics: theta(s) = c3 s^3 + c2 s^2 + c1 s with theta'(0) = omega_i,
     // theta(dt) = r_i and theta'(dt) = v = Jr(r_i)^-1 omega_(i+1).
