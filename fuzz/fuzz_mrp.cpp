@@ -154,7 +154,8 @@ void check_davenport(fuzz::Bytes& in, const hamilton::UnitQuaternion<T>& r) {
                               e1[0] * e2[1] - e1[1] * e2[0]};
   const long double lambda = std::atan2(-(c12[0] * e3[0] + c12[1] * e3[1] + c12[2] * e3[2]),
                                         e1[0] * e3[0] + e1[1] * e3[1] + e1[2] * e3[2]);
-  const long double lo = lambda <= 0 ? lambda : lambda - pi;
+  // lambda = -pi (n3 = -n1 with a -0 sine) counts as pi, as to_davenport documents.
+  const long double lo = lambda <= -pi ? 0 : lambda <= 0 ? lambda : lambda - pi;
   const long double hi = lo + pi;
   for (const hamilton::UnitQuaternion<T>& s : {r, q}) {
     if (!fuzz::finite(s)) continue;

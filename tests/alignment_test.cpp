@@ -443,6 +443,16 @@ TEST_CASE("align_vectors at the ends of the range: the four inputs the fuzz targ
     const auto r2 = hamilton::align_vectors<double>(a2, b2, w2);
     CHECK(std::fabs(r2.rssd - 2e305) <= 1e291);
   }
+  // A subnormal weight on huge vectors beside a light ordinary pair: B's scaled entries
+  // are subnormal, and its normalisation divides by them (1 / entry would overflow). The
+  // huge pair outweighs the other by 1e35: its b goes onto its a.
+  {
+    const V a[] = {{0, 0, -0.5}, {116.0625, 0, -2.7222589353675077e39}};
+    const V b[] = {{0, -0.5, 0}, {0, 8, -5.4968391548683568e303}};
+    const double w[] = {0.03125, 4.804198470749329e-311};
+    const auto r = hamilton::align_vectors<double>(a, b, w);
+    CHECK((r.rotation * b[1].normalized() - a[1].normalized()).norm() <= 1e-14);
+  }
   // A lone pair beside a heavier pair of zero vectors: the lone pair decides.
   {
     const V a[] = {{1, 0, 0}, {0, 0, 0}};

@@ -253,8 +253,11 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   // light long ones) cannot leave entries whose squares underflow in the rank test or the
   // eigensolver. cf is kept for the sensitivity.
   const T cf = detail::max_abs_entry(bf), ci = detail::max_abs_entry(bi);
-  if (cf > T(0)) bf = bf * (T(1) / cf);
-  if (ci > T(0)) bi = bi * (T(1) / ci);
+  // Divided entry by entry: 1 / cf overflows for a subnormal cf.
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (cf > T(0)) bf.data()[i] /= cf;
+    if (ci > T(0)) bi.data()[i] /= ci;
+  }
   // The smallest rotation for a set whose B has rank 1, B ~ s u v^T: v from B's largest
   // row, u along B v, so that u^T C v = 1 and the objective tr(C^T B) is |s|. One pair
   // gives from_two_vectors(b, a) itself. Returns the rotation and the a-side line u.
