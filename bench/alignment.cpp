@@ -9,7 +9,9 @@
 // eigenvector by Jacobi; it also returns rssd, from a second pass over the pairs, and the
 // sensitivity matrix). The peer EigenSVD is the Kabsch solution on Eigen: B = sum w a b^T
 // in an Eigen::Matrix3, Eigen::JacobiSVD with ComputeFullU | ComputeFullV,
-// R = U diag(1, 1, det(U V^T)) V^T, and an Eigen::Quaternion from R (no rssd).
+// R = U diag(1, 1, det(U V^T)) V^T, and an Eigen::Quaternion from R (no rssd);
+// EigenSVDRssd adds the residual pass for rssd, so that it returns what align_vectors does
+// but the sensitivity.
 //
 // RotationSplineEval_Hamilton and RotationSplineRate_Hamilton: RotationSpline through 50
 // random knots at non-uniform times (steps uniform in [0.5, 1.5]; each knot the previous
@@ -93,6 +95,26 @@ void AlignVectors_EigenSVD(benchmark::State& s) {
 }
 BENCHMARK_TEMPLATE(AlignVectors_EigenSVD, float)->Arg(3)->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK_TEMPLATE(AlignVectors_EigenSVD, double)->Arg(3)->Arg(10)->Arg(100)->Arg(1000);
+// The same Kabsch solution followed by the residual pass that gives rssd (sqrt of
+// sum w |a - R b|^2, as align_vectors computes it), so that the outputs compare like for
+// like but for the sensitivity matrix.
+template <class T>
+void AlignVectors_EigenSVDRssd(benchmark::State& s) {
+  const auto& d = align_data<T>(arg(s));
+  for (auto _ : s) {
+    const Eigen::Quaternion<T> q = eigen_kabsch(d.ea, d.eb, d.w);
+    const EMat<T> r = q.toRotationMatrix();
+    T r2 = T(0);
+    for (std::size_t i = 0; i < d.ea.size(); ++i)
+      r2 += d.w[i] * (d.ea[i] - r * d.eb[i]).squaredNorm();
+    const T rssd = std::sqrt(r2);
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(rssd);
+  }
+  s.SetItemsProcessed(i64(static_cast<std::size_t>(s.iterations()) * d.a.size()));
+}
+BENCHMARK_TEMPLATE(AlignVectors_EigenSVDRssd, float)->Arg(3)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK_TEMPLATE(AlignVectors_EigenSVDRssd, double)->Arg(3)->Arg(10)->Arg(100)->Arg(1000);
 
 constexpr std::size_t spline_knots = 50;
 

@@ -3,7 +3,8 @@ markdown tables and plots.
 
 Usage: /usr/bin/python3 bench/report.py DIR   (reads DIR/bench.json, DIR/drift.csv,
 DIR/convergence.csv and DIR/splines.csv where present; writes DIR/bench.md, DIR/drift.md,
-DIR/drift.png, DIR/convergence.md, DIR/convergence.png, DIR/splines.md and DIR/splines.png). Every ratio is between two medians
+DIR/drift.png, DIR/convergence.md, DIR/convergence.png, DIR/splines.md and DIR/splines.png;
+lie.md and parity.md from the Jacobian and AlignVectors families). Every ratio is between two medians
 of the same run.
 """
 import csv
@@ -256,6 +257,37 @@ def lie_report(ctx, med):
     return "\n".join(out)
 
 
+def parity_report(ctx, med):
+    """AlignVectors_* and the spline evaluations (bench/alignment.cpp): ns per call and ratios."""
+    out = [context_line(ctx, med), "",
+           "### align_vectors against the Kabsch solution on Eigen (JacobiSVD), one call",
+           "",
+           "EigenSVD returns the rotation only; EigenSVDRssd adds the residual pass for rssd, "
+           "so that it returns what align_vectors does but the sensitivity matrix.",
+           "",
+           "| n | scalar | hamilton (ns) | EigenSVD (ns) | EigenSVDRssd (ns) | EigenSVD / hamilton (speed-up) | "
+           "EigenSVDRssd / hamilton |",
+           "|---|---|---|---|---|---|---|"]
+    def call_ns(impl, sc, n):
+        r = rate(med, "AlignVectors", impl, sc, n)
+        return None if r is None else 1e9 * n / r
+    cell = lambda v: "—" if v is None else f"{v:.0f}"
+    for n in [3, 10, 100, 1000]:
+        for sc in ["float", "double"]:
+            h, e, er = call_ns("Hamilton", sc, n), call_ns("EigenSVD", sc, n), call_ns("EigenSVDRssd", sc, n)
+            out.append(f"| {n} | {sc} | {cell(h)} | {cell(e)} | {cell(er)} | {ratio(e, h)} | {ratio(er, h)} |")
+    out += ["", "### Spline evaluation, per call (50 keys, 1024 random times)", "",
+            "| evaluation | scalar | ns | squad_spline / this |", "|---|---|---|---|"]
+    for op, name in [("RotationSplineEval", "RotationSpline value"), ("RotationSplineRate", "RotationSpline angular_rate"),
+                     ("SquadSplineEval", "squad_spline value")]:
+        for sc in ["float", "double"]:
+            r, sq = rate(med, op, "Hamilton", sc), rate(med, "SquadSplineEval", "Hamilton", sc)
+            v = None if r is None else 1e9 / r
+            out.append(f"| {name} | {sc} | {'—' if v is None else f'{v:.1f}'} | {ratio(r, sq)} |")
+    out.append("")
+    return "\n".join(out)
+
+
 def ceres_report(path):
     """hamilton_bench_ceres's JSON: the three manifolds on one problem, medians."""
     doc = json.loads(path.read_text())
@@ -473,6 +505,9 @@ def main():
         if any(k[0] == "Jacobian" for k in med):
             (d / "lie.md").write_text(lie_report(ctx, med))
             print(f"wrote {d / 'lie.md'}")
+        if any(k[0] == "AlignVectors" for k in med):
+            (d / "parity.md").write_text(parity_report(ctx, med))
+            print(f"wrote {d / 'parity.md'}")
     if (d / "ceres.json").exists():
         (d / "ceres.md").write_text(ceres_report(d / "ceres.json"))
         print(f"wrote {d / 'ceres.md'}")

@@ -4,8 +4,8 @@
 //
 // Eight keys at t = 0, 1, ..., 7 (unit spacing, squad_spline's parameter), built by
 // composing turns about changing axes, with one sharp reversal between keys 4 and 5 so that
-// overshoot shows. Both splines are sampled at 2801 times; for each: the body angular rate
-// |w| (RotationSpline::angular_rate and squad_spline_angular_rate, both exact), the angular
+// overshoot shows. Both splines are sampled at 1401 times (every 0.005); for each: the body angular
+// rate |w| (RotationSpline::angular_rate and squad_spline_angular_rate, both exact), the angular
 // acceleration |dw/dt| (RotationSpline::angular_acceleration; for squad, a central
 // difference of its exact rate with h = 1e-5, since squad_spline has no acceleration
 // function), and the deviation: the angle from the spline to the slerp polyline through
@@ -44,7 +44,7 @@ int main() {
   const std::span<const U> ks(k);
   const double last = times.back();
   std::printf("method,t,rate,acceleration,deviation\n");
-  const int samples = 2800;
+  const int samples = 1400;
   for (int i = 0; i <= samples; ++i) {
     const double t = last * i / samples;
     auto seg = static_cast<std::size_t>(t);

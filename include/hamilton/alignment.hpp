@@ -173,21 +173,28 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   {
     const T hi = T(detail::direct_range<T>());
     Matrix3<T> m{};
-    T wsum = T(0);
-    bool direct = true;
+    T wsum = T(0), big = T(0);
+    const auto bigger = [](T x, T y) { return y > x ? y : x; };
     for (std::size_t i = 0; i < n; ++i) {
       const T w = weight(i);
       const Vector3<T>& av = a[i];
       const Vector3<T>& bv = b[i];
-      direct = direct && w >= T(0) && w <= hi && math::abs(av[0]) <= hi && math::abs(av[1]) <= hi &&
-               math::abs(av[2]) <= hi && math::abs(bv[0]) <= hi && math::abs(bv[1]) <= hi &&
-               math::abs(bv[2]) <= hi;
+      // Maxima without branches; a NaN is not caught by them but reaches m or wsum (a NaN
+      // or infinite component times anything, 0 included, is NaN or infinite).
+      // A tree per pair, then one update: the loop-carried chain is one max long.
+      const T ma = bigger(bigger(math::abs(av[0]), math::abs(av[1])), math::abs(av[2]));
+      const T mb = bigger(bigger(math::abs(bv[0]), math::abs(bv[1])), math::abs(bv[2]));
+      const T mw = w < T(0) ? inf : w;  // a negative weight fails the range test
+      big = bigger(big, bigger(bigger(ma, mb), mw));
       const Vector3<T> wa = av * w;
       for (std::size_t r = 0; r < 3; ++r) {
         for (std::size_t c = 0; c < 3; ++c) m(r, c) += wa[r] * bv[c];
       }
       wsum += w;
     }
+    T total = wsum;  // finite iff every entry of m and wsum is
+    for (std::size_t k = 0; k < 9; ++k) total += m.data()[k];
+    const bool direct = big <= hi && total - total == T(0);
     const T c = detail::max_abs_entry(m);
     if (direct && c >= T(1) / (hi * hi * hi) && !detail::rank_at_most_one(m)) {
       const Matrix3<T> bs = m * (T(1) / c);  // entries in [-1, 1], for the eigensolver
