@@ -192,9 +192,9 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
       }
       wsum += w;
     }
-    T total = wsum;  // finite iff every entry of m and wsum is
+    T total = wsum;  // finite (not NaN, not infinite) iff every entry of m and wsum is
     for (std::size_t k = 0; k < 9; ++k) total += m.data()[k];
-    const bool direct = big <= hi && total - total == T(0);
+    const bool direct = big <= hi && math::abs(total) <= math::constants<T>::max();
     const T c = detail::max_abs_entry(m);
     if (direct && c >= T(1) / (hi * hi * hi) && !detail::rank_at_most_one(m)) {
       const Matrix3<T> bs = m * (T(1) / c);  // entries in [-1, 1], for the eigensolver
