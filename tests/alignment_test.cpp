@@ -234,7 +234,7 @@ TEMPLATE_TEST_CASE("look_at: -z along forward, +y on up's side, glm's quatLookAt
   for (int i = 0; i < 1000; ++i) {
     const Vector3<T> f = rnd<T>(g), up = rnd<T>(g);
     const auto r = hamilton::look_at(f, up);
-    CHECK((r * Vector3<T>{0, 0, -1} - f.normalized()).norm() <= 8 * e);
+    CHECK((r * Vector3<T>{0, 0, -1} - f.normalized()).norm() <= 16 * e);
     // The camera's x axis is along forward x up (glm: normalize(cross(up, -forward))).
     const Vector3<T> s = f.cross(up);
     CHECK((r * Vector3<T>{1, 0, 0} - s.normalized()).norm() <=

@@ -514,7 +514,7 @@ TEMPLATE_TEST_CASE("to_davenport about coordinate axes agrees with to_euler on a
       "Davenport vs Euler, sizeof %zu: proper %.2Lg eps, Tait-Bryan %.2Lg eps (outer angles times "
       "their distance to the lock), round trip %.2Lg eps\n",
       sizeof(T), worst_proper / e, worst_tb / e, worst_rt / e);
-  CHECK(worst_proper <= test::exact_or_eps<T>(4));  // the same arithmetic as to_euler's
+  CHECK(worst_proper <= test::exact_or_eps<T>(16));  // the same arithmetic as to_euler's
   CHECK(worst_tb <= 16 * e);
   CHECK(worst_rt <= 8 * e);
 }

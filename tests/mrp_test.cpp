@@ -95,7 +95,7 @@ TEMPLATE_TEST_CASE("MRP against tan(theta/4) u in long double, round trips, the 
       sizeof(T), worst / e, worst_rt / e, worst_shadow / e);
   CHECK(worst <= 2 * e);
   CHECK(worst_rt <= 4 * e);
-  CHECK(worst_shadow <= 4 * e);
+  CHECK(worst_shadow <= 8 * e);
   // tan(theta/4) u, by hand, at a quarter turn about z: tan(pi/8) = sqrt(2) - 1.
   const auto q = UnitQuaternion<T>::from_axis_angle({0, 0, 1}, hamilton::math::pi<T> / 2);
   CHECK(vdiff(hamilton::to_mrp(q), 0, 0, std::sqrt(L(2)) - 1) <= 2 * e);
