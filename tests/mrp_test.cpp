@@ -30,10 +30,6 @@ const FromMrpCase scipy_from_mrp[] = {
 #include "data/scipy_from_mrp_cases.inc"
 };
 
-template <class T>
-L vdiff(const Vector3<T>& v, L x, L y, L z) {
-  return std::fmax(std::fabs(v[0] - x), std::fmax(std::fabs(v[1] - y), std::fabs(v[2] - z)));
-}
 }  // namespace
 
 TEMPLATE_TEST_CASE("to_mrp and from_mrp agree with SciPy 1.10", "[mrp][scipy]", float, double,
@@ -43,7 +39,7 @@ TEMPLATE_TEST_CASE("to_mrp and from_mrp agree with SciPy 1.10", "[mrp][scipy]", 
   L worst_to = 0, worst_from = 0;
   for (const auto& c : scipy_mrp) {
     const auto q = UnitQuaternion<T>::from_wxyz(T(c.w), T(c.x), T(c.y), T(c.z));
-    worst_to = std::fmax(worst_to, vdiff(hamilton::to_mrp(q), c.p0, c.p1, c.p2));
+    worst_to = std::fmax(worst_to, bad_input::vdiff(hamilton::to_mrp(q), c.p0, c.p1, c.p2));
   }
   for (const auto& c : scipy_from_mrp) {
     const auto q = hamilton::from_mrp(Vector3<T>{T(c.p0), T(c.p1), T(c.p2)});
@@ -81,13 +77,14 @@ TEMPLATE_TEST_CASE("MRP against tan(theta/4) u in long double, round trips, the 
     const Vector3<T> p = hamilton::to_mrp(q);
     const L scale =
         std::fmax(L(1e-30), std::sqrt(L(q.x()) * q.x() + L(q.y()) * q.y() + L(q.z()) * q.z()) / s);
-    worst = std::fmax(worst, vdiff(p, q.x() / s, q.y() / s, q.z() / s) / scale);
+    worst = std::fmax(worst, bad_input::vdiff(p, q.x() / s, q.y() / s, q.z() / s) / scale);
     CHECK(p.norm() <= T(1) + e);
     worst_rt = std::fmax(worst_rt, test::rotation_diff(hamilton::from_mrp(p), q));
     const Vector3<T> sh = hamilton::mrp_shadow(p);
     if (p.norm() > T(1e-3)) {  // the shadow of a tiny p is huge: its round trip is relative
       worst_shadow = std::fmax(worst_shadow, test::rotation_diff(hamilton::from_mrp(sh), q));
-      CHECK(vdiff(hamilton::mrp_shadow(sh), p[0], p[1], p[2]) <= 8 * e * std::fmax(L(1), p.norm()));
+      CHECK(bad_input::vdiff(hamilton::mrp_shadow(sh), p[0], p[1], p[2]) <=
+            8 * e * std::fmax(L(1), p.norm()));
     }
   }
   std::printf(
@@ -98,7 +95,7 @@ TEMPLATE_TEST_CASE("MRP against tan(theta/4) u in long double, round trips, the 
   CHECK(worst_shadow <= 8 * e);
   // tan(theta/4) u, by hand, at a quarter turn about z: tan(pi/8) = sqrt(2) - 1.
   const auto q = UnitQuaternion<T>::from_axis_angle({0, 0, 1}, hamilton::math::pi<T> / 2);
-  CHECK(vdiff(hamilton::to_mrp(q), 0, 0, std::sqrt(L(2)) - 1) <= 2 * e);
+  CHECK(bad_input::vdiff(hamilton::to_mrp(q), 0, 0, std::sqrt(L(2)) - 1) <= 2 * e);
 }
 
 TEMPLATE_TEST_CASE("MRP conversions are constant expressions", "[mrp][constexpr]", float, double) {

@@ -157,6 +157,33 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> euler_to_quaternion(const Vecto
   return UnitQuaternion<T>(q.quaternion());
 }
 
+// The outer angles of the proper sequence (x, y, x) whose quaternion in the rotated frame
+// is (a, b, c, d), with r_ab = |(a, b)| and r_cd = |(c, d)|: the extrinsic first and third
+// angles half_sum -+ half_diff, from atan2(b, a) and atan2(d, c). At the lock one of the
+// pairs vanishes. Within eps of it (relative), the other pair carries the whole rotation to
+// rounding, so it is treated as locked: the result then matches SciPy's convention for
+// rotations built at the lock in floating point, and the round trip is still q to rounding.
+// Locked, only first + third (or third - first) is defined: SciPy's choice, the user's
+// third angle 0 (the extrinsic third, or the intrinsic form's extrinsic first).
+template <class T>
+struct OuterAngles {
+  T first, third;
+  bool locked;
+};
+template <class T>
+HAMILTON_HOST_DEVICE constexpr OuterAngles<T> outer_angles(T a, T b, T c, T d, T r_ab, T r_cd,
+                                                           bool extrinsic) noexcept {
+  const T half_sum = math::atan2(b, a);
+  const T half_diff = math::atan2(d, c);
+  const T eps = math::constants<T>::epsilon();
+  const bool locked_sum = r_cd <= eps * r_ab;   // middle at 0 (proper) / -pi/2 (TB)
+  const bool locked_diff = r_ab <= eps * r_cd;  // middle at pi (proper) / +pi/2 (TB)
+  if (!(locked_sum || locked_diff)) return {half_sum - half_diff, half_sum + half_diff, false};
+  const T coupled = locked_sum ? T(2) * half_sum : T(2) * half_diff;
+  if (extrinsic) return {locked_sum ? coupled : -coupled, T(0), true};
+  return {T(0), coupled, true};
+}
+
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaternion<T>& q,
                                                               EulerAxes seq,
@@ -199,30 +226,8 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
     // r_cd^2 - r_ab^2 = 4 (qw qj - qi qk): no cancellation for small middle angles.
     middle = math::atan2(T(2) * detail::diff_of_products(qw, qj, qi, qk), r_ab * r_cd);
   }
-  const T half_sum = math::atan2(b, a);
-  const T half_diff = math::atan2(d, c);
-  T e1, e3;  // the extrinsic first and third angles
-  // At the lock one of the pairs vanishes. Within eps of it (relative), the other pair
-  // carries the whole rotation to rounding, so it is treated as locked: the result then
-  // matches SciPy's convention for rotations built at the lock in floating point, and
-  // from_euler(to_euler(q)) is still q to rounding.
-  const T eps = math::constants<T>::epsilon();
-  const bool locked_sum = r_cd <= eps * r_ab;   // middle at 0 (proper) / -pi/2 (TB)
-  const bool locked_diff = r_ab <= eps * r_cd;  // middle at pi (proper) / +pi/2 (TB)
-  if (locked_sum || locked_diff) {
-    // Only e1 + e3 (or e3 - e1) is defined: SciPy's choice, the user's third angle 0.
-    const T coupled = locked_sum ? T(2) * half_sum : T(2) * half_diff;
-    if (extrinsic) {
-      e3 = T(0);
-      e1 = locked_sum ? coupled : -coupled;
-    } else {
-      e1 = T(0);
-      e3 = coupled;
-    }
-  } else {
-    e1 = half_sum - half_diff;
-    e3 = half_sum + half_diff;
-  }
+  const OuterAngles<T> outer = outer_angles(a, b, c, d, r_ab, r_cd, extrinsic);
+  T e1 = outer.first, e3 = outer.third;  // the extrinsic first and third angles
   if (!proper) e3 *= sign;
   e1 = detail::wrap_angle(e1);
   e3 = detail::wrap_angle(e3);
@@ -272,34 +277,16 @@ template <class T>
   const T r_ab = detail::hypot2(a, b);
   const T r_cd = detail::hypot2(c, d);
   const T beta = T(2) * math::atan2(r_cd, r_ab);  // in [0, pi]
-  const T half_sum = math::atan2(b, a);
-  const T half_diff = math::atan2(d, c);
-  const T eps = math::constants<T>::epsilon();
-  const bool locked_sum = r_cd <= eps * r_ab;   // beta = 0
-  const bool locked_diff = r_ab <= eps * r_cd;  // beta = pi
-  T x1, x3;                                     // the extrinsic first and third angles
-  if (locked_sum || locked_diff) {
-    // Only x1 + x3 (beta = 0) or x3 - x1 (beta = pi) is defined; the user's third angle
-    // is 0. The outer half turns of the lambda > 0 form below do not change the coupled
-    // angle, so they are left out here.
-    const T coupled = locked_sum ? T(2) * half_sum : T(2) * half_diff;
-    if (extrinsic) {
-      x3 = T(0);
-      x1 = locked_sum ? coupled : -coupled;
-    } else {
-      x1 = T(0);
-      x3 = coupled;
-    }
-  } else {
-    x1 = half_sum - half_diff;
-    x3 = half_sum + half_diff;
-  }
+  // The lock rule of to_euler. The outer half turns of the lambda > 0 form below do not
+  // change a locked coupled angle, so they are added only when not locked.
+  const detail::OuterAngles<T> outer = detail::outer_angles(a, b, c, d, r_ab, r_cd, extrinsic);
+  T x1 = outer.first, x3 = outer.third;  // the extrinsic first and third angles
   T middle = beta + lambda;
   if (lambda > T(0)) {
     // The other solution: R_e1(x3 + pi) R_e2(-beta) R_e1(x1 + pi) is the same rotation
     // (the half turn about e1 reverses e2), with the middle angle lambda - beta.
     middle = lambda - beta;
-    if (!(locked_sum || locked_diff)) {
+    if (!outer.locked) {
       x1 += math::constants<T>::pi();
       x3 += math::constants<T>::pi();
     }
