@@ -45,6 +45,11 @@ target_sources(hamilton INTERFACE
 
 if(HAMILTON_INSTALL)
   include(cmake/install.cmake)
+  # The Debian package (cpack -G DEB), for hamilton's own build only: a parent project's
+  # CPack configuration is its own.
+  if(PROJECT_IS_TOP_LEVEL)
+    include(cmake/package.cmake)
+  endif()
 endif()
 
 if(HAMILTON_BUILD_TESTS OR HAMILTON_BUILD_EXAMPLES)

@@ -34,8 +34,8 @@ struct RelativeError {
   UnitQuaternion<double> z;
   template <class T>
   bool operator()(const T* qi, const T* qj, T* r) const {
-    const auto ri = UnitQuaternion<T>::unchecked(Quaternion<T>{qi[3], qi[0], qi[1], qi[2]});
-    const auto rj = UnitQuaternion<T>::unchecked(Quaternion<T>{qj[3], qj[0], qj[1], qj[2]});
+    const auto ri = UnitQuaternion<T>::from_storage(qi);
+    const auto rj = UnitQuaternion<T>::from_storage(qj);
     const auto zt =
         UnitQuaternion<T>::unchecked(Quaternion<T>{T(z.w()), T(z.x()), T(z.y()), T(z.z())});
     const Vector3<T> e = so3::minus(ri.inverse() * rj, zt);
@@ -71,7 +71,7 @@ struct Graph {
     UnitQuaternion<double> q;
     for (int k = 0; k < n; ++k) {
       if (k > 0) q = q * z[std::size_t(k - 1)];
-      start.push_back({q.x(), q.y(), q.z(), q.w()});
+      q.to_storage(start.emplace_back());
     }
   }
 };
@@ -136,7 +136,7 @@ void plus(benchmark::State& s, const ceres::Manifold& manifold) {
   std::vector<std::array<double, 3>> d;
   for (int i = 0; i < 1024; ++i) {
     const auto q = UnitQuaternion<double>::random(g);
-    x.push_back({q.x(), q.y(), q.z(), q.w()});
+    q.to_storage(x.emplace_back());
     d.push_back({n(g), n(g), n(g)});
   }
   std::vector<std::array<double, 16>> out(x.size());

@@ -165,5 +165,76 @@ void RotateMany_EigenMatrix(benchmark::State& s) {
 }
 HAMILTON_BENCH_MANY(RotateMany_EigenMatrix);
 
+// ---- RotateMatrix3X: the 100 000 columns of one Eigen 3 x N matrix by one rotation ----
+// In place: hamilton::batch::rotate(q, P) against Eigen's P = R * P (which, as Eigen assumes
+// a product aliases its destination, evaluates into a temporary and copies it back). Out of
+// place: batch::rotate(q, P, out) against out.noalias() = R * P. Each iteration converts the
+// rotation to a matrix too (R from Eigen's toRotationMatrix, as an Eigen user writes it).
+// 100 000 columns: 2.4 MB of doubles, 1.2 MB of floats per matrix (L2, not L1).
+inline constexpr Eigen::Index n_columns = 100000;
+template <class T>
+Eigen::Matrix<T, 3, Eigen::Dynamic> columns() {
+  const auto& d = data<T>(n_small);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> p(3, n_columns);
+  for (Eigen::Index i = 0; i < n_columns; ++i) p.col(i) = d.ep[std::size_t(i) % d.ep.size()];
+  return p;
+}
+template <class T>
+void RotateMatrix3X_HamiltonBatchInPlace(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> p = columns<T>();
+  std::size_t k = 0;
+  for (auto _ : s) {
+    benchmark::DoNotOptimize(p.data());
+    hamilton::batch::rotate(d.q[k++ & (n_small - 1)], p);
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, std::size_t(n_columns), ops::matrix_form_per_point(std::size_t(n_columns)));
+}
+HAMILTON_BENCH_BOTH(RotateMatrix3X_HamiltonBatchInPlace);
+template <class T>
+void RotateMatrix3X_EigenInPlace(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> p = columns<T>();
+  std::size_t k = 0;
+  for (auto _ : s) {
+    const EMat<T> r = d.eq[k++ & (n_small - 1)].toRotationMatrix();
+    benchmark::DoNotOptimize(p.data());
+    p = r * p;
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, std::size_t(n_columns), ops::matrix_form_per_point(std::size_t(n_columns)));
+}
+HAMILTON_BENCH_BOTH(RotateMatrix3X_EigenInPlace);
+template <class T>
+void RotateMatrix3X_HamiltonBatch(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  const Eigen::Matrix<T, 3, Eigen::Dynamic> p = columns<T>();
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n_columns);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    benchmark::DoNotOptimize(out.data());
+    hamilton::batch::rotate(d.q[k++ & (n_small - 1)], p, out);
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, std::size_t(n_columns), ops::matrix_form_per_point(std::size_t(n_columns)));
+}
+HAMILTON_BENCH_BOTH(RotateMatrix3X_HamiltonBatch);
+template <class T>
+void RotateMatrix3X_EigenNoalias(benchmark::State& s) {
+  const auto& d = data<T>(n_small);
+  const Eigen::Matrix<T, 3, Eigen::Dynamic> p = columns<T>();
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n_columns);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    const EMat<T> r = d.eq[k++ & (n_small - 1)].toRotationMatrix();
+    benchmark::DoNotOptimize(out.data());
+    out.noalias() = r * p;
+    benchmark::ClobberMemory();
+  }
+  set_ops(s, std::size_t(n_columns), ops::matrix_form_per_point(std::size_t(n_columns)));
+}
+HAMILTON_BENCH_BOTH(RotateMatrix3X_EigenNoalias);
+
 }  // namespace
 }  // namespace hamilton_bench

@@ -9,6 +9,13 @@ set(HAMILTON_INSTALL_PKGCONFIGDIR "${CMAKE_INSTALL_DATADIR}/pkgconfig"
     CACHE STRING "Where hamilton.pc is installed, relative to the prefix")
 
 install(TARGETS hamilton EXPORT hamiltonTargets FILE_SET HEADERS)
+# The licence goes with the headers (share/doc/hamilton/LICENSE).
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+# Installing builds nothing first (a header-only library has nothing to build), so that
+# `ninja install` and cpack do not build the tests of a configured build tree.
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+endif()
 install(EXPORT hamiltonTargets
   NAMESPACE hamilton::
   DESTINATION "${HAMILTON_INSTALL_CMAKEDIR}")

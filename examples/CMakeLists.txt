@@ -10,4 +10,9 @@ if(HAMILTON_CERES_FOUND)
   add_executable(example_rotation_averaging rotation_averaging.cpp)
   target_link_libraries(example_rotation_averaging PRIVATE hamilton::hamilton hamilton_ceres)
   add_test(NAME example.rotation_averaging COMMAND example_rotation_averaging)
+  # docs/ceres.md's cost functor and problem (the page's code is checked against this file
+  # by tests/CMakeLists.txt's example_ceres_page_matches).
+  add_executable(example_ceres_pose ceres_pose.cpp)
+  target_link_libraries(example_ceres_pose PRIVATE hamilton::hamilton hamilton_ceres)
+  add_test(NAME example.ceres_pose COMMAND example_ceres_pose)
 endif()

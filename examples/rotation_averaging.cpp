@@ -28,8 +28,8 @@ struct RelativeRotationError {
   double sigma;
   template <class T>
   bool operator()(const T* qi, const T* qj, T* r) const {
-    const auto ri = UnitQuaternion<T>::unchecked(Quaternion<T>{qi[3], qi[0], qi[1], qi[2]});
-    const auto rj = UnitQuaternion<T>::unchecked(Quaternion<T>{qj[3], qj[0], qj[1], qj[2]});
+    const auto ri = UnitQuaternion<T>::from_storage(qi);
+    const auto rj = UnitQuaternion<T>::from_storage(qj);
     const auto zt =
         UnitQuaternion<T>::unchecked(Quaternion<T>{T(z.w()), T(z.x()), T(z.y()), T(z.z())});
     const Vector3<T> e = so3::minus(ri.inverse() * rj, zt);
@@ -80,15 +80,14 @@ int main() {
   UnitQuaternion<double> q = truth[0];
   for (int k = 0; k < n; ++k) {
     if (k > 0) q = q * edges[std::size_t(k - 1)].z;
-    x[std::size_t(k)] = {q.x(), q.y(), q.z(), q.w()};
+    q.to_storage(x[std::size_t(k)]);
   }
   auto errors = [&](double& rms, double& worst) {
     double s = 0;
     worst = 0;
     for (int k = 0; k < n; ++k) {
       const auto& p = x[std::size_t(k)];
-      const double a =
-          angle(UnitQuaternion<double>::from_xyzw(p[0], p[1], p[2], p[3]), truth[std::size_t(k)]);
+      const double a = angle(UnitQuaternion<double>::from_storage(p), truth[std::size_t(k)]);
       s += a * a;
       worst = std::max(worst, a);
     }
@@ -138,8 +137,7 @@ int main() {
   ok = ok && std::abs(chi2 - dof) <= 5 * std::sqrt(2 * dof);
   for (int k = 1; k < n; ++k) {
     const auto& p = x[std::size_t(k)];
-    const double a =
-        angle(UnitQuaternion<double>::from_xyzw(p[0], p[1], p[2], p[3]), truth[std::size_t(k)]);
+    const double a = angle(UnitQuaternion<double>::from_storage(p), truth[std::size_t(k)]);
     ok = ok && a <= 5 * sigma * std::sqrt(3.0 * k);
   }
   ok = ok && rms < rms0 / 2;  // the loop closures undo most of the dead-reckoning drift

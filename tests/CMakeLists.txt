@@ -26,6 +26,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_link_libraries(hamilton_constexpr_test_avx PRIVATE hamilton::hamilton)
   target_compile_options(hamilton_constexpr_test_avx PRIVATE -mavx2 -mfma)
 endif()
+# Compile-only: the storage guarantees behind the container overloads (docs/reference.md,
+# "Layout"), Eigen's included, and which containers are accepted; also with -mavx2 -mfma.
+add_library(hamilton_layout_test OBJECT static/layout_test.cpp)
+target_link_libraries(hamilton_layout_test PRIVATE hamilton::hamilton)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_library(hamilton_layout_test_avx OBJECT static/layout_test.cpp)
+  target_link_libraries(hamilton_layout_test_avx PRIVATE hamilton::hamilton)
+  target_compile_options(hamilton_layout_test_avx PRIVATE -mavx2 -mfma)
+endif()
 
 # Compile-only: constant tables of 4096 from_axis_angle and slerp results, each a single
 # constant expression within the compilers' default evaluation limits (none is raised here).
@@ -42,9 +51,9 @@ target_link_libraries(hamilton_constexpr_tables_test PRIVATE hamilton::hamilton)
 # equalities ([constexpr], [ieee]) and the checks under test::ieee (tests/support.hpp) are
 # left out, as docs/accuracy.md's "Under -ffast-math" says. math_test is left out whole: it
 # runs the constant-evaluation algorithms at run time, which hamilton never does.
-set(HAMILTON_TEST_AREAS math vector3 quaternion unit_quaternion rotation_vector mrp gibbs batch eigen
+set(HAMILTON_TEST_AREAS math vector2 vector3 matrix3 vocabulary quaternion unit_quaternion rotation_vector mrp gibbs batch eigen
     euler transform rotation2d orthonormalize interpolation average config autodiff so3 kinematics se3
-    dual_quaternion alignment rotation_spline)
+    dual_quaternion alignment rotation_spline checked)
 set(HAMILTON_TEST_FILTER)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
 if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type}}" MATCHES "-ffast-math|-Ofast")
@@ -68,6 +77,12 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
             "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/readme.cpp"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
+  # docs/ceres.md's first C++ block is examples/ceres_pose.cpp's marked region, verbatim
+  # (compiled and run as example.ceres_pose where Ceres is found).
+  add_test(NAME example_ceres_page_matches
+    COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/docs/ceres.md"
+            "-DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/ceres_pose.cpp" -DMARKER=docs/ceres.md
+            -DEXACT=ON -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake")
 
   # Every C++ block of every docs/*.md page compiles (tests/check_doc_snippets.cmake: whole
   # programs as they stand, the other blocks each in a namespace of its own; a floor on the
@@ -112,6 +127,25 @@ if(NOT CMAKE_CROSSCOMPILING)
               "-DEXPECT=Real[<']" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_compile_fail.cmake")
   endforeach()
 
+  # Every header starts with its SPDX licence line, so a vendored copy keeps the notice.
+  add_test(NAME spdx_headers
+    COMMAND "${CMAKE_COMMAND}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.cmake")
+
+  # A vendored include/ (-I, not a system directory) compiles with no warning under the
+  # strictest flags (tests/check_strict_warnings.cmake), with this build's compiler: the gcc
+  # preset runs it with GCC, the clang preset with Clang. Not repeated in the sanitizer and
+  # -ffast-math builds, whose flags it does not use.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND
+     NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=|-ffast-math")
+    add_test(NAME strict_warnings
+      COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}" "-DCOMPILER_ID=${CMAKE_CXX_COMPILER_ID}"
+              "-DINCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN=${_eigen_include}"
+              "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/lint/warnings.cpp"
+              "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/strict_warnings.o"
+              -P "${CMAKE_CURRENT_SOURCE_DIR}/check_strict_warnings.cmake")
+  endif()
+
   add_subdirectory(consumer)
 endif()
 
@@ -142,6 +176,14 @@ if(HAMILTON_NVCC AND NOT CMAKE_CROSSCOMPILING)
 else()
   message(STATUS "hamilton: nvcc not found, the CUDA device-code compile test is skipped")
 endif()
+
+# A failed HAMILTON_ASSERT (the default one) prints its message's text and aborts: a program
+# whose index check fails, run by a script that checks its exit and its stderr.
+add_executable(assert_message_program assert_message/program.cpp)
+target_link_libraries(assert_message_program PRIVATE hamilton::hamilton)
+add_test(NAME assert_message
+  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:assert_message_program>"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/assert_message/run.cmake")
 
 # Printing: operator<< always; fmt::format through hamilton/fmt.hpp when {fmt} is found.
 add_executable(io_test print/io_test.cpp)

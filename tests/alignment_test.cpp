@@ -2,10 +2,13 @@
 // long-double Kabsch solution (Eigen's JacobiSVD) and its optimality condition; TRIAD and
 // look_at against their defining properties and hand-derived rotations; and the degenerate
 // input (rows of docs/degenerate-input.md), SciPy#20660 and SciPy#20555 among them.
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -500,4 +503,62 @@ TEST_CASE(
     CHECK(test::rotation_diff(r.rotation, rt) <= 8 * test::eps<double>);
     for (int i = 0; i < 9; ++i) CHECK(std::isnan(r.sensitivity.data()[i]));
   }
+}
+
+// Containers (docs/reference.md, "Containers"): every container form of the same vectors
+// gives the span form's result bit for bit (rotation, rssd and sensitivity), mixed forms
+// included.
+TEMPLATE_TEST_CASE("align_vectors of Eigen containers equals the span form, bit for bit",
+                   "[alignment][containers]", float, double) {
+  using T = TestType;
+  using E3 = Eigen::Matrix<T, 3, 1>;
+  using M3X = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+  using A = hamilton::Alignment<T>;
+  auto g = test::rng(801);
+  std::uniform_real_distribution<double> u(-1, 1), wd(0.5, 2);
+  constexpr std::size_t n = 25;
+  const auto q = test::random_unit_quaternion<UnitQuaternion<T>>(g);
+  std::vector<Vector3<T>> a(n), b(n);
+  std::vector<T> w(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    b[i] = Vector3<T>{T(u(g)), T(u(g)), T(u(g))};
+    a[i] = q.rotate(b[i]) + Vector3<T>{T(u(g)), T(u(g)), T(u(g))} * T(0.01);  // noisy
+    w[i] = T(wd(g));
+  }
+  const A want = hamilton::align_vectors<T>(std::span<const Vector3<T>>(a),
+                                            std::span<const Vector3<T>>(b), std::span<const T>(w));
+  const A want1 =
+      hamilton::align_vectors<T>(std::span<const Vector3<T>>(a), std::span<const Vector3<T>>(b));
+  const auto same = [](const A& x, const A& y) {
+    return std::memcmp(x.rotation.data(), y.rotation.data(), 4 * sizeof(T)) == 0 &&
+           std::memcmp(&x.rssd, &y.rssd, sizeof(T)) == 0 &&
+           std::memcmp(x.sensitivity.data(), y.sensitivity.data(), 9 * sizeof(T)) == 0;
+  };
+  std::vector<E3> ea(n), eb(n);
+  std::array<E3, n> aa{}, ab{};
+  M3X ma(3, Eigen::Index{n}), mb(3, Eigen::Index{n});
+  for (std::size_t i = 0; i < n; ++i) {
+    ea[i] = aa[i] = a[i].to_eigen();
+    eb[i] = ab[i] = b[i].to_eigen();
+    ma.col(Eigen::Index(i)) = ea[i];
+    mb.col(Eigen::Index(i)) = eb[i];
+  }
+  CHECK(same(hamilton::align_vectors(ea, eb, w), want));
+  CHECK(same(hamilton::align_vectors(ea, eb), want1));
+  CHECK(same(hamilton::align_vectors(aa, ab, w), want));
+  CHECK(same(hamilton::align_vectors(std::span<const E3>(ea), std::span<const E3>(eb), w), want));
+  CHECK(same(hamilton::align_vectors(ma, mb, w), want));
+  CHECK(same(hamilton::align_vectors(Eigen::Map<const M3X>(ma.data(), 3, Eigen::Index{n}),
+                                     Eigen::Ref<const M3X>(mb), w),
+             want));
+  CHECK(same(hamilton::align_vectors(ma, eb, w), want));  // mixed forms
+  CHECK(same(hamilton::align_vectors(a, b, w), want));    // hamilton vectors, no span
+  // The scaled path (a weight beyond 2^(e/6)) through a container too.
+  std::vector<T> big = w;
+  big[3] = std::numeric_limits<T>::max() / 4;
+  CHECK(same(hamilton::align_vectors(ma, mb, big),
+             hamilton::align_vectors<T>(std::span<const Vector3<T>>(a),
+                                        std::span<const Vector3<T>>(b), std::span<const T>(big))));
+  // Independent check that the data is what it seems: the rotation found is q to the noise.
+  CHECK(test::rotation_diff(want.rotation, q) < 0.05);
 }

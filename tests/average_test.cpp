@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <span>
@@ -137,4 +138,47 @@ TEMPLATE_TEST_CASE(
   CHECK(hamilton::average<T>(pair) == U::identity());
   const U swapped[] = {U::unchecked({0, 1, 0, 0}), U::identity()};
   CHECK(hamilton::average<T>(swapped) == U::identity());
+}
+
+// Containers (docs/reference.md, "Containers"): Eigen quaternions in a std::vector,
+// std::array or std::span, and a 4 x N matrix of x, y, z, w columns, give the span form's
+// average bit for bit, weighted and not.
+TEMPLATE_TEST_CASE("average of Eigen containers equals the span form, bit for bit",
+                   "[interpolation][containers]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  using EQ = Eigen::Quaternion<T>;
+  auto g = test::rng(65);
+  std::uniform_real_distribution<T> wdist(T(0.1), T(2));
+  constexpr std::size_t n = 17;
+  const U centre = test::random_unit_quaternion<U>(g);
+  std::vector<U> qs(n);
+  std::vector<T> ws(n);
+  std::vector<EQ> eq(n);
+  std::array<EQ, n> aq{};
+  Eigen::Matrix<T, 4, Eigen::Dynamic> mq(4, Eigen::Index{n});
+  for (std::size_t i = 0; i < n; ++i) {
+    qs[i] = centre *
+            from_rotation_vector<T>(Vector3<T>{wdist(g) - 1, wdist(g) - 1, wdist(g) - 1} * T(0.5));
+    if (i % 3 == 0) qs[i] = -qs[i];
+    ws[i] = wdist(g);
+    eq[i] = aq[i] = qs[i].to_eigen();
+    mq.col(Eigen::Index(i)) = eq[i].coeffs();
+  }
+  const U want = hamilton::average<T>(std::span<const U>(qs), std::span<const T>(ws));
+  const U want1 = hamilton::average<T>(std::span<const U>(qs));
+  const auto same = [](const U& x, const U& y) {
+    return std::memcmp(x.data(), y.data(), 4 * sizeof(T)) == 0;
+  };
+  CHECK(same(hamilton::average(eq, ws), want));
+  CHECK(same(hamilton::average(eq), want1));
+  CHECK(same(hamilton::average(aq, ws), want));
+  CHECK(same(hamilton::average(std::span<const EQ>(eq), ws), want));
+  CHECK(same(hamilton::average(mq, ws), want));
+  CHECK(same(hamilton::average(Eigen::Map<const Eigen::Matrix<T, 4, Eigen::Dynamic>>(
+                 mq.data(), 4, Eigen::Index{n})),
+             want1));
+  CHECK(same(hamilton::average(qs, ws), want));  // hamilton values, no span written out
+  // The average is near the centre the data were drawn around.
+  CHECK(rotation_diff(want, centre) < 0.5);
 }

@@ -215,3 +215,148 @@ TEMPLATE_TEST_CASE("batch::slerp equals slerp bit for bit, special inputs includ
   CHECK(short_out[3] == U{});
   CHECK(short_out[4] == U{});
 }
+
+// ---------------------------------------------------------------------------------------
+// Containers (docs/reference.md, "Containers"): Eigen ranges and matrices, read and written
+// where they are, give the span overloads' results bit for bit.
+
+namespace {
+// Bitwise equality of n values of T (float and double have no padding).
+template <class T>
+bool same_bits(const T* a, const T* b, std::size_t n) {
+  return std::memcmp(a, b, n * sizeof(T)) == 0;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("batch::rotate of Eigen containers equals the span form, bit for bit",
+                   "[rotation][batch][containers]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  using E3 = Eigen::Matrix<T, 3, 1>;
+  using M3X = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+  auto g = test::rng(503);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Below the matrix threshold (quaternion form) and above it (matrix form, whole SIMD
+  // registers and a tail).
+  for (const std::size_t n : {std::size_t{3}, std::size_t{1001}}) {
+    INFO("n = " << n);
+    const U q = test::random_unit_quaternion<U>(g);
+    std::vector<Vector3<T>> hp(n), want(n);
+    for (auto& v : hp) v = Vector3<T>{T(u(g)), T(u(g)), T(u(g))};
+    hamilton::batch::rotate<T>(q, std::span<const Vector3<T>>(hp), std::span<Vector3<T>>(want));
+    M3X p0(3, static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) p0.col(static_cast<Eigen::Index>(i)) = hp[i].to_eigen();
+    const auto matches = [&](const T* data, std::size_t stride) {
+      std::size_t bad = 0;
+      for (std::size_t i = 0; i < n; ++i) bad += !same_bits(data + i * stride, want[i].data(), 3);
+      return bad;
+    };
+    // std::vector<Eigen vector>, out of place and in place, and std::span of them.
+    std::vector<E3> ev(n), eo(n);
+    for (std::size_t i = 0; i < n; ++i) ev[i] = hp[i].to_eigen();
+    hamilton::batch::rotate(q, ev, eo);
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad += !same_bits(eo[i].data(), want[i].data(), 3);
+    CHECK(bad == 0);
+    hamilton::batch::rotate(q, std::span<E3>(ev));
+    bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad += !same_bits(ev[i].data(), want[i].data(), 3);
+    CHECK(bad == 0);
+    // A std::vector of hamilton vectors, without a span written out.
+    std::vector<Vector3<T>> ho(n);
+    hamilton::batch::rotate(q, hp, ho);
+    CHECK(ho == want);
+    // Matrix3X in place, out of place, through a Map, a Ref and a block of a taller matrix.
+    M3X p = p0;
+    hamilton::batch::rotate(q, p);
+    CHECK(matches(p.data(), 3) == 0);
+    M3X out(3, static_cast<Eigen::Index>(n));
+    hamilton::batch::rotate(q, p0, out);
+    CHECK(matches(out.data(), 3) == 0);
+    std::vector<T> buffer(p0.data(), p0.data() + 3 * n);
+    hamilton::batch::rotate(q, Eigen::Map<M3X>(buffer.data(), 3, static_cast<Eigen::Index>(n)));
+    CHECK(matches(buffer.data(), 3) == 0);
+    const Eigen::Ref<const M3X> ref(p0);
+    M3X out2(3, static_cast<Eigen::Index>(n));
+    hamilton::batch::rotate(q, ref, Eigen::Ref<M3X>(out2));
+    CHECK(matches(out2.data(), 3) == 0);
+    Eigen::Matrix<T, 6, Eigen::Dynamic> tall =
+        Eigen::Matrix<T, 6, Eigen::Dynamic>::Zero(6, static_cast<Eigen::Index>(n));
+    tall.template topRows<3>() = p0;
+    hamilton::batch::rotate(q, tall.template topRows<3>());  // columns 6 scalars apart
+    CHECK(matches(tall.data(), 6) == 0);
+    CHECK(tall.template bottomRows<3>().isZero(0));  // the other rows untouched
+    // Independent truth: Eigen's own R * P, to a few ulp of the points' scale (|p| < 2).
+    const M3X eigen = q.to_eigen().toRotationMatrix() * p0;
+    CHECK((eigen - p).cwiseAbs().maxCoeff() <= 8 * test::eps<T>);
+  }
+  // std::array of Eigen vectors, and nothing past the common length is written.
+  const U q = test::random_unit_quaternion<U>(g);
+  std::array<E3, 6> a{};
+  std::array<Vector3<T>, 6> ha{};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ha[i] = Vector3<T>{T(u(g)), T(u(g)), T(u(g))};
+    a[i] = ha[i].to_eigen();
+  }
+  std::array<Vector3<T>, 6> want{};
+  hamilton::batch::rotate<T>(q, ha, want);
+  std::array<E3, 7> ao{};
+  ao[6] = E3(T(9), T(9), T(9));
+  hamilton::batch::rotate(q, a, ao);
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(same_bits(ao[i].data(), want[i].data(), 3));
+  CHECK(ao[6] == E3(T(9), T(9), T(9)));
+}
+
+TEMPLATE_TEST_CASE("batch::slerp of Eigen quaternions equals the span form, bit for bit",
+                   "[interpolation][batch][containers]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  using EQ = Eigen::Quaternion<T>;
+  auto g = test::rng(504);
+  std::uniform_real_distribution<double> tdist(0.0, 1.0);
+  const std::size_t n = 1037;
+  std::vector<U> a(n), b(n), want(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = test::random_unit_quaternion<U>(g);
+    b[i] = test::random_unit_quaternion<U>(g);
+    t[i] = static_cast<T>(tdist(g));
+  }
+  // Lanes the vector kernel hands back to slerp: the ends, outside [0, 1], NaN.
+  t[0] = T(0), t[1] = T(1), t[6] = T(1.5), t[9] = std::numeric_limits<T>::quiet_NaN();
+  b[12] = -a[12];
+  hamilton::batch::slerp<T>(a, b, t, want);
+  std::vector<EQ> ea(n), eb(n), eo(n);
+  Eigen::Matrix<T, 4, Eigen::Dynamic> ma(4, static_cast<Eigen::Index>(n)), mo(4, ma.cols());
+  for (std::size_t i = 0; i < n; ++i) {
+    ea[i] = a[i].to_eigen(), eb[i] = b[i].to_eigen();
+    ma.col(static_cast<Eigen::Index>(i)) = ea[i].coeffs();
+  }
+  const auto bad_in = [&](const auto& coeffs_of) {
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad += !same_bits(coeffs_of(i), want[i].data(), 4);
+    return bad;
+  };
+  hamilton::batch::slerp(ea, eb, t, eo);
+  CHECK(bad_in([&](std::size_t i) { return eo[i].coeffs().data(); }) == 0);
+  // A 4 x N matrix of x, y, z, w columns, mixed with a range of Eigen quaternions.
+  hamilton::batch::slerp(ma, eb, t, mo);
+  CHECK(bad_in([&](std::size_t i) { return mo.data() + 4 * i; }) == 0);
+  // Mixed with hamilton spans, and in place (out is a).
+  std::vector<U> ho(n);
+  hamilton::batch::slerp(ea, b, t, ho);
+  CHECK(bad_in([&](std::size_t i) { return ho[i].data(); }) == 0);
+  hamilton::batch::slerp(std::span<const EQ>(ea), std::span<const EQ>(eb), t, ea);
+  CHECK(bad_in([&](std::size_t i) { return ea[i].coeffs().data(); }) == 0);
+  // The span form itself, called without the scalar written out, is not ambiguous.
+  std::vector<U> hs(n);
+  hamilton::batch::slerp(std::span<const U>(a), std::span<const U>(b), std::span<const T>(t),
+                         std::span<U>(hs));
+  CHECK(bad_in([&](std::size_t i) { return hs[i].data(); }) == 0);
+  // Eigen's storage order is the one the views read: coeffs() is x, y, z, w.
+  const EQ e(T(4), T(1), T(2), T(3));  // w, x, y, z
+  CHECK(e.coeffs().data()[0] == 1);
+  CHECK(e.coeffs().data()[3] == 4);
+  const std::array<EQ, 1> one{e};
+  CHECK(hamilton::detail::view_of(one)[0] == U::unchecked(Quaternion<T>{4, 1, 2, 3}));
+}

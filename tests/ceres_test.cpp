@@ -9,8 +9,10 @@
 #include <random>
 
 #include <ceres/autodiff_manifold.h>
+#include <ceres/ceres.h>
 #include <ceres/jet.h>
 #include <ceres/manifold.h>
+#include <ceres/rotation.h>
 
 #include <hamilton/ceres.hpp>
 #include <hamilton/hamilton.hpp>
@@ -115,10 +117,12 @@ TEST_CASE("Jets through slerp: d slerp(a, b, t) / dt = slerp(a, b, t) (0, Log(a^
 namespace {
 // Ceres' manifold applied to (x, y, z, w) storage.
 std::array<double, 4> storage(const UnitQuaternion<double>& q) {
-  return {q.x(), q.y(), q.z(), q.w()};
+  std::array<double, 4> s{};
+  q.to_storage(s);
+  return s;
 }
 UnitQuaternion<double> from_storage(const double* s) {
-  return UnitQuaternion<double>::unchecked(Quaternion<double>{s[3], s[0], s[1], s[2]});
+  return UnitQuaternion<double>::from_storage(s);
 }
 }  // namespace
 
@@ -206,6 +210,179 @@ TEST_CASE("UnitQuaternionManifold's Jacobians against central differences and Au
         CHECK(std::abs((pp[a] - pm[a]) / (2 * h) - jh[3 * a + c]) <= 1e-9);
     }
   }
+}
+
+// docs/ceres.md's warning, checked: ceres/rotation.h and ceres::QuaternionManifold read a
+// quaternion w first, hamilton's storage (and Eigen's, and EigenQuaternionManifold's) is
+// x, y, z, w.
+TEST_CASE("ceres/rotation.h reads w first: hamilton's storage must be reordered for it",
+          "[ceres][storage]") {
+  // By hand: q, 90 degrees about z, is (w, x, y, z) = (c, 0, 0, c) with c = sqrt(1/2),
+  // stored (0, 0, c, c). Ceres reads that storage as w = 0, (x, y, z) = (0, c, c): the half
+  // turn about n = (0, c, c), R = 2 n n^T - I, which takes (1, 0, 0) to (-1, 0, 0), where q
+  // takes it to (0, 1, 0).
+  const double c = std::sqrt(0.5);
+  const auto q = UnitQuaternion<double>::from_axis_angle({0, 0, 1}, 3.14159265358979323846 / 2);
+  std::array<double, 4> xyzw{};
+  q.to_storage(xyzw);
+  const std::array<double, 4> wxyz{q.w(), q.x(), q.y(), q.z()};
+  const double p[3] = {1, 0, 0};
+  double got[3];
+  ceres::QuaternionRotatePoint(xyzw.data(), p, got);
+  CHECK((Vector3<double>::from_storage(got) - Vector3<double>{-1, 0, 0}).norm() <=
+        4 * test::eps<double>);
+  CHECK(((q * Vector3<double>::from_storage(p)) - Vector3<double>{0, 1, 0}).norm() <=
+        4 * test::eps<double>);
+  ceres::QuaternionRotatePoint(wxyz.data(), p, got);  // reordered: q's rotation
+  CHECK((Vector3<double>::from_storage(got) - Vector3<double>{0, 1, 0}).norm() <=
+        4 * test::eps<double>);
+  double r[9];  // row-major
+  ceres::QuaternionToRotation(xyzw.data(), r);
+  const double half_turn[9] = {-1, 0, 0, 0, 0, 1, 0, 1, 0};
+  for (int k = 0; k < 9; ++k) CHECK(std::abs(r[k] - half_turn[k]) <= 4 * test::eps<double>);
+  // AngleAxisToQuaternion writes w first: (c, 0, 0, c) for 90 degrees about z.
+  const double aa[3] = {0, 0, 3.14159265358979323846 / 2};
+  double out[4];
+  ceres::AngleAxisToQuaternion(aa, out);
+  CHECK(std::abs(out[0] - c) <= 2 * test::eps<double>);
+  CHECK((out[1] == 0 && out[2] == 0));
+  CHECK(std::abs(out[3] - c) <= 2 * test::eps<double>);
+
+  // Random rotations and points: reordered, Ceres' functions agree with hamilton's; as
+  // stored, they act as the quaternion whose w is hamilton's x (from_wxyz of the storage).
+  auto g = test::rng(1446);
+  for (int i = 0; i < 200; ++i) {
+    const UnitQuaternion<double> u = random_rotation(g);
+    const Vector3<double> v = test::random_unit_vector<Vector3<double>>(g);
+    std::array<double, 4> s{};
+    u.to_storage(s);
+    const std::array<double, 4> w_first{u.w(), u.x(), u.y(), u.z()};
+    ceres::QuaternionRotatePoint(w_first.data(), v.data(), got);
+    CHECK((Vector3<double>::from_storage(got) - u * v).norm() <= 8 * test::eps<double>);
+    ceres::UnitQuaternionRotatePoint(w_first.data(), v.data(), got);
+    CHECK((Vector3<double>::from_storage(got) - u * v).norm() <= 8 * test::eps<double>);
+    ceres::QuaternionRotatePoint(s.data(), v.data(), got);
+    const auto misread = UnitQuaternion<double>::from_wxyz(s[0], s[1], s[2], s[3]);
+    CHECK((Vector3<double>::from_storage(got) - misread * v).norm() <= 8 * test::eps<double>);
+    ceres::QuaternionToRotation(w_first.data(), r);
+    const Matrix3<double> m = u.to_matrix();
+    for (std::size_t k = 0; k < 9; ++k) {
+      CHECK(std::abs(r[k] - m(k / 3, k % 3)) <= 4 * test::eps<double>);
+    }
+    const Vector3<double> rv = hamilton::to_rotation_vector(u);
+    ceres::AngleAxisToQuaternion(rv.data(), out);
+    CHECK(test::rotation_diff(UnitQuaternion<double>::from_wxyz(out[0], out[1], out[2], out[3]),
+                              u) <= 8 * test::eps<double>);
+    double back[3];
+    ceres::QuaternionToAngleAxis(w_first.data(), back);
+    CHECK((Vector3<double>::from_storage(back) - rv).norm() <= 32 * test::eps<double>);
+    const UnitQuaternion<double> u2 = random_rotation(g);
+    const std::array<double, 4> w_first2{u2.w(), u2.x(), u2.y(), u2.z()};
+    ceres::QuaternionProduct(w_first.data(), w_first2.data(), out);
+    const UnitQuaternion<double> product = u * u2;
+    CHECK((std::abs(out[0] - product.w()) <= 4 * test::eps<double> &&
+           std::abs(out[1] - product.x()) <= 4 * test::eps<double> &&
+           std::abs(out[2] - product.y()) <= 4 * test::eps<double> &&
+           std::abs(out[3] - product.z()) <= 4 * test::eps<double>));
+  }
+}
+
+TEST_CASE("ceres::QuaternionManifold is w first; EigenQuaternionManifold and hamilton's are not",
+          "[ceres][storage][manifold]") {
+  // By hand: the identity, stored (0, 0, 0, 1), is k to QuaternionManifold. Its Plus with
+  // delta = (0.1, 0, 0) is (cos 0.1 + sin 0.1 i) k = cos 0.1 k - sin 0.1 j, written w first
+  // as (0, 0, -sin 0.1, cos 0.1): read back as x, y, z, w, a turn of -0.2 rad about z. Ceres'
+  // EigenQuaternionManifold gives Exp(2 delta) = a turn of 0.2 rad about x, and hamilton's
+  // manifold q Exp(delta) = 0.1 rad about x.
+  std::array<double, 4> x{};
+  UnitQuaternion<double>::identity().to_storage(x);
+  const double delta[3] = {0.1, 0, 0};
+  double y[4];
+  REQUIRE(ceres::QuaternionManifold{}.Plus(x.data(), delta, y));
+  const auto about = [](double ax, double ay, double az, double angle) {
+    return UnitQuaternion<double>::from_axis_angle({ax, ay, az}, angle);
+  };
+  CHECK(test::rotation_diff(from_storage(y), about(0, 0, 1, -0.2)) <= 4 * test::eps<double>);
+  REQUIRE(ceres::EigenQuaternionManifold{}.Plus(x.data(), delta, y));
+  CHECK(test::rotation_diff(from_storage(y), about(1, 0, 0, 0.2)) <= 4 * test::eps<double>);
+  REQUIRE(hamilton::UnitQuaternionManifold{}.Plus(x.data(), delta, y));
+  CHECK(test::rotation_diff(from_storage(y), about(1, 0, 0, 0.1)) <= 4 * test::eps<double>);
+  // Reordered to w first, QuaternionManifold's Plus is EigenQuaternionManifold's.
+  auto g = test::rng(1447);
+  for (int i = 0; i < 100; ++i) {
+    const UnitQuaternion<double> q = random_rotation(g);
+    const Vector3<double> d = test::random_unit_vector<Vector3<double>>(g) * 0.3;
+    const std::array<double, 4> wxyz{q.w(), q.x(), q.y(), q.z()};
+    double pw[4], pe[4];
+    REQUIRE(ceres::QuaternionManifold{}.Plus(wxyz.data(), d.data(), pw));
+    REQUIRE(ceres::EigenQuaternionManifold{}.Plus(storage(q).data(), d.data(), pe));
+    CHECK(test::rotation_diff(UnitQuaternion<double>::from_wxyz(pw[0], pw[1], pw[2], pw[3]),
+                              from_storage(pe)) <= 8 * test::eps<double>);
+  }
+}
+
+namespace {
+// b = R a: the residual with R read from hamilton's storage (right), and the same with
+// ceres::QuaternionRotatePoint on that storage (the trap: Ceres reads it w first).
+struct Correspondence {
+  Vector3<double> a, b;
+  template <class T>
+  bool operator()(const T* q, T* r) const {
+    const Vector3<T> at{T(a.x()), T(a.y()), T(a.z())};
+    const Vector3<T> rotated = UnitQuaternion<T>::from_storage(q) * at;
+    for (std::size_t k = 0; k < 3; ++k) r[k] = rotated[k] - T(b[k]);
+    return true;
+  }
+};
+struct CorrespondenceWFirst {
+  Vector3<double> a, b;
+  template <class T>
+  bool operator()(const T* q, T* r) const {
+    const T at[3] = {T(a.x()), T(a.y()), T(a.z())};
+    T rotated[3];
+    ceres::QuaternionRotatePoint(q, at, rotated);
+    for (std::size_t k = 0; k < 3; ++k) r[k] = rotated[k] - T(b[k]);
+    return true;
+  }
+};
+template <class Cost>
+std::pair<std::array<double, 4>, double> solve_correspondences(
+    const UnitQuaternion<double>& truth) {
+  auto g = test::rng(1448);
+  std::array<double, 4> q{};
+  UnitQuaternion<double>::identity().to_storage(q);
+  ceres::Problem problem;
+  for (int i = 0; i < 20; ++i) {
+    const Vector3<double> a = test::random_unit_vector<Vector3<double>>(g);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Cost, 3, 4>(new Cost{a, truth * a}),
+                             nullptr, q.data());
+  }
+  problem.SetManifold(q.data(), new hamilton::UnitQuaternionManifold);
+  ceres::Solver::Options options;
+  options.function_tolerance = 1e-16;
+  options.gradient_tolerance = 1e-16;
+  options.parameter_tolerance = 1e-16;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  return {q, summary.final_cost};
+}
+}  // namespace
+
+TEST_CASE("QuaternionRotatePoint on hamilton's storage fits the data with the wrong rotation",
+          "[ceres][storage]") {
+  // Exact correspondences b = R a: both costs reach zero, but only the one that reads the
+  // block with from_storage leaves R in it as hamilton (and Eigen) read it.
+  const auto truth = UnitQuaternion<double>::from_axis_angle({1, -2, 0.5}, 2.5);
+  const auto [right, right_cost] = solve_correspondences<Correspondence>(truth);
+  const auto [wrong, wrong_cost] = solve_correspondences<CorrespondenceWFirst>(truth);
+  CHECK(right_cost <= 1e-20);
+  CHECK(wrong_cost <= 1e-20);
+  CHECK(so3::minus(UnitQuaternion<double>::from_storage(right), truth).norm() <= 1e-9);
+  // The wrong block holds R w first: read x, y, z, w it is another rotation, 2.49 rad away.
+  const auto misread = UnitQuaternion<double>::from_storage(wrong);
+  CHECK(so3::minus(misread, truth).norm() >= 2.4);
+  CHECK(so3::minus(UnitQuaternion<double>::from_wxyz(wrong[0], wrong[1], wrong[2], wrong[3]), truth)
+            .norm() <= 1e-9);
 }
 
 // Degenerate input: rows of the table in docs/degenerate-input.md (tests/bad_input_support.hpp).

@@ -1,25 +1,41 @@
-# cmake -DREADME=... -DEXAMPLE=... -P check_readme_example.cmake
-# The first C++ block of README.md must start with the region of examples/readme.cpp
-# between "// README begin" and "// README end", so the README's example is compiled.
+# cmake -DREADME=<page> -DEXAMPLE=<source> [-DMARKER=<name>] [-DEXACT=ON] -P check_readme_example.cmake
+# The first C++ block (```cpp) of the page must start with the region of the example source
+# between the lines "// <MARKER> begin" and "// <MARKER> end" (MARKER defaults to README),
+# so that the page's code is the example's, which CTest compiles and runs. With EXACT=ON the
+# block must be that region and nothing more. Used for README.md (examples/readme.cpp) and
+# docs/ceres.md (examples/ceres_pose.cpp).
+if(NOT DEFINED MARKER)
+  set(MARKER README)
+endif()
+get_filename_component(page_name "${README}" NAME)
+get_filename_component(example_name "${EXAMPLE}" NAME)
 file(READ "${README}" readme)
 file(READ "${EXAMPLE}" example)
 string(FIND "${readme}" "```cpp\n" start)
 if(start EQUAL -1)
-  message(FATAL_ERROR "README.md has no C++ block")
+  message(FATAL_ERROR "${page_name} has no C++ block")
 endif()
 math(EXPR start "${start} + 7")
 string(SUBSTRING "${readme}" ${start} -1 block)
-string(FIND "${example}" "// README begin\n" b)
-string(FIND "${example}" "// README end" e)
+set(begin_line "// ${MARKER} begin\n")
+string(FIND "${example}" "${begin_line}" b)
+string(FIND "${example}" "// ${MARKER} end" e)
 if(b EQUAL -1 OR e EQUAL -1)
-  message(FATAL_ERROR "examples/readme.cpp lacks its README markers")
+  message(FATAL_ERROR "${example_name} lacks its \"// ${MARKER} begin/end\" markers")
 endif()
-math(EXPR b "${b} + 16")
+string(LENGTH "${begin_line}" begin_length)
+math(EXPR b "${b} + ${begin_length}")
 math(EXPR len "${e} - ${b}")
 string(SUBSTRING "${example}" ${b} ${len} region)
 string(LENGTH "${region}" n)
 string(SUBSTRING "${block}" 0 ${n} head)
 if(NOT head STREQUAL region)
-  message(FATAL_ERROR "README.md's example differs from examples/readme.cpp:\n--- README\n${head}\n--- example\n${region}")
+  message(FATAL_ERROR "${page_name}'s example differs from ${example_name}:\n--- ${page_name}\n${head}\n--- example\n${region}")
 endif()
-message(STATUS "README example matches examples/readme.cpp (${n} characters)")
+if(EXACT)
+  string(SUBSTRING "${block}" ${n} 4 tail)
+  if(NOT tail STREQUAL "```\n" AND NOT tail STREQUAL "```")
+    message(FATAL_ERROR "${page_name}'s first C++ block goes on past the region of ${example_name}")
+  endif()
+endif()
+message(STATUS "${page_name}'s example matches ${example_name} (${n} characters)")

@@ -1,5 +1,5 @@
 // hamilton/dual_quaternion.hpp: conversions, products, inverse and action against
-// Transform (itself tested against long-double references), sclerp against the screw
+// Transform (itself tested against long-double references), interpolate against the screw
 // interpolation, blending against hand-derived results, constant evaluation, and the
 // degenerate input (rows of docs/degenerate-input.md).
 #include <array>
@@ -58,7 +58,8 @@ TEMPLATE_TEST_CASE("dual quaternions: conversions, product, inverse and action m
   CHECK(t.translation() == Vector3<T>{0, 0, 2});
 }
 
-TEMPLATE_TEST_CASE("sclerp is the screw interpolation", "[dual_quaternion]", float, double) {
+TEMPLATE_TEST_CASE("interpolate of dual quaternions is the screw interpolation",
+                   "[dual_quaternion]", float, double) {
   using T = TestType;
   using D = UnitDualQuaternion<T>;
   auto g = test::rng(1432);
@@ -68,16 +69,18 @@ TEMPLATE_TEST_CASE("sclerp is the screw interpolation", "[dual_quaternion]", flo
     const Transform<T> a = test::random_transform<Transform<T>>(g),
                        b = test::random_transform<Transform<T>>(g);
     const D da = D::from_transform(a), db = D::from_transform(b);
-    if (test::ieee) CHECK(hamilton::sclerp(da, db, T(0)) == da);  // a times the identity
+    if (test::ieee) CHECK(hamilton::interpolate(da, db, T(0)) == da);  // a times the identity
     for (T t : {T(0.25), T(0.5), T(0.9)}) {
-      const T d = transform_diff(hamilton::sclerp(da, db, t).to_transform(),
+      const T d = transform_diff(hamilton::interpolate(da, db, t).to_transform(),
                                  hamilton::interpolate(a, b, t));
       worst = std::max(worst, d / (e * (1 + a.translation().norm() + b.translation().norm())));
     }
-    CHECK(transform_diff(hamilton::sclerp(da, db, T(1)).to_transform(), b) <= 64 * e);
+    CHECK(transform_diff(hamilton::interpolate(da, db, T(1)).to_transform(), b) <= 64 * e);
   }
-  std::printf("sclerp against interpolate (%s): worst %.2f eps of 1 + |t_a| + |t_b|\n",
-              sizeof(T) == 4 ? "float" : "double", double(worst));
+  std::printf(
+      "dual-quaternion interpolate against Transform interpolate (%s): worst %.2f eps of 1 + |t_a| "
+      "+ |t_b|\n",
+      sizeof(T) == 4 ? "float" : "double", double(worst));
   CHECK(worst <= 4);
 }
 
@@ -130,7 +133,7 @@ constexpr bool constexpr_dual() {
   constexpr auto hz = UnitQuaternion<T>::from_wxyz(0, 0, 0, 1);  // half turn about z
   constexpr D a = D::from_rotation_translation(hz, Vector3<T>{2, 0, 0});
   // The half turn about z then 2 along x: (1, 0, 0) -> (-1, 0, 0) -> (1, 0, 0).
-  static_assert(a.apply(Vector3<T>{1, 0, 0}) == Vector3<T>{1, 0, 0});
+  static_assert(act(a, Vector3<T>{1, 0, 0}) == Vector3<T>{1, 0, 0});
   static_assert(a.translation() == Vector3<T>{2, 0, 0});
   static_assert((a * a.inverse()).translation() == Vector3<T>{});
   constexpr std::array<D, 2> two = {a, a};
@@ -183,8 +186,8 @@ TEMPLATE_TEST_CASE("B86: a half-turn screw turns the way of its stored vector pa
       D::from_rotation_translation(UnitQuaternion<T>::from_wxyz(0, 0, 0, 1), {0, 0, 2});
   const D minus_z =
       D::from_rotation_translation(UnitQuaternion<T>::from_wxyz(0, 0, 0, -1), {0, 0, 2});
-  const D m1 = hamilton::sclerp(D{}, plus_z, T(0.5));
-  const D m2 = hamilton::sclerp(D{}, minus_z, T(0.5));
+  const D m1 = hamilton::interpolate(D{}, plus_z, T(0.5));
+  const D m2 = hamilton::interpolate(D{}, minus_z, T(0.5));
   CHECK(test::rotation_diff(m1.rotation(), rz(pi / 2)) <= 2 * e);
   CHECK(test::rotation_diff(m2.rotation(), rz(-pi / 2)) <= 2 * e);
   CHECK((m1.translation() - Vector3<T>{0, 0, 1}).norm() <= 4 * e);

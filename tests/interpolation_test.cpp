@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -809,4 +810,47 @@ TEMPLATE_TEST_CASE("B102: squad_spline_angular_rate outside the keys, with few k
   const Vector3<T> r = hamilton::squad_spline_angular_rate(k.first(2), T(0.3));
   CHECK((r - hamilton::to_rotation_vector(keys[0].inverse() * keys[1])).norm() <=
         16 * test::eps<T>);
+}
+
+// Containers (docs/reference.md, "Containers"): make_continuous flips Eigen quaternions in
+// a std::vector, std::array or std::span, and the columns of a 4 x N matrix, where they
+// are, exactly as the span form flips the same values.
+TEMPLATE_TEST_CASE("make_continuous of Eigen containers equals the span form",
+                   "[interpolation][containers]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  using EQ = Eigen::Quaternion<T>;
+  auto g = test::rng(93);
+  constexpr std::size_t n = 64;
+  std::vector<U> qs(n);
+  for (auto& q : qs) q = test::random_unit_quaternion<U>(g);
+  std::vector<EQ> eq(n);
+  std::array<EQ, n> aq{};
+  Eigen::Matrix<T, 4, Eigen::Dynamic> mq(4, Eigen::Index{n});
+  for (std::size_t i = 0; i < n; ++i) {
+    eq[i] = aq[i] = qs[i].to_eigen();
+    mq.col(Eigen::Index(i)) = eq[i].coeffs();
+  }
+  std::vector<U> want = qs;
+  const std::size_t flips = hamilton::make_continuous(std::span<U>(want));
+  CHECK(flips > 10);  // random neighbours: about half have a negative dot product
+  const auto matches = [&](const auto& coeffs_of) {
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      bad += std::memcmp(coeffs_of(i), want[i].data(), 4 * sizeof(T)) != 0;
+    return bad;
+  };
+  CHECK(hamilton::make_continuous(eq) == flips);
+  CHECK(matches([&](std::size_t i) { return eq[i].coeffs().data(); }) == 0);
+  CHECK(hamilton::make_continuous(aq) == flips);
+  CHECK(matches([&](std::size_t i) { return aq[i].coeffs().data(); }) == 0);
+  CHECK(hamilton::make_continuous(mq) == flips);
+  CHECK(matches([&](std::size_t i) { return mq.data() + 4 * i; }) == 0);
+  std::vector<EQ> viaspan(qs.size());
+  for (std::size_t i = 0; i < n; ++i) viaspan[i] = qs[i].to_eigen();
+  CHECK(hamilton::make_continuous(std::span<EQ>(viaspan)) == flips);
+  CHECK(matches([&](std::size_t i) { return viaspan[i].coeffs().data(); }) == 0);
+  std::vector<U> hv = qs;  // hamilton values, no span written out
+  CHECK(hamilton::make_continuous(hv) == flips);
+  CHECK(hv == want);
 }

@@ -2,10 +2,14 @@
 // solve, and its own method run to the fixed point), its knots, the continuity of rate and
 // acceleration at the knots, the rate and acceleration against long-double central
 // differences of the values, and the degenerate input (rows of docs/degenerate-input.md).
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include <hamilton/rotation_spline.hpp>
@@ -237,4 +241,49 @@ TEMPLATE_TEST_CASE("B104: RotationSpline outside its knots extrapolates the end 
   CHECK(rotation_diff(s(T(0)), UnitQuaternion<T>::from_axis_angle({0, 0, 1}, T(-0.5))) <= 4 * e);
   CHECK((s.angular_rate(T(-3)) - Vector3<T>{0, 0, T(0.5)}).norm() <= 4 * e);
   CHECK(s.angular_acceleration(T(9)).norm() <= 4 * e);
+}
+
+// Containers (docs/reference.md, "Containers"): a spline through Eigen quaternions (a
+// std::vector, std::array or 4 x N matrix of them; the scalar deduced) is the spline
+// through the same values as hamilton quaternions, bit for bit.
+TEMPLATE_TEST_CASE("RotationSpline from Eigen containers equals the span form, bit for bit",
+                   "[rotation_spline][containers]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  using EQ = Eigen::Quaternion<T>;
+  auto g = test::rng(310);
+  constexpr std::size_t n = 6;
+  std::vector<U> qs(n);
+  std::vector<T> times(n);
+  std::vector<EQ> eq(n);
+  std::array<EQ, n> aq{};
+  Eigen::Matrix<T, 4, Eigen::Dynamic> mq(4, Eigen::Index{n});
+  for (std::size_t i = 0; i < n; ++i) {
+    qs[i] = test::random_unit_quaternion<U>(g);
+    times[i] = T(0.5) * T(i) + T(0.1) * T(i * i);
+    eq[i] = aq[i] = qs[i].to_eigen();
+    mq.col(Eigen::Index(i)) = eq[i].coeffs();
+  }
+  const RotationSpline<T> want(times, std::span<const U>(qs));
+  const RotationSpline from_vector(times, eq);  // RotationSpline<T> deduced
+  static_assert(std::is_same_v<decltype(from_vector), const RotationSpline<T>>);
+  const RotationSpline<T> from_array(times, aq);
+  const RotationSpline<T> from_matrix(times, mq);
+  const RotationSpline<T> from_hamilton(times, qs);
+  CHECK(want.iterations() > 0);
+  for (const RotationSpline<T>* s : {&from_vector, &from_array, &from_matrix, &from_hamilton}) {
+    REQUIRE(s->valid());
+    CHECK(s->iterations() == want.iterations());
+    for (int k = -2; k <= 40; ++k) {
+      const T t = T(k) * T(0.1);
+      const U a = (*s)(t), b = want(t);
+      const Vector3<T> ra = s->angular_rate(t), rb = want.angular_rate(t);
+      const Vector3<T> aa = s->angular_acceleration(t), ab = want.angular_acceleration(t);
+      CHECK(std::memcmp(a.data(), b.data(), 4 * sizeof(T)) == 0);
+      CHECK(std::memcmp(ra.data(), rb.data(), 3 * sizeof(T)) == 0);
+      CHECK(std::memcmp(aa.data(), ab.data(), 3 * sizeof(T)) == 0);
+    }
+  }
+  // Through the knots, as the span form is (independent of the comparison above).
+  CHECK(test::rotation_diff(from_vector(times[2]), qs[2]) <= 64 * test::eps<T>);
 }

@@ -54,8 +54,7 @@ TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matr
     // Inverse; points translate, directions do not.
     // Under -ffast-math (test::ieee false) measured up to 67 eps.
     CHECK((a.inverse() * (a * p) - p).norm() / test::eps<T> <= (test::ieee ? 64 : 80));
-    CHECK((a.apply_to_point(p) - a.apply_to_direction(p) - a.translation()).norm() <=
-          16 * test::eps<T>);
+    CHECK((act(a, p) - a.apply_to_direction(p) - a.translation()).norm() <= 16 * test::eps<T>);
     const X back = X::from_matrix(a.to_matrix());
     CHECK((back * p - a * p).norm() <= 64 * test::eps<T>);
   }
@@ -68,7 +67,7 @@ TEST_CASE("Transform converts to and from Eigen::Isometry3", "[transform]") {
   for (int n = 0; n < 10000; ++n) {
     const Transform<double> t{test::random_unit_quaternion<UnitQuaternion<double>>(g),
                               Vector3<double>{1.0, -2.0, 0.5 * n}};
-    const Eigen::Isometry3d iso = t.to_isometry();
+    const Eigen::Isometry3d iso = t.to_eigen();
     const Eigen::Vector3d p(0.3, 0.2, -0.9);
     const double scale = 1 + 0.5 * n;
     CHECK((iso * p - (t * Vector3<double>(p)).to_eigen()).norm() <= 32 * test::eps<double> * scale);

@@ -1257,3 +1257,63 @@ TEMPLATE_TEST_CASE(
     CHECK(same_bits(ct.from_general[i], rt.from_general[i]));
   }
 }
+
+TEMPLATE_TEST_CASE("from_storage and to_storage read and write x, y, z, w as Eigen::Map does",
+                   "[rotation][storage]", float, double, long double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  // Distinct components show the order; from_storage wraps them as they are (no
+  // normalisation), so even this non-unit buffer comes back component for component.
+  const std::array<T, 4> raw{T(2), T(3), T(5), T(7)};
+  const U a = U::from_storage(raw.data());
+  CHECK((a.x() == 2 && a.y() == 3 && a.z() == 5 && a.w() == 7));
+  CHECK(U::from_storage(std::span<const T, 4>(raw)) == a);
+  // Eigen's quaternion over the same buffer sees the same x, y, z, w (Eigen stores scalar last).
+  const Eigen::Map<const Eigen::Quaternion<T>> m(raw.data());
+  CHECK((m.x() == a.x() && m.y() == a.y() && m.z() == a.z() && m.w() == a.w()));
+
+  auto g = test::rng(2317);
+  for (int n = 0; n < 1000; ++n) {
+    const U q = test::random_unit_quaternion<U>(g);
+    // Round trip through a buffer, bit for bit, through both overloads.
+    std::array<T, 4> buf{};
+    q.to_storage(buf.data());
+    CHECK((buf[0] == q.x() && buf[1] == q.y() && buf[2] == q.z() && buf[3] == q.w()));
+    CHECK(U::from_storage(buf.data()) == q);
+    std::array<T, 4> buf2{};
+    q.to_storage(std::span<T, 4>(buf2));
+    CHECK(buf2 == buf);
+    CHECK(U::from_storage(buf2) == q);
+    // The rotation Eigen reads from the buffer hamilton wrote is the same rotation.
+    const Eigen::Map<const Eigen::Quaternion<T>> e(buf.data());
+    const Eigen::Matrix<T, 3, 1> p = random_point<T>(g);
+    const Eigen::Matrix<T, 3, 1> mine = q * p;
+    const Eigen::Matrix<T, 3, 1> theirs = e * p;
+    CHECK((mine - theirs).norm() <= 16 * test::eps<T> * 10);
+    // And what Eigen writes, from_storage reads back as the same components.
+    std::array<T, 4> ebuf{};
+    Eigen::Map<Eigen::Quaternion<T>>(ebuf.data()) = q.to_eigen();
+    CHECK(U::from_storage(ebuf) == q);
+  }
+}
+
+TEMPLATE_TEST_CASE("B114: from_storage wraps non-unit, zero and NaN storage as stored",
+                   "[bad_input][B114]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  const T raw[4] = {T(2), T(3), T(5), T(7)};
+  const U a = U::from_storage(raw);
+  CHECK((a.x() == 2 && a.y() == 3 && a.z() == 5 && a.w() == 7));  // not normalised
+  CHECK(a.quaternion() == Quaternion<T>{7, 2, 3, 5});
+  const T zero[4] = {};
+  CHECK(U::from_storage(zero) == U::unchecked(Quaternion<T>{}));  // B3's broken precondition
+  CHECK(U::from_storage(zero).to_matrix() == Matrix3<T>::identity());
+  const T with_nan[4] = {T(0), nan_v<T>(), T(0), T(1)};
+  const U n = U::from_storage(std::span<const T, 4>(with_nan));
+  CHECK((n.x() == 0 && std::isnan(n.y()) && n.z() == 0 && n.w() == 1));
+  T out[4] = {T(-1), T(-1), T(-1), T(-1)};
+  n.to_storage(out);
+  CHECK(std::memcmp(out, with_nan, sizeof out) == 0);  // bit for bit, NaN included
+  a.to_storage(out);
+  CHECK(std::memcmp(out, raw, sizeof out) == 0);
+}

@@ -34,3 +34,21 @@ TEMPLATE_TEST_CASE("B10: Vector3 normalized: zero stays zero, NaN or inf gives a
     CHECK(f.norm() == std::numeric_limits<T>::infinity());
   }
 }
+
+TEMPLATE_TEST_CASE("Vector3 from_storage and to_storage read and write x, y, z as Eigen::Map does",
+                   "[storage]", float, double, long double) {
+  using T = TestType;
+  using V = Vector3<T>;
+  const T raw[3] = {T(2), T(3), T(5)};
+  const V a = V::from_storage(raw);
+  CHECK((a.x() == 2 && a.y() == 3 && a.z() == 5));
+  const Eigen::Map<const Eigen::Matrix<T, 3, 1>> m(raw);
+  CHECK((m(0) == a.x() && m(1) == a.y() && m(2) == a.z()));
+  // Round trip, bit for bit, of values that are not exact in binary.
+  const V b{T(0.1), T(-1) / T(3), T(1e-30)};
+  T buf[3] = {};
+  b.to_storage(buf);
+  CHECK((buf[0] == b.x() && buf[1] == b.y() && buf[2] == b.z()));
+  CHECK(V::from_storage(buf) == b);
+  CHECK(V(Eigen::Map<const Eigen::Matrix<T, 3, 1>>(buf)) == b);
+}

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/alignment.hpp - rotations from vectors: Wahba's problem (align_vectors), TRIAD
 // (from_two_vector_pairs) and the camera's look_at.
 //
@@ -18,6 +19,7 @@
 #include <span>
 
 #include "hamilton/config.hpp"
+#include "hamilton/detail/containers.hpp"
 #include "hamilton/detail/eigen4.hpp"
 #include "hamilton/detail/rotation_kernels.hpp"
 #include "hamilton/math.hpp"
@@ -63,7 +65,8 @@ struct TwistSums {
     cos += w * pb.dot(pa);
   }
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
-    if (sin == T(0) && cos == T(0)) return T(0);
+    if (math::detail::exactly_equal(sin, T(0)) && math::detail::exactly_equal(cos, T(0)))
+      return T(0);
     return math::atan2(sin, cos);
   }
 };
@@ -127,6 +130,10 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> q_method(const Matrix3<T>& b) n
   return UnitQuaternion<T>(largest_eigenvector4(k)).canonical();
 }
 
+template <class T, class A, class B>
+HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors_of(const A& a, const B& b,
+                                                             std::span<const T> weights) noexcept;
+
 }  // namespace detail
 
 /// The rotation C (b to a) that minimises 1/2 sum w_i |a_i - C b_i|^2 (Wahba's problem,
@@ -157,6 +164,15 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
     std::span<const Vector3<T>> a, std::span<const Vector3<T>> b,
     std::span<const T> weights = {}) noexcept {
+  return detail::align_vectors_of<T>(a, b, weights);
+}
+
+namespace detail {
+// align_vectors over any views of points (detail/containers.hpp): spans of Vector3, Eigen
+// 3-vectors or matrix columns, each pair read as Vector3 values.
+template <class T, class A, class B>
+HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors_of(const A& a, const B& b,
+                                                             std::span<const T> weights) noexcept {
   HAMILTON_ASSERT(a.size() == b.size(), "align_vectors: as many vectors in a as in b");
   HAMILTON_ASSERT(weights.empty() || weights.size() == a.size(),
                   "align_vectors: as many weights as pairs");
@@ -226,10 +242,13 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
       return invalid;
     }
     const T na = a[i].norm(), nb = b[i].norm();
-    if (na == inf || nb == inf) return invalid;
-    any_inf = any_inf || w == inf;
-    if (!(w > T(0)) || na == T(0) || nb == T(0)) continue;
-    if (w != inf && w > wmax) wmax = w;
+    if (math::detail::exactly_equal(na, inf) || math::detail::exactly_equal(nb, inf))
+      return invalid;
+    any_inf = any_inf || math::detail::exactly_equal(w, inf);
+    if (!(w > T(0)) || math::detail::exactly_equal(na, T(0)) ||
+        math::detail::exactly_equal(nb, T(0)))
+      continue;
+    if (!math::detail::exactly_equal(w, inf) && w > wmax) wmax = w;
     sa = na > sa ? na : sa;
     sb = nb > sb ? nb : sb;
   }
@@ -246,7 +265,7 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   for (std::size_t i = 0; i < n; ++i) {
     if (!contributes(i)) continue;
     const T w = weight(i);
-    const bool infinite = w == inf;
+    const bool infinite = math::detail::exactly_equal(w, inf);
     const T ws = infinite ? T(1) : w / wmax;
     const Vector3<T> av = scaled_a(i), bv = scaled_b(i);
     Matrix3<T>& m = infinite ? bi : bf;
@@ -300,7 +319,7 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
         detail::TwistSums<T> sums;
         for (std::size_t i = 0; i < n; ++i) {
           const T w = weight(i);
-          if (!contributes(i) || w == inf) continue;
+          if (!contributes(i) || math::detail::exactly_equal(w, inf)) continue;
           sums.add(l.u, scaled_a(i), rot * scaled_b(i), w / wmax);
         }
         rot = UnitQuaternion<T>::from_axis_angle(l.u, sums.angle()) * rot;
@@ -313,7 +332,7 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   T s = T(0), wr = T(0);
   for (std::size_t i = 0; i < n; ++i) {
     const T w = weight(i);
-    if (!(w > T(0)) || w == inf) continue;
+    if (!(w > T(0)) || math::detail::exactly_equal(w, inf)) continue;
     const T na = a[i].norm(), nb = b[i].norm();
     s = na > s ? na : s;
     s = nb > s ? nb : s;
@@ -322,7 +341,7 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   T r2 = T(0);
   for (std::size_t i = 0; i < n; ++i) {
     const T w = weight(i);
-    if (!(w > T(0)) || w == inf) continue;
+    if (!(w > T(0)) || math::detail::exactly_equal(w, inf)) continue;
     const Vector3<T> r = s > T(0) ? a[i] / s - rot * (b[i] / s) : Vector3<T>{};
     r2 += (w / wr) * r.squared_norm();
   }
@@ -347,6 +366,22 @@ HAMILTON_HOST_DEVICE constexpr Alignment<T> align_vectors(
   }
   return {rot, rssd, sens};
 }
+}  // namespace detail
+
+/// align_vectors over any containers of points (docs/reference.md, "Containers"):
+/// contiguous ranges of Vector3 or of Eigen 3-vectors (std::vector<Eigen::Vector3d>,
+/// std::array, std::span), or Eigen matrices of 3 rows (Matrix3Xd, Map, Ref), mixed as
+/// wanted, without a copy; the scalar is theirs. The same result, bit for bit, as the span
+/// overload. Weights as there (none: all 1).
+template <class A, class B>
+requires detail::Points<const A> && detail::Points<const B> &&
+    std::is_same_v<detail::container_scalar_t<A>, detail::container_scalar_t<B>>
+[[nodiscard]] constexpr Alignment<detail::container_scalar_t<A>> align_vectors(
+    const A& a, const B& b,
+    std::type_identity_t<std::span<const detail::container_scalar_t<A>>> weights = {}) noexcept {
+  return detail::align_vectors_of<detail::container_scalar_t<A>>(detail::view_of(a),
+                                                                 detail::view_of(b), weights);
+}
 
 /// The TRIAD rotation (Black, 1964): b1 goes exactly to a1's direction, and b2 into the
 /// half plane of a1 and a2 on a2's side (as near a2 as the first pair allows). Vectors
@@ -368,6 +403,16 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_two_vector_pairs(
   return UnitQuaternion<T>::from_axis_angle(u, sums.angle()) * r1;
 }
 
+/// from_two_vector_pairs of Eigen 3-vector expressions, or of Eigen and hamilton vectors
+/// mixed (one scalar, deduced from them; an expression is evaluated once).
+template <class A1, class B1, class A2, class B2>
+requires hamilton::detail::EigenVector3Args<A1, B1, A2, B2>
+[[nodiscard]] auto from_two_vector_pairs(const A1& a1, const B1& b1, const A2& a2,
+                                         const B2& b2) noexcept {
+  using T = typename A1::Scalar;
+  return from_two_vector_pairs(Vector3<T>(a1), Vector3<T>(b1), Vector3<T>(a2), Vector3<T>(b2));
+}
+
 /// The camera rotation of glm's quatLookAtRH: R (0, 0, -1) is along `forward`, and
 /// R (0, 1, 0) lies in the plane of forward and up, on up's side (so R (1, 0, 0) is along
 /// forward x up). That is from_two_vector_pairs(forward, -z, up, y), hence:
@@ -381,6 +426,15 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> look_at(const Vector3<T>& forwa
                                                          const Vector3<T>& up) noexcept {
   return from_two_vector_pairs(forward, Vector3<T>{T(0), T(0), T(-1)}, up,
                                Vector3<T>{T(0), T(1), T(0)});
+}
+
+/// look_at of Eigen 3-vector expressions, or of an Eigen and a hamilton vector (one scalar,
+/// deduced from them; an expression is evaluated once).
+template <class F, class U>
+requires hamilton::detail::EigenVector3Args<F, U>
+[[nodiscard]] auto look_at(const F& forward, const U& up) noexcept {
+  using T = typename F::Scalar;
+  return look_at(Vector3<T>(forward), Vector3<T>(up));
 }
 
 }  // namespace hamilton

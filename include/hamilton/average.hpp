@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/average.hpp - the average of rotations (Markley et al. 2007); its symmetric 4x4
 // eigensolver is detail/eigen4.hpp.
 #ifndef HAMILTON_AVERAGE_HPP
@@ -7,12 +8,19 @@
 #include <span>
 
 #include "hamilton/config.hpp"
+#include "hamilton/detail/containers.hpp"
 #include "hamilton/detail/eigen4.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/unit_quaternion.hpp"
 
 namespace hamilton {
+
+namespace detail {
+template <class T, class Q>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average_of(const Q& qs,
+                                                            std::span<const T> weights) noexcept;
+}  // namespace detail
 
 /// The average rotation of Markley, Cheng, Crassidis and Oshman ("Averaging
 /// Quaternions", JGCD 30(4), 2007): the unit eigenvector of the largest eigenvalue of
@@ -27,6 +35,15 @@ namespace hamilton {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQuaternion<T>> qs,
                                                          std::span<const T> weights) noexcept {
+  return detail::average_of<T>(qs, weights);
+}
+
+namespace detail {
+// average over any view of rotations (detail/containers.hpp): a span of UnitQuaternion,
+// or Eigen quaternions or columns read as unit.
+template <class T, class Q>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average_of(const Q& qs,
+                                                            std::span<const T> weights) noexcept {
   HAMILTON_ASSERT(weights.empty() || weights.size() == qs.size(),
                   "average: as many weights as rotations");
   T m[4][4] = {};
@@ -50,7 +67,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
   if (!(wmax > T(0))) return {};
   for (std::size_t n = 0; n < qs.size(); ++n) {
     const T wgt = (n < weights.size() ? weights[n] : T(1)) / wmax;
-    if (wgt == T(0)) continue;
+    if (math::detail::exactly_equal(wgt, T(0))) continue;
     const T c[4] = {qs[n].w(), qs[n].x(), qs[n].y(), qs[n].z()};
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) m[i][j] += wgt * c[i] * c[j];
@@ -62,6 +79,20 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(std::span<const UnitQua
     for (T& e : row) e /= total;  // scale-free, and keeps the Jacobi sums in range
   }
   return UnitQuaternion<T>(detail::largest_eigenvector4(m)).canonical();
+}
+}  // namespace detail
+
+/// average over any container of rotations (docs/reference.md, "Containers"): contiguous
+/// ranges of UnitQuaternion or of Eigen::Quaternion (std::vector<Eigen::Quaterniond>,
+/// std::array, std::span; taken as unit, as stored), or Eigen matrices of 4 rows (x, y, z,
+/// w), without a copy; the scalar is theirs. The same result, bit for bit, as the span
+/// overload. Weights as there (none: all 1).
+template <class Q>
+requires detail::Rotations<const Q>
+[[nodiscard]] constexpr UnitQuaternion<detail::container_scalar_t<Q>> average(
+    const Q& qs,
+    std::type_identity_t<std::span<const detail::container_scalar_t<Q>>> weights = {}) noexcept {
+  return detail::average_of<detail::container_scalar_t<Q>>(detail::view_of(qs), weights);
 }
 
 /// The unweighted average (all weights 1).

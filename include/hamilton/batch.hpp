@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/batch.hpp - operations over many rotations at once, vectorised across
 // elements: hamilton::batch::slerp over arrays of quaternions; batch::compose and
 // batch::rotate over structure-of-arrays views (QuaternionArrays, Vector3Arrays); and
@@ -29,6 +30,7 @@
 #include <type_traits>
 
 #include "hamilton/detail/batch_kernels.hpp"
+#include "hamilton/detail/containers.hpp"
 #include "hamilton/detail/kernels.hpp"
 #include "hamilton/detail/simd.hpp"
 #include "hamilton/interpolation.hpp"
@@ -157,6 +159,48 @@ constexpr void rotate(const UnitQuaternion<T>& q, std::span<const Vector3<T>> p,
   for (std::size_t i = 0; i < n; ++i) out[i] = m * p[i];
 }
 
+}  // namespace hamilton::batch
+
+namespace hamilton::detail {
+// batch::rotate over any views (detail::view_of), with the arithmetic of the
+// span overload above, so the results are the same bit for bit.
+template <class T, class P, class O>
+constexpr void rotate_points(const UnitQuaternion<T>& q, const P& p, const O& out) noexcept {
+  const std::size_t n = std::min(p.size(), out.size());
+  if (n < batch::rotate_matrix_threshold) {
+    for (std::size_t i = 0; i < n; ++i) detail::store(out, i, q.rotate(p[i]));
+    return;
+  }
+  const Matrix3<T> m = q.to_matrix();
+  for (std::size_t i = 0; i < n; ++i) detail::store(out, i, m * p[i]);
+}
+}  // namespace hamilton::detail
+
+namespace hamilton::batch {
+
+/// batch::rotate over any containers of points (docs/reference.md, "Containers"):
+/// contiguous ranges of Vector3 or of Eigen 3-vectors (std::vector, std::array,
+/// std::span), or Eigen matrices of 3 rows (Matrix3Xd, a Map or Ref of one, a block),
+/// read and written where they are, without a copy. The scalar is q's. The same results,
+/// bit for bit, as the span overload; out may be p.
+template <class T, class P, class O>
+requires detail::Points<const P> && detail::WritablePoints<std::remove_reference_t<O>> &&
+    std::is_same_v<detail::container_scalar_t<P>, T> &&
+    std::is_same_v<detail::container_scalar_t<std::remove_reference_t<O>>, T>
+constexpr void rotate(const UnitQuaternion<T>& q, const P& p, O&& out) noexcept {
+  detail::rotate_points(q, detail::view_of(p), detail::view_of(out));
+}
+
+/// p[i] = q rotating p[i], in place, for any writable container of points (as above):
+/// batch::rotate(q, P) rotates the columns of an Eigen Matrix3Xd P where they are.
+template <class T, class P>
+requires detail::WritablePoints<std::remove_reference_t<P>> &&
+    std::is_same_v<detail::container_scalar_t<std::remove_reference_t<P>>, T>
+constexpr void rotate(const UnitQuaternion<T>& q, P&& p) noexcept {
+  const auto v = detail::view_of(p);
+  detail::rotate_points(q, v, v);
+}
+
 /// out[i] = hamilton::slerp(a[i], b[i], t[i]) for every i, vectorised across i (see the
 /// top of this header). The four spans should have the same length; only the common
 /// (shortest) length is processed, the rest of out is left as it was. out may alias a or b element
@@ -176,6 +220,55 @@ constexpr void slerp(std::span<const UnitQuaternion<T>> a, std::span<const UnitQ
   }
 #endif
   for (; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
+}
+
+}  // namespace hamilton::batch
+
+namespace hamilton::detail {
+// batch::slerp over any views: the lanes through each element's own address
+// (slerp_lanes_at), the rest by hamilton::slerp; the same results as the span overload.
+template <class T, class A, class B, class O>
+void slerp_views(const A& a, const B& b, std::span<const T> t, const O& out) noexcept {
+  const std::size_t n = std::min({a.size(), b.size(), t.size(), out.size()});
+  std::size_t i = 0;
+#if HAMILTON_SIMD
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    using detail::lane_address;
+    constexpr std::size_t W = detail::Pack<T>::width;
+    for (; i + W <= n; i += W) {
+      const void* pa[W];
+      const void* pb[W];
+      void* po[W];
+      for (std::size_t l = 0; l < W; ++l) {
+        pa[l] = lane_address(a, i + l);
+        pb[l] = lane_address(b, i + l);
+        po[l] = lane_address(out, i + l);
+      }
+      detail::slerp_lanes_at<T>(pa, pb, t.data() + i, po);
+    }
+  }
+#endif
+  for (; i < n; ++i) detail::store(out, i, hamilton::slerp(a[i], b[i], t[i]));
+}
+}  // namespace hamilton::detail
+
+namespace hamilton::batch {
+
+/// batch::slerp over any containers of rotations (docs/reference.md, "Containers"):
+/// contiguous ranges of UnitQuaternion or of Eigen::Quaternion (taken as unit, as stored:
+/// not renormalised), or Eigen matrices of 4 rows (x, y, z, w). The scalar is a's. The
+/// same results, bit for bit, as the span overload; out may alias a or b element for
+/// element.
+template <class A, class B, class O>
+requires detail::Rotations<const A> && detail::Rotations<const B> &&
+    detail::WritableRotations<std::remove_reference_t<O>> &&
+    std::is_same_v<detail::container_scalar_t<A>, detail::container_scalar_t<B>> &&
+    std::is_same_v<detail::container_scalar_t<A>,
+                   detail::container_scalar_t<std::remove_reference_t<O>>>
+void slerp(const A& a, const B& b,
+           std::type_identity_t<std::span<const detail::container_scalar_t<A>>> t,
+           O&& out) noexcept {
+  detail::slerp_views(detail::view_of(a), detail::view_of(b), t, detail::view_of(out));
 }
 
 }  // namespace hamilton::batch

@@ -1,9 +1,12 @@
+// SPDX-License-Identifier: MIT
 // hamilton/ceres.hpp - a Ceres Solver manifold for a UnitQuaternion's storage (opt-in, like
 // fmt.hpp: include it only where Ceres is; hamilton itself needs Eigen alone).
 //
-// The parameter block holds (x, y, z, w), UnitQuaternion's storage order and Eigen's. The
-// tangent space is hamilton's (docs/lie-groups.md): a right perturbation by a rotation
-// vector of the full angle, Plus(q, d) = q Exp(d), Minus(p, q) = Log(q^-1 p). Ceres' own
+// The parameter block holds (x, y, z, w), UnitQuaternion's storage order and Eigen's (read
+// and written by UnitQuaternion::from_storage and to_storage); ceres/rotation.h's functions
+// and ceres::QuaternionManifold take (w, x, y, z) instead (docs/ceres.md). The tangent
+// space is hamilton's (docs/lie-groups.md): a right perturbation by a rotation vector of
+// the full angle, Plus(q, d) = q Exp(d), Minus(p, q) = Log(q^-1 p). Ceres' own
 // EigenQuaternionManifold perturbs on the left by half the angle, Exp(2 d') q; the two
 // agree for d = 2 R(q)^T d' (tests/ceres_test.cpp checks this). Minus differs in one more
 // way: Ceres' is not always the short way (for x^-1 y with w < 0 its angle is between pi
@@ -27,18 +30,16 @@ struct UnitQuaternionPlusMinus {
   /// x_plus_delta = x Exp(delta).
   template <class T>
   bool Plus(const T* x, const T* delta, T* x_plus_delta) const {
-    const UnitQuaternion<T> q = UnitQuaternion<T>::unchecked(Quaternion<T>{x[3], x[0], x[1], x[2]});
-    const UnitQuaternion<T> r = so3::plus(q, Vector3<T>{delta[0], delta[1], delta[2]});
-    for (int i = 0; i < 4; ++i) x_plus_delta[i] = r.data()[i];
+    const UnitQuaternion<T> r =
+        so3::plus(UnitQuaternion<T>::from_storage(x), Vector3<T>::from_storage(delta));
+    r.to_storage(x_plus_delta);
     return true;
   }
   /// y_minus_x = Log(x^-1 y), of length at most pi.
   template <class T>
   bool Minus(const T* y, const T* x, T* y_minus_x) const {
-    const UnitQuaternion<T> p = UnitQuaternion<T>::unchecked(Quaternion<T>{y[3], y[0], y[1], y[2]});
-    const UnitQuaternion<T> q = UnitQuaternion<T>::unchecked(Quaternion<T>{x[3], x[0], x[1], x[2]});
-    const Vector3<T> d = so3::minus(p, q);
-    for (int i = 0; i < 3; ++i) y_minus_x[i] = d[std::size_t(i)];
+    so3::minus(UnitQuaternion<T>::from_storage(y), UnitQuaternion<T>::from_storage(x))
+        .to_storage(y_minus_x);
     return true;
   }
 };

@@ -1,10 +1,13 @@
+// SPDX-License-Identifier: MIT
 // hamilton/config.hpp - HAMILTON_ASSERT, the one check of documented preconditions, and
 // HAMILTON_HOST_DEVICE, the mark of the functions CUDA device code may call.
 //
 // HAMILTON_ASSERT(condition, message) checks a precondition that hamilton documents (an
 // index below the dimension, non-negative weights, ...). The default follows assert(): it
 // is active unless NDEBUG is defined, and a failed check in constant evaluation makes the
-// expression non-constant (a compile-time error). Define HAMILTON_ASSERT before including
+// expression non-constant (a compile-time error). At run time a failed check prints
+// "hamilton: <file>:<line>: <message>" (the message's text) to stderr and calls
+// std::abort; in CUDA device code it traps. Define HAMILTON_ASSERT before including
 // any hamilton header to route failures elsewhere (your own handler, a log, or nothing:
 // `#define HAMILTON_ASSERT(c, m) ((void)0)`); the macro must be an expression of type void.
 //
@@ -18,8 +21,12 @@
 #ifdef NDEBUG
 #define HAMILTON_ASSERT(condition, message) static_cast<void>(0)
 #else
-#include <cassert>
-#define HAMILTON_ASSERT(condition, message) assert((condition) && (message))
+#include <cstdio>
+#include <cstdlib>
+#define HAMILTON_ASSERT(condition, message) \
+  ((condition) ? static_cast<void>(0)       \
+               : ::hamilton::detail::assert_failed(__FILE__, __LINE__, (message)))
+#define HAMILTON_DETAIL_DEFAULT_ASSERT 1
 #endif
 #endif
 
@@ -40,6 +47,28 @@
 #include <cstddef>
 
 namespace hamilton::detail {
+#if defined(HAMILTON_DETAIL_DEFAULT_ASSERT)
+// The failure branch of the default HAMILTON_ASSERT: "hamilton: <file>:<line>: <message>"
+// on stderr, then std::abort (as assert, but with the message's text, which may be a
+// variable). Not constexpr, so a failed check in constant evaluation makes the expression
+// non-constant. In CUDA device code it traps (device code has no stderr).
+#if defined(__GNUC__)
+[[gnu::cold, gnu::noinline]]
+#endif
+[[noreturn]] HAMILTON_HOST_DEVICE inline void
+assert_failed(const char* file, int line, const char* message) noexcept {
+#if defined(__CUDA_ARCH__)
+  static_cast<void>(file);
+  static_cast<void>(line);
+  static_cast<void>(message);
+  __trap();
+#else
+  std::fprintf(stderr, "hamilton: %s:%d: %s\n", file, line, message);
+  std::abort();
+#endif
+}
+#endif
+
 // An index checked against the dimension N: HAMILTON_ASSERT with the caller's message,
 // then the index itself or, past the end, the last one (the defined result).
 template <std::size_t N>

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: MIT
 // hamilton/dual_quaternion.hpp - UnitDualQuaternion<T>, a rigid motion as r + eps d with
 // r a unit quaternion (the rotation) and d = (0, t) r / 2 (t the translation): products,
-// inverse, action on points, screw interpolation (sclerp) and dual-quaternion linear
+// inverse, action on points, screw interpolation (interpolate) and dual-quaternion linear
 // blending (Kavan, Collins, Zara and O'Sullivan, "Geometric skinning with approximate dual
 // quaternion blending", 2008).
 #ifndef HAMILTON_DUAL_QUATERNION_HPP
@@ -8,6 +9,7 @@
 
 #include <cstddef>
 #include <span>
+#include <type_traits>
 
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
@@ -27,6 +29,18 @@ class UnitDualQuaternion {
  public:
   using Scalar = T;  ///< The scalar type.
   constexpr UnitDualQuaternion() noexcept = default;
+  /// The same motion in scalar U, through Transform::cast (the rotation normalised again
+  /// in U, the dual part rebuilt from it, so the result is a unit dual quaternion in U);
+  /// cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitDualQuaternion<U> cast() const noexcept {
+    return UnitDualQuaternion<U>(*this);
+  }
+  /// From a motion of another scalar, as cast<T>() (explicit).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit UnitDualQuaternion(const UnitDualQuaternion<U>& o) noexcept
+      : UnitDualQuaternion(from_transform(Transform<T>(o.to_transform()))) {}
 
   /// The identity motion.
   HAMILTON_HOST_DEVICE static constexpr UnitDualQuaternion identity() noexcept { return {}; }
@@ -52,7 +66,8 @@ class UnitDualQuaternion {
     return {real, dual};
   }
 
-  /// The real part r (the rotation).
+  /// The real part r, which is the rotation: the same as rotation(), the name every group
+  /// uses; real() and dual() are the dual-quaternion algebra's names for the two parts.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const UnitQuaternion<T>& real() const noexcept {
     return r_;
   }
@@ -80,10 +95,19 @@ class UnitDualQuaternion {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitDualQuaternion inverse() const noexcept {
     return {r_.conjugate(), d_.conjugate()};
   }
-  /// R p + t.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply(
-      const Vector3<T>& p) const noexcept {
-    return r_.rotate(p) + translation();
+  /// Deprecated: act(x, p), or x * p.
+  [[deprecated("use act(x, p) or x * p")]] [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T>
+  apply(const Vector3<T>& p) const noexcept {
+    return act(*this, p);
+  }
+  /// From an Eigen isometry, through Transform::from_eigen.
+  [[nodiscard]] static UnitDualQuaternion from_eigen(
+      const Eigen::Transform<T, 3, Eigen::Isometry>& iso) {
+    return from_transform(Transform<T>::from_eigen(iso));
+  }
+  /// To an Eigen isometry, through to_transform() (Eigen has no dual quaternions).
+  [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> to_eigen() const {
+    return to_transform().to_eigen();
   }
 
   /// Composition (a * b applies b first): (ra rb, ra db + da rb).
@@ -91,10 +115,29 @@ class UnitDualQuaternion {
       const UnitDualQuaternion& a, const UnitDualQuaternion& b) noexcept {
     return {a.r_ * b.r_, a.r_.quaternion() * b.d_ + a.d_ * b.r_.quaternion()};
   }
-  /// Applies the motion to a point.
-  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const UnitDualQuaternion& a,
+  /// The motion applied to a point: R p + t.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> act(const UnitDualQuaternion& x,
+                                                       const Vector3<T>& p) noexcept {
+    return x.r_.rotate(p) + x.translation();
+  }
+  /// act(x, p) of an Eigen 3-vector expression, as an Eigen vector.
+  template <class Derived>
+  requires EigenVector3<Derived, T>
+  friend Eigen::Matrix<T, 3, 1> act(const UnitDualQuaternion& x,
+                                    const Eigen::MatrixBase<Derived>& p) {
+    return act(x, Vector3<T>(p)).to_eigen();
+  }
+  /// Applies the motion to a point: act(x, p).
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const UnitDualQuaternion& x,
                                                              const Vector3<T>& p) noexcept {
-    return a.apply(p);
+    return act(x, p);
+  }
+  /// act(x, p) of an Eigen 3-vector expression, as an Eigen vector.
+  template <class Derived>
+  requires EigenVector3<Derived, T>
+  friend Eigen::Matrix<T, 3, 1> operator*(const UnitDualQuaternion& x,
+                                          const Eigen::MatrixBase<Derived>& p) {
+    return act(x, p);
   }
   /// Exact equality of both parts (the two signs of one motion compare unequal).
   HAMILTON_HOST_DEVICE friend constexpr bool operator==(const UnitDualQuaternion& a,
@@ -113,14 +156,24 @@ class UnitDualQuaternion {
 using UnitDualQuaternionf = UnitDualQuaternion<float>;
 using UnitDualQuaterniond = UnitDualQuaternion<double>;
 
-/// Screw linear interpolation from a (t = 0) to b (t = 1): a Exp(t Log(a^-1 b)), the same
-/// motion as interpolate(a, b, t) of se3.hpp to rounding, with a's sign kept; exactly a at
-/// t = 0.
+/// Screw linear interpolation from a (t = 0) to b (t = 1), the geodesic, under the name
+/// every group uses: a Exp(t Log(a^-1 b)), the same motion as interpolate(a, b, t) of
+/// Transforms to rounding, with a's sign kept; exactly a at t = 0.
 template <class T>
-[[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitDualQuaternion<T> sclerp(
-    const UnitDualQuaternion<T>& a, const UnitDualQuaternion<T>& b, T t) noexcept {
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitDualQuaternion<T> interpolate(
+    const UnitDualQuaternion<T>& a, const UnitDualQuaternion<T>& b,
+    std::type_identity_t<T> t) noexcept {
   const se3::Twist<T> xi = se3::minus(b.to_transform(), a.to_transform());
   return a * UnitDualQuaternion<T>::from_transform(se3::exp(xi * t));
+}
+
+/// Deprecated: interpolate(a, b, t).
+template <class T>
+[[deprecated(
+    "use interpolate(a, b, t)")]] [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitDualQuaternion<T>
+sclerp(const UnitDualQuaternion<T>& a, const UnitDualQuaternion<T>& b,
+       std::type_identity_t<T> t) noexcept {
+  return interpolate(a, b, t);
 }
 
 /// Dual-quaternion linear blending: sum of w_i s_i q_i normalised, s_i = +-1 chosen so that
@@ -131,7 +184,8 @@ template <class T>
 /// (docs/degenerate-input.md).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitDualQuaternion<T> blend(
-    std::span<const UnitDualQuaternion<T>> q, std::span<const T> weights) noexcept {
+    std::span<const UnitDualQuaternion<T>> q,
+    std::type_identity_t<std::span<const T>> weights) noexcept {
   const std::size_t n = q.size() < weights.size() ? q.size() : weights.size();
   Quaternion<T> r{T(0), T(0), T(0), T(0)}, d{T(0), T(0), T(0), T(0)};
   for (std::size_t i = 0; i < n; ++i) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/euler.hpp - Euler and fixed (Tait-Bryan) angles: all 12 axis sequences,
 // intrinsic and extrinsic.
 //
@@ -22,6 +23,7 @@
 
 #include <array>
 #include <limits>
+#include <type_traits>
 
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
@@ -57,6 +59,13 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_euler(const Vector3<T>& an
   return detail::euler_to_quaternion(angles, seq, frame);
 }
 
+/// from_euler of an Eigen 3-vector expression of angles (the scalar is deduced from it).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto from_euler(const E& angles, EulerAxes seq, EulerFrame frame) noexcept {
+  return from_euler(Vector3(angles), seq, frame);
+}
+
 /// The canonical Euler angles of q: first and third in (-pi, pi], middle in
 /// [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper Euler); at exact gimbal lock the third is
 /// 0. from_euler(to_euler(q)) is q (or -q) to a few ulp for every q, also near the lock.
@@ -80,6 +89,16 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_davenport(
   const auto q3 = UnitQuaternion<T>::from_axis_angle(axes[2], angles[2]);
   const UnitQuaternion<T> q = frame == EulerFrame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
   return UnitQuaternion<T>(q.quaternion());
+}
+
+/// from_davenport of an Eigen 3-vector expression of angles (the scalar is deduced from it;
+/// the axes may be Eigen vectors too: `{n1, n2, n3}` converts).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto from_davenport(const E& angles,
+                                  const std::array<Vector3<typename E::Scalar>, 3>& axes,
+                                  EulerFrame frame) noexcept {
+  return from_davenport(Vector3(angles), axes, frame);
 }
 
 // The conversions: the axes of each sequence, the elementary rotations, and the method of
@@ -248,7 +267,8 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> quaternion_to_euler(const UnitQuaterni
 /// middle angle is accurate to a few eps relative, which near 0 is better).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> to_davenport(
-    const UnitQuaternion<T>& q, const std::array<Vector3<T>, 3>& axes, EulerFrame frame) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<std::array<Vector3<T>, 3>>& axes,
+    EulerFrame frame) noexcept {
   const bool extrinsic = frame == EulerFrame::extrinsic;
   // The extrinsic form: intrinsic (n1, n2, n3) with angles (a, b, c) is extrinsic
   // (n3, n2, n1) with angles (c, b, a).

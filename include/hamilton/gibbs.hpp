@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/gibbs.hpp - the Gibbs vector (classical Rodrigues parameters).
 //
 // Convention: g = v / w = tan(theta / 2) u for the unit quaternion q = (w, v), the rotation by
@@ -30,6 +31,12 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_gibbs(const Vector3<T>& g) noexcept {
   return UnitQuaternion<T>(Quaternion<T>{T(1), g});
 }
+
+/// from_gibbs of an Eigen 3-vector expression (g; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto from_gibbs(const E& g) noexcept { return from_gibbs(Vector3(g)); }
 
 }  // namespace hamilton
 

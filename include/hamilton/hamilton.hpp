@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/hamilton.hpp - the umbrella header: everything except io.hpp and fmt.hpp.
 //
 // Finer headers, each self-contained, in layers (each includes only its own layer or lower
@@ -18,6 +19,8 @@
 //   rotation2d.hpp       Rotation2D<T> (unit complex numbers), with vector2.hpp
 //   transform.hpp        Transform<T> (rigid motions), Matrix4<T>
 //   orthonormalize.hpp   orthonormalize, orthogonality_error
+//   checked.hpp          checked_from_xyzw, checked_from_wxyz, checked_from_matrix,
+//                        checked_from_eigen: Checked<V> {value, InputError} for input from outside
 //   interpolation.hpp    slerp, slerp_long, nlerp, squad, squad_spline (and its angular
 //                        rate), angular_distance, make_continuous
 //   average.hpp          average
@@ -27,7 +30,7 @@
 //   kinematics.hpp       quaternion derivatives, angular velocities, integrators
 //   se3.hpp              se3::Twist, Matrix6, exp, log, Jacobians, adjoint, plus, minus;
 //                        interpolate, interpolate_decoupled (poses)
-//   dual_quaternion.hpp  UnitDualQuaternion<T>, sclerp, blend
+//   dual_quaternion.hpp  UnitDualQuaternion<T>, interpolate (screw), blend
 //   rotation_spline.hpp  RotationSpline<T> (C^2 in time, SciPy's method)
 //   io.hpp               operator<< and std::formatter (not included here, to keep
 //                        <ostream> out)
@@ -38,6 +41,7 @@
 #include "hamilton/alignment.hpp"
 #include "hamilton/average.hpp"
 #include "hamilton/batch.hpp"
+#include "hamilton/checked.hpp"
 #include "hamilton/dual_quaternion.hpp"
 #include "hamilton/euler.hpp"
 #include "hamilton/gibbs.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/interpolation.hpp - slerp, nlerp, squad, the squad spline and its angular rate,
 // angular distance and sign continuity (averaging:
 // average.hpp; uniform random rotations: UnitQuaternion::random).
@@ -12,6 +13,7 @@
 #include <type_traits>
 
 #include "hamilton/config.hpp"
+#include "hamilton/detail/containers.hpp"
 #include "hamilton/detail/slerp_kernel.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/quaternion.hpp"
@@ -29,14 +31,23 @@ namespace hamilton {
 /// for every t but t = 1, which gives b = -a). Unit to rounding.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& a,
-                                                       const UnitQuaternion<T>& b, T t) noexcept {
+                                                       const UnitQuaternion<T>& b,
+                                                       std::type_identity_t<T> t) noexcept {
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     if (t > T(0) && t < T(1)) return detail::slerp_short_poly(a.quaternion(), b.quaternion(), t);
   }
-  if (t == T(0)) return a;
-  if (t == T(1)) return b;
+  if (math::detail::exactly_equal(t, T(0))) return a;
+  if (math::detail::exactly_equal(t, T(1))) return b;
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   return detail::slerp_arc(a.quaternion(), qb, t);
+}
+
+/// The geodesic from a (t = 0) to b (t = 1), the name every group uses for it: slerp(a, b, t).
+template <class T>
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> interpolate(const UnitQuaternion<T>& a,
+                                                             const UnitQuaternion<T>& b,
+                                                             std::type_identity_t<T> t) noexcept {
+  return slerp(a, b, t);
 }
 
 /// Spherical linear interpolation along the arc actually given, from a to b as 4-vectors
@@ -45,9 +56,9 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp(const UnitQuaternion<T>& 
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion<T>& a,
                                                             const UnitQuaternion<T>& b,
-                                                            T t) noexcept {
-  if (t == T(0)) return a;
-  if (t == T(1)) return b;
+                                                            std::type_identity_t<T> t) noexcept {
+  if (math::detail::exactly_equal(t, T(0))) return a;
+  if (math::detail::exactly_equal(t, T(1))) return b;
   return detail::slerp_arc(a.quaternion(), b.quaternion(), t);
 }
 
@@ -58,9 +69,10 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_long(const UnitQuaternion
 /// t = 0 and 1 give a and b exactly; b = -a gives a for every t.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> nlerp(const UnitQuaternion<T>& a,
-                                                       const UnitQuaternion<T>& b, T t) noexcept {
-  if (t == T(0)) return a;
-  if (t == T(1)) return b;
+                                                       const UnitQuaternion<T>& b,
+                                                       std::type_identity_t<T> t) noexcept {
+  if (math::detail::exactly_equal(t, T(0))) return a;
+  if (math::detail::exactly_equal(t, T(1))) return b;
   const Quaternion<T> qb = detail::on_side_of(a, b).quaternion();
   const Quaternion<T> m = a.quaternion() * (T(1) - t) + qb * t;
   if (m == Quaternion<T>{}) return a;  // only for t = 1/2 between exact opposites
@@ -98,7 +110,8 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad(const UnitQuaternion<T>& q0,
                                                        const UnitQuaternion<T>& q1,
                                                        const UnitQuaternion<T>& s0,
-                                                       const UnitQuaternion<T>& s1, T t) noexcept {
+                                                       const UnitQuaternion<T>& s1,
+                                                       std::type_identity_t<T> t) noexcept {
   const UnitQuaternion<T> outer = slerp_long(q0, q1, t);
   const UnitQuaternion<T> inner = slerp_long(s0, s1, t);
   return slerp_long(outer, inner, T(2) * t * (T(1) - t));
@@ -112,7 +125,7 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> arc_vector(const UnitQuaternion<T>& q) noexcept {
   const Vector3<T> v = q.vec();
   const T n = v.norm();
-  if (n == T(0)) {
+  if (math::detail::exactly_equal(n, T(0))) {
     // w = 1: the zero vector (the limit 2 v / w, which keeps autodiff derivatives). w = -1:
     // the full turn slerp_long takes for b = -a, through a i, so about x.
     if (q.w() < T(0)) return {T(2) * math::constants<T>::pi(), T(0), T(0)};
@@ -152,7 +165,7 @@ HAMILTON_HOST_DEVICE constexpr SquadSegment<T> squad_segment(
 /// identity. Cost: the sign chain is walked from key 0, O(floor(u)) per call.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(
-    std::span<const UnitQuaternion<T>> keys, T u) noexcept {
+    std::span<const UnitQuaternion<T>> keys, std::type_identity_t<T> u) noexcept {
   const std::size_t n = keys.size();
   if (n == 0) return {};
   if (n == 1 || !(u > T(0))) return keys[0];
@@ -180,7 +193,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> squad_spline(
 /// NaN. Cost: that of squad_spline and two Jacobians.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> squad_spline_angular_rate(
-    std::span<const UnitQuaternion<T>> keys, T u) noexcept {
+    std::span<const UnitQuaternion<T>> keys, std::type_identity_t<T> u) noexcept {
   const std::size_t n = keys.size();
   if (math::detail::is_nan(u)) {
     const T nan = math::constants<T>::quiet_nan();
@@ -205,6 +218,21 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> squad_spline_angular_rate(
   return so3::exp(psi).inverse() * wa + so3::right_jacobian(psi) * psi_dot;
 }
 
+namespace detail {
+// make_continuous over any writable view of rotations (detail/containers.hpp).
+template <class T, class Q>
+HAMILTON_HOST_DEVICE constexpr std::size_t make_continuous_of(const Q& qs) noexcept {
+  std::size_t flipped = 0;
+  for (std::size_t i = 1; i < qs.size(); ++i) {
+    if (dot(qs[i - 1], qs[i]) < T(0)) {
+      detail::store(qs, i, -qs[i]);
+      ++flipped;
+    }
+  }
+  return flipped;
+}
+}  // namespace detail
+
 /// Makes a sequence of quaternions continuous in sign, in place: each one is replaced by
 /// its negative (the same rotation) where its dot product with the one before (as it is
 /// after this pass) is negative, so consecutive quaternions have q_i . q_(i+1) >= 0 and
@@ -213,14 +241,18 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> squad_spline_angular_rate(
 template <class T>
 HAMILTON_HOST_DEVICE constexpr std::size_t make_continuous(
     std::span<UnitQuaternion<T>> qs) noexcept {
-  std::size_t flipped = 0;
-  for (std::size_t i = 1; i < qs.size(); ++i) {
-    if (dot(qs[i - 1], qs[i]) < T(0)) {
-      qs[i] = -qs[i];
-      ++flipped;
-    }
-  }
-  return flipped;
+  return detail::make_continuous_of<T>(qs);
+}
+
+/// make_continuous over any writable container of rotations (docs/reference.md,
+/// "Containers"): contiguous ranges of UnitQuaternion or of Eigen::Quaternion
+/// (std::vector<Eigen::Quaterniond>, std::array, std::span), or Eigen matrices of 4 rows
+/// (x, y, z, w), flipped where they are. The same flips as the span overload.
+template <class Q>
+requires detail::WritableRotations<std::remove_reference_t<Q>>
+constexpr std::size_t make_continuous(Q&& qs) noexcept {
+  return detail::make_continuous_of<detail::container_scalar_t<std::remove_reference_t<Q>>>(
+      detail::view_of(qs));
 }
 
 }  // namespace hamilton

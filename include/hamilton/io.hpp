@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/io.hpp - printing hamilton's types: operator<< everywhere, and std::formatter
 // where the standard library has <format> (GCC 12's libstdc++ has none; libc++ 16 has it
 // with -fexperimental-library). Kept out of the core headers so that including hamilton
@@ -11,6 +12,7 @@
 #ifndef HAMILTON_IO_HPP
 #define HAMILTON_IO_HPP
 
+#include <cstddef>
 #include <ostream>
 #include <version>
 
@@ -32,6 +34,7 @@
 
 #if HAMILTON_HAS_STD_FORMAT
 #include <format>
+#include <string_view>
 #endif
 
 namespace hamilton {
@@ -104,8 +107,64 @@ std::ostream& operator<<(std::ostream& os, const Transform<T>& t) {
   detail::print_to(s, t);
   return os;
 }
+/// {real=(w=…, x=…, y=…, z=…), dual=(w=…, x=…, y=…, z=…)}: the parts r and d of r + eps d.
+template <class T>
+std::ostream& operator<<(std::ostream& os, const UnitDualQuaternion<T>& x) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, x);
+  return os;
+}
+/// {swing=(w=…, …), twist=(w=…, …)}.
+template <class T>
+std::ostream& operator<<(std::ostream& os, const SwingTwist<T>& x) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, x);
+  return os;
+}
+/// {rotation=(w=…, …), rssd=…, sensitivity=[[…], […], […]]}.
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Alignment<T>& x) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, x);
+  return os;
+}
+/// {value=…, error=…}: the value in its own form, the InputError by name.
+template <class V>
+std::ostream& operator<<(std::ostream& os, const Checked<V>& x) {
+  detail::OstreamSink s{os};
+  detail::print_to(s, x);
+  return os;
+}
+/// The enumerator's name: XYZ, ZYZ, ...
+inline std::ostream& operator<<(std::ostream& os, EulerAxes e) { return os << detail::name_of(e); }
+/// intrinsic or extrinsic.
+inline std::ostream& operator<<(std::ostream& os, EulerFrame e) { return os << detail::name_of(e); }
+/// gram_schmidt, nearest, newton_higham or first_order.
+inline std::ostream& operator<<(std::ostream& os, Orthonormalization e) {
+  return os << detail::name_of(e);
+}
+/// none, bad_tolerance, not_finite, not_unit, not_orthonormal or not_proper.
+inline std::ostream& operator<<(std::ostream& os, InputError e) { return os << detail::name_of(e); }
 
 }  // namespace hamilton
+
+// se3's types, in their own namespace (where argument-dependent lookup finds them).
+namespace hamilton::se3 {
+/// Rows in brackets: 6 (Matrix6) or 3 (Matrix3x6) rows of 6 entries.
+template <class T, std::size_t R, std::size_t C>
+std::ostream& operator<<(std::ostream& os, const Matrix<T, R, C>& m) {
+  hamilton::detail::OstreamSink s{os};
+  hamilton::detail::print_to(s, m);
+  return os;
+}
+/// {linear=(x=…, y=…, z=…), angular=(x=…, y=…, z=…)}.
+template <class T>
+std::ostream& operator<<(std::ostream& os, const Twist<T>& x) {
+  hamilton::detail::OstreamSink s{os};
+  hamilton::detail::print_to(s, x);
+  return os;
+}
+}  // namespace hamilton::se3
 
 #if HAMILTON_HAS_STD_FORMAT
 namespace hamilton::detail {
@@ -117,6 +176,15 @@ struct StdFormatter : std::formatter<T, char> {
   template <class Context>
   auto format(const Value& v, Context& ctx) const {
     return format_with<T>(static_cast<const std::formatter<T, char>&>(*this), v, ctx);
+  }
+};
+
+// An enumeration formats as its name, with a string's specification.
+template <class E>
+struct StdEnumFormatter : std::formatter<std::string_view, char> {
+  template <class Context>
+  auto format(E e, Context& ctx) const {
+    return std::formatter<std::string_view, char>::format(std::string_view(name_of(e)), ctx);
   }
 };
 
@@ -152,6 +220,36 @@ struct std::formatter<hamilton::Matrix4<T>, char>
 template <class T>
 struct std::formatter<hamilton::Transform<T>, char>
     : hamilton::detail::StdFormatter<T, hamilton::Transform<T>> {};
+template <class T, std::size_t R, std::size_t C>
+struct std::formatter<hamilton::se3::Matrix<T, R, C>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::se3::Matrix<T, R, C>> {};
+template <class T>
+struct std::formatter<hamilton::se3::Twist<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::se3::Twist<T>> {};
+template <class T>
+struct std::formatter<hamilton::UnitDualQuaternion<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::UnitDualQuaternion<T>> {};
+template <class T>
+struct std::formatter<hamilton::SwingTwist<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::SwingTwist<T>> {};
+template <class T>
+struct std::formatter<hamilton::Alignment<T>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Alignment<T>> {};
+template <class V>
+struct std::formatter<hamilton::Checked<V>, char>
+    : hamilton::detail::StdFormatter<typename V::Scalar, hamilton::Checked<V>> {};
+template <>
+struct std::formatter<hamilton::EulerAxes, char>
+    : hamilton::detail::StdEnumFormatter<hamilton::EulerAxes> {};
+template <>
+struct std::formatter<hamilton::EulerFrame, char>
+    : hamilton::detail::StdEnumFormatter<hamilton::EulerFrame> {};
+template <>
+struct std::formatter<hamilton::Orthonormalization, char>
+    : hamilton::detail::StdEnumFormatter<hamilton::Orthonormalization> {};
+template <>
+struct std::formatter<hamilton::InputError, char>
+    : hamilton::detail::StdEnumFormatter<hamilton::InputError> {};
 /// \endcond
 #endif  // HAMILTON_HAS_STD_FORMAT
 

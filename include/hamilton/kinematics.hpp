@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/kinematics.hpp - attitude kinematics: the quaternion derivative of a rotating
 // frame, the angular velocity from it, and integrators of the angular velocity.
 //
@@ -7,6 +8,8 @@
 // error-state Kalman filter", 2017, in the Hamilton convention).
 #ifndef HAMILTON_KINEMATICS_HPP
 #define HAMILTON_KINEMATICS_HPP
+
+#include <type_traits>
 
 #include "hamilton/quaternion.hpp"
 #include "hamilton/so3.hpp"
@@ -18,14 +21,14 @@ namespace hamilton {
 /// q' = q (0, omega) / 2 for the body-frame angular velocity omega.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Quaternion<T> derivative_body(
-    const UnitQuaternion<T>& q, const Vector3<T>& omega) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& omega) noexcept {
   return q.quaternion() * Quaternion<T>{T(0), omega * T(0.5)};
 }
 
 /// q' = (0, omega) q / 2 for the world-frame angular velocity omega.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Quaternion<T> derivative_world(
-    const UnitQuaternion<T>& q, const Vector3<T>& omega) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& omega) noexcept {
   return Quaternion<T>{T(0), omega * T(0.5)} * q.quaternion();
 }
 
@@ -49,21 +52,23 @@ template <class T>
 /// shorter way (|omega| dt <= pi). dt = 0 gives inf or NaN components, as the division does.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> angular_velocity_body(
-    const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1, T dt) noexcept {
+    const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1, std::type_identity_t<T> dt) noexcept {
   return so3::minus(q1, q0) / dt;
 }
 
 /// q Exp(omega dt): exact for a constant body rate omega over the step.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> integrate_body(
-    const UnitQuaternion<T>& q, const Vector3<T>& omega, T dt) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& omega,
+    std::type_identity_t<T> dt) noexcept {
   return q * so3::exp(omega * dt);
 }
 
 /// Exp(omega dt) q: exact for a constant world rate omega over the step.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> integrate_world(
-    const UnitQuaternion<T>& q, const Vector3<T>& omega, T dt) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& omega,
+    std::type_identity_t<T> dt) noexcept {
   return so3::exp(omega * dt) * q;
 }
 
@@ -76,7 +81,8 @@ template <class T>
 /// step (tests/kinematics_test.cpp measures both orders).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> integrate_body(
-    const UnitQuaternion<T>& q, const Vector3<T>& omega0, const Vector3<T>& omega1, T dt) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& omega0,
+    const std::type_identity_t<Vector3<T>>& omega1, std::type_identity_t<T> dt) noexcept {
   const Vector3<T> phi =
       (omega0 + omega1) * (dt / T(2)) + cross(omega0, omega1) * (dt * dt / T(12));
   return q * so3::exp(phi);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/math.hpp - constexpr scalar functions: sqrt, sin, cos, atan2, exp, log, abs,
 // copysign.
 //

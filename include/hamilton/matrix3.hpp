@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/matrix3.hpp - Matrix3<T>, a literal 3x3 matrix value type.
 //
 // The constructor takes the nine entries in reading order (row by row, as a matrix is
@@ -33,6 +34,19 @@ class Matrix3 {
 
   /// The zero matrix.
   constexpr Matrix3() noexcept = default;
+  /// The same matrix in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<U> cast() const noexcept {
+    return Matrix3<U>(*this);
+  }
+  /// From a Matrix3 of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Matrix3(const Matrix3<U>& o) noexcept {
+    for (std::size_t i = 0; i < 9; ++i) m_[i] = static_cast<T>(o.data()[i]);
+  }
 
   /// Entries in reading order: m00 m01 m02 / m10 m11 m12 / m20 m21 m22.
   HAMILTON_HOST_DEVICE constexpr Matrix3(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21,
@@ -53,6 +67,12 @@ class Matrix3 {
   /// To an Eigen matrix (implicit).
   operator Eigen::Matrix<T, 3, 3>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
+  }
+  /// From an Eigen 3x3 expression of scalar T (the converting constructor's named form).
+  template <class Derived>
+  requires EigenShape<Derived, T, 3, 3>
+  [[nodiscard]] static Matrix3 from_eigen(const Eigen::MatrixBase<Derived>& e) {
+    return Matrix3(e);
   }
   /// The same entries as an Eigen 3x3 matrix.
   [[nodiscard]] Eigen::Matrix<T, 3, 3> to_eigen() const {
@@ -176,6 +196,14 @@ class Matrix3 {
             a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
             a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]};
   }
+  /// Times an Eigen matrix expression of three rows and scalar T (a `Matrix3X`, a
+  /// `Matrix3Xd` block, a 3-vector, ...): Eigen's product, evaluated, as an Eigen matrix.
+  template <class Derived>
+  requires(Derived::RowsAtCompileTime == 3 &&
+           std::is_same_v<typename Derived::Scalar, T>) friend auto
+  operator*(const Matrix3& a, const Eigen::MatrixBase<Derived>& b) {
+    return (a.to_eigen() * b.derived()).eval();
+  }
   /// Exact entry-wise equality.
   HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Matrix3& a,
                                                         const Matrix3& b) noexcept {
@@ -213,6 +241,11 @@ HAMILTON_HOST_DEVICE constexpr T squared_frobenius(const Matrix3<T>& m) noexcept
 }
 
 }  // namespace detail
+
+/// Matrix3(e) of an Eigen 3x3 expression e is a Matrix3 of e's scalar.
+template <class Derived>
+requires EigenFixed<Derived, 3, 3> Matrix3(const Eigen::MatrixBase<Derived>&)
+->Matrix3<typename Derived::Scalar>;
 
 using Matrix3f = Matrix3<float>;
 using Matrix3d = Matrix3<double>;

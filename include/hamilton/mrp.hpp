@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/mrp.hpp - modified Rodrigues parameters (MRP).
 //
 // Convention, SciPy's Rotation.as_mrp / from_mrp: for the unit quaternion q = (w, v) taken
@@ -34,9 +35,15 @@ template <class T>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> mrp_shadow(const Vector3<T>& p) noexcept {
   const T r = p.norm();
-  if (r == math::constants<T>::infinity()) return {};
+  if (math::detail::exactly_equal(r, math::constants<T>::infinity())) return {};
   return -(p / r) / r;
 }
+
+/// mrp_shadow of an Eigen 3-vector expression (p; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto mrp_shadow(const E& p) noexcept { return mrp_shadow(Vector3(p)); }
 
 namespace detail {
 // |p|^2 may round to just above 1 for |p| <= 1 (or |s| <= 1 on the shadow): w = 1 - |p|^2
@@ -54,7 +61,7 @@ HAMILTON_HOST_DEVICE constexpr T non_negative(const T& x) noexcept {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_mrp(const Vector3<T>& p) noexcept {
   const T r = p.norm();
-  if (r == math::constants<T>::infinity()) return {};
+  if (math::detail::exactly_equal(r, math::constants<T>::infinity())) return {};
   if (!(r <= T(1))) {  // |p| > 1, or NaN (which the shadow passes on)
     const Vector3<T> s = -(p / r) / r;
     const T s2 = s.squared_norm();
@@ -65,6 +72,12 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_mrp(const Vector3<T>& p) n
   return UnitQuaternion<T>::unchecked(
       Quaternion<T>{detail::non_negative(T(1) - p2) / (T(1) + p2), p * (T(2) / (T(1) + p2))});
 }
+
+/// from_mrp of an Eigen 3-vector expression (p; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto from_mrp(const E& p) noexcept { return from_mrp(Vector3(p)); }
 
 }  // namespace hamilton
 

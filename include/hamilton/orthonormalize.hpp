@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/orthonormalize.hpp - bringing a drifted rotation matrix back to a rotation.
 #ifndef HAMILTON_ORTHONORMALIZE_HPP
 #define HAMILTON_ORTHONORMALIZE_HPP
@@ -54,7 +55,7 @@ constexpr Matrix3<T> inverse3(const Matrix3<T>& m) noexcept {
   const Vector3<T> c0 = m.col(0), c1 = m.col(1), c2 = m.col(2);
   const Vector3<T> r0 = c1.cross(c2), r1 = c2.cross(c0), r2 = c0.cross(c1);
   const T det = c0.dot(r0);
-  if (det == T(0)) {
+  if (math::detail::exactly_equal(det, T(0))) {
     const T nan = math::constants<T>::quiet_nan();
     return Matrix3<T>{nan, nan, nan, nan, nan, nan, nan, nan, nan};
   }
@@ -68,7 +69,7 @@ template <class T>
 constexpr Matrix3<T> scaled_to_unit_binade(const Matrix3<T>& m) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T big = max_abs_entry(m);
-    if (!(big > T(0)) || big == math::constants<T>::infinity()) return m;
+    if (!(big > T(0)) || math::detail::exactly_equal(big, math::constants<T>::infinity())) return m;
     const int k = math::detail::binade_exponent(big);
     Matrix3<T> out;
     for (std::size_t c = 0; c < 3; ++c) {
@@ -108,7 +109,8 @@ constexpr Vector3<T> smallest_eigenvector(const Matrix3<T>& h) noexcept {
   const T p2 = (h(0, 0) - q) * (h(0, 0) - q) + (h(1, 1) - q) * (h(1, 1) - q) +
                (h(2, 2) - q) * (h(2, 2) - q) + T(2) * p1;
   const T p = math::sqrt(p2 / T(6));
-  if (p == T(0)) return Vector3<T>::unit_z();  // h = q I: every vector is an eigenvector
+  if (math::detail::exactly_equal(p, T(0)))
+    return Vector3<T>::unit_z();  // h = q I: every vector is an eigenvector
   const Matrix3<T> b = (h - q * Matrix3<T>::identity()) * (T(1) / p);
   T r = b.determinant() / T(2);
   r = r < T(-1) ? T(-1) : (r > T(1) ? T(1) : r);
@@ -149,6 +151,14 @@ Matrix3<T> nearest_rotation_svd(const Matrix3<T>& m) {
 template <class T>
 constexpr T orthogonality_error(const Matrix3<T>& m) noexcept {
   return detail::frobenius(m.transpose() * m - Matrix3<T>::identity());
+}
+
+/// orthogonality_error of an Eigen 3x3 expression (m; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires EigenFixed<E, 3, 3>
+[[nodiscard]] auto orthogonality_error(const E& m) noexcept {
+  return orthogonality_error(Matrix3(m));
 }
 
 /// M brought back to an orthonormal matrix by the chosen method (see Orthonormalization
@@ -195,6 +205,14 @@ constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization meth
     for (std::size_t c = 0; c < 3; ++c) householder(r, c) -= T(2) * v[r] * v[c];
   }
   return p * householder;
+}
+
+/// orthonormalize of an Eigen 3x3 expression (m; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires EigenFixed<E, 3, 3>
+[[nodiscard]] auto orthonormalize(const E& m, Orthonormalization method) noexcept {
+  return orthonormalize(Matrix3(m), method);
 }
 
 }  // namespace hamilton

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/quaternion.hpp - Quaternion<T>, an element of the quaternion algebra H.
 //
 // Conventions (docs/conventions.md): Hamilton's algebra, i^2 = j^2 = k^2 = ijk = -1, so
@@ -46,6 +47,19 @@ class Quaternion {
 
   /// The zero quaternion.
   constexpr Quaternion() noexcept = default;
+  /// The same quaternion in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Quaternion<U> cast() const noexcept {
+    return Quaternion<U>(*this);
+  }
+  /// From a Quaternion of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Quaternion(const Quaternion<U>& o) noexcept {
+    for (std::size_t i = 0; i < 4; ++i) c_[i] = static_cast<T>(o.data()[i]);
+  }
   /// w + xi + yj + zk. Note the order: scalar part first, as written.
   HAMILTON_HOST_DEVICE constexpr Quaternion(T w, T x, T y, T z) noexcept : c_{x, y, z, w} {}
   /// w + v (scalar part and vector part).
@@ -78,6 +92,12 @@ class Quaternion {
   /// From an Eigen quaternion (or a Map of one); components are copied as they are.
   template <class Derived>
   explicit Quaternion(const Eigen::QuaternionBase<Derived>& q) : c_{q.x(), q.y(), q.z(), q.w()} {}
+  /// From an Eigen quaternion (or a Map of one), the same components: the explicit
+  /// constructor's named form.
+  template <class Derived>
+  [[nodiscard]] static Quaternion from_eigen(const Eigen::QuaternionBase<Derived>& q) {
+    return Quaternion(q);
+  }
   /// To an Eigen quaternion with the same components.
   [[nodiscard]] Eigen::Quaternion<T> to_eigen() const {
     return Eigen::Quaternion<T>(c_[3], c_[0], c_[1], c_[2]);
@@ -130,7 +150,7 @@ class Quaternion {
     T n2{};
     if (detail::plain_squared_norm(c_, n2)) return conjugate() / n2;
     const T m = detail::max_abs(c_);
-    if (m == T(0)) return detail::nan_quaternion<T>();
+    if (math::detail::exactly_equal(m, T(0))) return detail::nan_quaternion<T>();
     if (math::detail::is_nan(m)) return {m, m, m, m};
     // q^-1 = conj(q/m) / |q/m|^2 / m, each step in range.
     const Quaternion s = *this / m;
@@ -219,7 +239,9 @@ class Quaternion {
   /// Exact component-wise equality (q and -q differ; NaN != NaN).
   HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Quaternion& a,
                                                         const Quaternion& b) noexcept {
-    return a.c_[0] == b.c_[0] && a.c_[1] == b.c_[1] && a.c_[2] == b.c_[2] && a.c_[3] == b.c_[3];
+    using math::detail::exactly_equal;
+    return exactly_equal(a.c_[0], b.c_[0]) && exactly_equal(a.c_[1], b.c_[1]) &&
+           exactly_equal(a.c_[2], b.c_[2]) && exactly_equal(a.c_[3], b.c_[3]);
   }
 
  private:
@@ -282,7 +304,7 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> exp(const Quaternion<T>& q) noexcep
   if constexpr (math::StandardFloat<T>) {
     // A real quaternion: e^w itself, correctly rounded as math::exp (in constant
     // evaluation too, where the two half-steps below could overflow on the way).
-    if (n == T(0)) return {math::exp(q.w()), T(0), T(0), T(0)};
+    if (math::detail::exactly_equal(n, T(0))) return {math::exp(q.w()), T(0), T(0), T(0)};
   }
   // e^w applied as e^(w/2) twice, so that a component stays finite when its value is
   // (e^w alone overflows for w > ln max, where e^w cos|v| may still fit), and zero
@@ -290,7 +312,7 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> exp(const Quaternion<T>& q) noexcep
   const T eh = math::exp(q.w() / T(2));
   auto scale = [eh](T c) -> T {
     if constexpr (math::StandardFloat<T>) {
-      if (c == T(0)) return c;
+      if (math::detail::exactly_equal(c, T(0))) return c;
     }
     return (c * eh) * eh;  // autodiff: a zero component still has the derivative e^w dc
   };
@@ -318,9 +340,10 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> log(const Quaternion<T>& q) noexcep
   const T lr = math::log(r);
   const Vector3<T> v = q.vec();
   const T n = v.norm();
-  if (n == T(0)) {
+  if (math::detail::exactly_equal(n, T(0))) {
     if (q.w() < T(0)) return {lr, math::constants<T>::pi(), T(0), T(0)};
-    if (q.w() == T(0)) return {lr, T(0), T(0), T(0)};  // zero: (-inf, 0, 0, 0)
+    if (math::detail::exactly_equal(q.w(), T(0)))
+      return {lr, T(0), T(0), T(0)};  // zero: (-inf, 0, 0, 0)
     // For w > 0 the factor's limit 1 / w: zero (+0: the sum with the zero vector), with
     // the right derivative for autodiff (v / w, not v * (1 / w), which is 0 * inf for
     // subnormal w).

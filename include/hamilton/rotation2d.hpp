@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/rotation2d.hpp - Rotation2D<T>, a plane rotation as a unit complex number.
 //
 // z = cos(theta) + i sin(theta) rotates the point p = x + iy to z p; composition is the
@@ -6,6 +7,7 @@
 #define HAMILTON_ROTATION2D_HPP
 
 #include <limits>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
@@ -23,6 +25,17 @@ class Rotation2D {
   using Scalar = T;  ///< The scalar type.
 
   constexpr Rotation2D() noexcept = default;
+  /// The same rotation in scalar U: the components converted with static_cast and
+  /// normalised again in U (from_complex); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D<U> cast() const noexcept {
+    return Rotation2D<U>(*this);
+  }
+  /// From a rotation of another scalar, as cast<T>() (explicit).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Rotation2D(const Rotation2D<U>& o) noexcept
+      : Rotation2D(from_complex(static_cast<T>(o.real()), static_cast<T>(o.imag()))) {}
   /// The identity rotation (angle 0).
   HAMILTON_HOST_DEVICE static constexpr Rotation2D identity() noexcept { return {}; }
   /// The rotation by `angle` radians (counter-clockwise).
@@ -38,8 +51,8 @@ class Rotation2D {
       return Rotation2D(nan, nan);
     }
     const T m = math::abs(re) > math::abs(im) ? math::abs(re) : math::abs(im);
-    if (m == T(0)) return {};
-    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
+    if (math::detail::exactly_equal(m, T(0))) return {};
+    if (math::detail::is_nan(m) || math::detail::exactly_equal(m, math::constants<T>::infinity())) {
       const T nan = math::constants<T>::quiet_nan();
       return Rotation2D(nan, nan);
     }
@@ -65,6 +78,10 @@ class Rotation2D {
 
   /// From Eigen's Rotation2D (an angle).
   explicit Rotation2D(const Eigen::Rotation2D<T>& r) : Rotation2D(from_angle(r.angle())) {}
+  /// From Eigen's Rotation2D, as the explicit constructor.
+  [[nodiscard]] static Rotation2D from_eigen(const Eigen::Rotation2D<T>& r) {
+    return Rotation2D(r);
+  }
   /// To Eigen's Rotation2D, by angle().
   [[nodiscard]] Eigen::Rotation2D<T> to_eigen() const { return Eigen::Rotation2D<T>(angle()); }
 
@@ -99,6 +116,11 @@ class Rotation2D {
                                                              const Rotation2D& b) noexcept {
     return Rotation2D(a.c_[0] * b.c_[0] - a.c_[1] * b.c_[1], a.c_[0] * b.c_[1] + a.c_[1] * b.c_[0]);
   }
+  /// The rotation applied to a point: r.rotate(p).
+  HAMILTON_HOST_DEVICE friend constexpr Vector2<T> act(const Rotation2D& r,
+                                                       const Vector2<T>& p) noexcept {
+    return r.rotate(p);
+  }
   /// Rotates p: r.rotate(p).
   HAMILTON_HOST_DEVICE friend constexpr Vector2<T> operator*(const Rotation2D& r,
                                                              const Vector2<T>& p) noexcept {
@@ -120,9 +142,10 @@ class Rotation2D {
 /// exactly opposite a (angle pi) the arc is the counter-clockwise one.
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Rotation2D<T> interpolate(const Rotation2D<T>& a,
-                                                         const Rotation2D<T>& b, T t) noexcept {
-  if (t == T(0)) return a;
-  if (t == T(1)) return b;
+                                                         const Rotation2D<T>& b,
+                                                         std::type_identity_t<T> t) noexcept {
+  if (math::detail::exactly_equal(t, T(0))) return a;
+  if (math::detail::exactly_equal(t, T(1))) return b;
   return a * Rotation2D<T>::from_angle(t * (a.inverse() * b).angle());
 }
 

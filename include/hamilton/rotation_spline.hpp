@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/rotation_spline.hpp - RotationSpline: interpolation of rotations at given times
 // with continuous angular rate and angular acceleration (C^2).
 //
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "hamilton/config.hpp"
+#include "hamilton/detail/containers.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
 #include "hamilton/orthonormalize.hpp"  // detail::inverse3
@@ -73,20 +75,16 @@ class RotationSpline {
 
   /// The spline through rotations[i] at times[i] (copied); solves for the knot rates.
   RotationSpline(std::span<const T> times, std::span<const UnitQuaternion<T>> rotations) {
-    HAMILTON_ASSERT(times.size() == rotations.size(), "RotationSpline: as many times as rotations");
-    bool ok = times.size() == rotations.size();
-    for (std::size_t i = 0; ok && i < times.size(); ++i) {
-      // Finite, increasing, and with finite differences (t_0 = -max, t_1 = max is not).
-      ok = math::abs(times[i]) <= math::constants<T>::max() &&
-           (i == 0 ||
-            (times[i - 1] < times[i] && times[i] - times[i - 1] <= math::constants<T>::max()));
-    }
-    HAMILTON_ASSERT(ok, "RotationSpline: times must be finite and strictly increasing");
-    valid_ = ok;
-    if (!ok) return;
-    times_.assign(times.begin(), times.end());
-    rotations_.assign(rotations.begin(), rotations.end());
-    solve();
+    init(times, rotations);
+  }
+  /// The spline through rotations[i] at times[i] for any container of rotations
+  /// (docs/reference.md, "Containers": contiguous ranges of UnitQuaternion or
+  /// Eigen::Quaternion, taken as unit as stored, or Eigen matrices of 4 rows x, y, z, w),
+  /// copied once into the spline: the same spline as from a span of the same values.
+  template <class R>
+  requires detail::Rotations<const R> && std::is_same_v<detail::container_scalar_t<R>, T>
+  RotationSpline(std::span<const T> times, const R& rotations) {
+    init(times, detail::view_of(rotations));
   }
 
   /// Whether the times were valid (see the class comment).
@@ -133,6 +131,27 @@ class RotationSpline {
   [[nodiscard]] int iterations() const noexcept { return iterations_; }
 
  private:
+  // Validates the times, copies the knots from a view of rotations (a span, or
+  // detail::view_of of a container) and solves.
+  template <class V>
+  void init(std::span<const T> times, const V& rotations) {
+    HAMILTON_ASSERT(times.size() == rotations.size(), "RotationSpline: as many times as rotations");
+    bool ok = times.size() == rotations.size();
+    for (std::size_t i = 0; ok && i < times.size(); ++i) {
+      // Finite, increasing, and with finite differences (t_0 = -max, t_1 = max is not).
+      ok = math::abs(times[i]) <= math::constants<T>::max() &&
+           (i == 0 ||
+            (times[i - 1] < times[i] && times[i] - times[i - 1] <= math::constants<T>::max()));
+    }
+    HAMILTON_ASSERT(ok, "RotationSpline: times must be finite and strictly increasing");
+    valid_ = ok;
+    if (!ok) return;
+    times_.assign(times.begin(), times.end());
+    rotations_.reserve(rotations.size());
+    for (std::size_t i = 0; i < rotations.size(); ++i) rotations_.push_back(rotations[i]);
+    solve();
+  }
+
   static Vector3<T> nan3() noexcept {
     const T n = math::constants<T>::quiet_nan();
     return {n, n, n};
@@ -240,6 +259,12 @@ class RotationSpline {
   bool valid_ = true;
   int iterations_ = 0;
 };
+
+/// The scalar from the rotations: RotationSpline spline(times, rotations) for any container
+/// of rotations, with times convertible to std::span<const T>.
+template <class Times, class R>
+requires detail::Rotations<const R> RotationSpline(const Times&, const R&)
+->RotationSpline<detail::container_scalar_t<R>>;
 
 }  // namespace hamilton
 

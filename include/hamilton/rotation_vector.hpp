@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/rotation_vector.hpp - rotation vectors (axis times angle): the exponential and
 // logarithm maps between so(3) and unit quaternions.
 //
@@ -50,6 +51,14 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> from_rotation_vector(
   return UnitQuaternion<T>::unchecked(Quaternion<T>{c, v * factor});
 }
 
+/// from_rotation_vector of an Eigen 3-vector expression (v; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto from_rotation_vector(const E& v) noexcept {
+  return from_rotation_vector(Vector3(v));
+}
+
 /// The rotation vector axis * angle with angle in [0, pi]: for w < 0 the equivalent -q
 /// is used, so the short vector is returned. The identity gives the zero vector.
 template <class T>
@@ -60,7 +69,8 @@ template <class T>
   const T n = v.norm();
   // At n = 0 the factor's limit 2 / w (w = 1 there): the zero vector, and the right
   // derivative for autodiff scalars (|v| itself has none at 0).
-  if (n == T(0)) return v * (T(2) / w) + Vector3<T>{};  // + 0: no -0 components
+  if (math::detail::exactly_equal(n, T(0)))
+    return v * (T(2) / w) + Vector3<T>{};  // + 0: no -0 components
   // 2 atan2(n, w) / n, well conditioned for every n > 0 (no cancellation).
   return v * (T(2) * math::atan2(n, w) / n);
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/scalar.hpp - the scalars hamilton's templates take, and their traits.
 //
 // Every class template of hamilton is constrained by hamilton::Real: float, double,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/se3.hpp - the calculus of the rigid-motion group SE(3) on Transform: twists,
 // Exp and Log, the right and left Jacobians and their inverses, the adjoint, plus and minus
 // with their Jacobians; and pose interpolation (screw motion and decoupled).
@@ -9,6 +10,7 @@
 #define HAMILTON_SE3_HPP
 
 #include <cstddef>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -30,6 +32,19 @@ class Matrix {
   using Scalar = T;                                    ///< The entry type.
   using EigenType = Eigen::Matrix<T, int(R), int(C)>;  ///< The Eigen matrix of this shape.
   constexpr Matrix() noexcept = default;
+  /// The same matrix in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix<U, R, C> cast() const noexcept {
+    return Matrix<U, R, C>(*this);
+  }
+  /// From a Matrix of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Matrix(const Matrix<U, R, C>& o) noexcept {
+    for (std::size_t i = 0; i < R * C; ++i) m_[i] = static_cast<T>(o.data()[i]);
+  }
   /// The identity (square matrices only).
   HAMILTON_HOST_DEVICE static constexpr Matrix identity() noexcept requires(R == C) {
     Matrix m;
@@ -50,6 +65,10 @@ class Matrix {
   operator EigenType() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
   }
+  /// From an Eigen R x C expression of scalar T (the converting constructor's named form).
+  template <class Derived>
+  requires EigenShape<Derived, T, int(R), int(C)>
+  [[nodiscard]] static Matrix from_eigen(const Eigen::MatrixBase<Derived>& e) { return Matrix(e); }
   /// The same entries as an Eigen matrix.
   [[nodiscard]] EigenType to_eigen() const {
     EigenType m;
@@ -94,6 +113,14 @@ class Matrix {
       for (std::size_t c = 0; c < C; ++c) t(c, r) = (*this)(r, c);
     }
     return t;
+  }
+  /// Times an Eigen matrix expression of C rows and scalar T (a 6-vector for a Matrix6, a
+  /// Matrix6X, ...): Eigen's product, evaluated, as an Eigen matrix.
+  template <class Derived>
+  requires(Derived::RowsAtCompileTime == int(C) &&
+           std::is_same_v<typename Derived::Scalar, T>) friend auto
+  operator*(const Matrix& a, const Eigen::MatrixBase<Derived>& b) {
+    return (a.to_eigen() * b.derived()).eval();
   }
   /// Matrix product.
   template <std::size_t K>
@@ -148,6 +175,24 @@ struct Twist {
   using Scalar = T;      ///< The scalar type.
   Vector3<T> linear{};   ///< rho
   Vector3<T> angular{};  ///< theta
+
+  /// The zero twist.
+  constexpr Twist() noexcept = default;
+  /// (linear, angular) = (rho, theta).
+  HAMILTON_HOST_DEVICE constexpr Twist(const Vector3<T>& rho, const Vector3<T>& theta) noexcept
+      : linear(rho), angular(theta) {}
+  /// From a twist of another scalar, each component converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Twist(const Twist<U>& o) noexcept
+      : linear(o.linear), angular(o.angular) {}
+
+  /// The same twist in scalar U, each component converted with static_cast.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Twist<U> cast() const noexcept {
+    return Twist<U>(*this);
+  }
 
   /// From an Eigen 6-vector [linear; angular].
   template <class Derived>
@@ -252,6 +297,13 @@ template <class T>
   return {so3::exp(xi.angular), so3::left_jacobian(xi.angular) * xi.linear};
 }
 
+/// exp of an Eigen 6-vector expression [linear; angular] (the scalar is deduced from it).
+template <class E>
+requires EigenFixed<E, 6, 1>
+[[nodiscard]] auto exp(const E& xi) noexcept {
+  return exp(Twist<typename E::Scalar>::from_eigen(xi));
+}
+
 /// Log(R, t) = (Jl(theta)^-1 t, theta), theta = Log(R) in the ball |theta| <= pi.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Twist<T> log(const Transform<T>& x) noexcept {
@@ -274,6 +326,13 @@ template <class T>
                        detail::q_block(xi.linear, xi.angular, k));
 }
 
+/// left_jacobian of an Eigen 6-vector expression [linear; angular] (the scalar is deduced from it).
+template <class E>
+requires EigenFixed<E, 6, 1>
+[[nodiscard]] auto left_jacobian(const E& xi) noexcept {
+  return left_jacobian(Twist<typename E::Scalar>::from_eigen(xi));
+}
+
 /// The right Jacobian Jr(xi) = Jl(-xi).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix6<T> right_jacobian(
@@ -281,6 +340,14 @@ template <class T>
   const auto k = so3::detail::se3_coefficients<false>(xi.angular.squared_norm());
   return detail::upper(so3::detail::combine(k.sinc, -k.a, k.b, xi.angular),
                        detail::q_block(-xi.linear, -xi.angular, k));
+}
+
+/// right_jacobian of an Eigen 6-vector expression [linear; angular] (the scalar is deduced from
+/// it).
+template <class E>
+requires EigenFixed<E, 6, 1>
+[[nodiscard]] auto right_jacobian(const E& xi) noexcept {
+  return right_jacobian(Twist<typename E::Scalar>::from_eigen(xi));
 }
 
 /// Jl(xi)^-1 = [Jl^-1, -Jl^-1 Q Jl^-1; 0, Jl^-1]; defined for |theta| < 2 pi.
@@ -292,6 +359,14 @@ template <class T>
   return detail::upper(ji, -(ji * detail::q_block(xi.linear, xi.angular, k) * ji));
 }
 
+/// left_jacobian_inverse of an Eigen 6-vector expression [linear; angular] (the scalar is deduced
+/// from it).
+template <class E>
+requires EigenFixed<E, 6, 1>
+[[nodiscard]] auto left_jacobian_inverse(const E& xi) noexcept {
+  return left_jacobian_inverse(Twist<typename E::Scalar>::from_eigen(xi));
+}
+
 /// Jr(xi)^-1 = Jl(-xi)^-1; defined for |theta| < 2 pi.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix6<T> right_jacobian_inverse(
@@ -301,11 +376,26 @@ template <class T>
   return detail::upper(ji, -(ji * detail::q_block(-xi.linear, -xi.angular, k) * ji));
 }
 
+/// right_jacobian_inverse of an Eigen 6-vector expression [linear; angular] (the scalar is deduced
+/// from it).
+template <class E>
+requires EigenFixed<E, 6, 1>
+[[nodiscard]] auto right_jacobian_inverse(const E& xi) noexcept {
+  return right_jacobian_inverse(Twist<typename E::Scalar>::from_eigen(xi));
+}
+
 /// X (+) xi = X Exp(xi).
 template <class T>
-[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> plus(const Transform<T>& x,
-                                                               const Twist<T>& xi) noexcept {
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> plus(
+    const Transform<T>& x, const std::type_identity_t<Twist<T>>& xi) noexcept {
   return x * exp(xi);
+}
+
+/// plus with an Eigen 6-vector expression [linear; angular] as the twist.
+template <class T, class E>
+requires EigenShape<E, T, 6, 1>
+[[nodiscard]] auto plus(const Transform<T>& x, const Eigen::MatrixBase<E>& xi) noexcept {
+  return plus(x, Twist<T>::from_eigen(xi));
 }
 
 /// a (-) b = Log(b^-1 a).
@@ -343,9 +433,16 @@ struct ActJacobians {
 /// The Jacobians of plus(x, xi).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr PlusJacobians<T> plus_jacobians(
-    const Transform<T>& x, const Twist<T>& xi) noexcept {
+    const Transform<T>& x, const std::type_identity_t<Twist<T>>& xi) noexcept {
   static_cast<void>(x);
   return {adjoint(exp(xi).inverse()), right_jacobian(xi)};
+}
+
+/// plus_jacobians with an Eigen 6-vector expression [linear; angular] as the twist.
+template <class T, class E>
+requires EigenShape<E, T, 6, 1>
+[[nodiscard]] auto plus_jacobians(const Transform<T>& x, const Eigen::MatrixBase<E>& xi) noexcept {
+  return plus_jacobians(x, Twist<T>::from_eigen(xi));
 }
 
 /// The Jacobians of minus(a, b), at xi = minus(a, b).
@@ -374,7 +471,7 @@ template <class T>
 /// The Jacobians of x * p.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr ActJacobians<T> act_jacobians(
-    const Transform<T>& x, const Vector3<T>& p) noexcept {
+    const Transform<T>& x, const std::type_identity_t<Vector3<T>>& p) noexcept {
   const Matrix3<T> r = x.rotation().to_matrix();
   Matrix3x6<T> j;
   j.set_block(0, 0, r);
@@ -389,9 +486,8 @@ namespace hamilton {
 /// The screw motion from a (t = 0) to b (t = 1): a Exp(t Log(a^-1 b)), constant linear and
 /// angular velocity in a's moving frame; the shorter rotation (angle <= pi).
 template <class T>
-[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> interpolate(const Transform<T>& a,
-                                                                      const Transform<T>& b,
-                                                                      T t) noexcept {
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> interpolate(
+    const Transform<T>& a, const Transform<T>& b, std::type_identity_t<T> t) noexcept {
   return a * se3::exp(se3::minus(b, a) * t);
 }
 
@@ -399,7 +495,7 @@ template <class T>
 /// translations (the translation moves on a straight line, unlike interpolate's helix).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> interpolate_decoupled(
-    const Transform<T>& a, const Transform<T>& b, T t) noexcept {
+    const Transform<T>& a, const Transform<T>& b, std::type_identity_t<T> t) noexcept {
   return {slerp(a.rotation(), b.rotation(), t),
           a.translation() + (b.translation() - a.translation()) * t};
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/so3.hpp - the calculus of the rotation group SO(3) on unit quaternions: hat and
 // vee, Exp and Log, the right and left Jacobians and their inverses, the adjoint, plus and
 // minus, and the Jacobians of plus, minus, composition, inversion and action.
@@ -19,6 +20,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "hamilton/math.hpp"
 #include "hamilton/matrix3.hpp"
@@ -35,6 +37,12 @@ template <class T>
   return {T(0), -v[2], v[1], v[2], T(0), -v[0], -v[1], v[0], T(0)};
 }
 
+/// hat of an Eigen 3-vector expression (v; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto hat(const E& v) noexcept { return hat(Vector3(v)); }
+
 /// The vector of the skew-symmetric part of m, (m - m^T) / 2: vee(hat(v)) == v exactly, and
 /// for any m the vector whose hat is nearest to m (Frobenius norm).
 template <class T>
@@ -42,11 +50,23 @@ template <class T>
   return {(m(2, 1) - m(1, 2)) / T(2), (m(0, 2) - m(2, 0)) / T(2), (m(1, 0) - m(0, 1)) / T(2)};
 }
 
+/// vee of an Eigen 3x3 expression (m; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires EigenFixed<E, 3, 3>
+[[nodiscard]] auto vee(const E& m) noexcept { return vee(Matrix3(m)); }
+
 /// Exp: the rotation by |tau| about tau / |tau| (from_rotation_vector).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> exp(const Vector3<T>& tau) noexcept {
   return from_rotation_vector(tau);
 }
+
+/// exp of an Eigen 3-vector expression (tau; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto exp(const E& tau) noexcept { return exp(Vector3(tau)); }
 
 /// Log: the rotation vector with |tau| in [0, pi] (to_rotation_vector).
 template <class T>
@@ -249,6 +269,12 @@ template <class T>
   return detail::combine(k.sinc, -k.a, k.b, tau);
 }
 
+/// right_jacobian of an Eigen 3-vector expression (tau; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto right_jacobian(const E& tau) noexcept { return right_jacobian(Vector3(tau)); }
+
 /// The left Jacobian Jl(tau) = Jr(-tau) = Jr(tau)^T:
 /// Exp(tau + d) = Exp(Jl d + O(|d|^2)) Exp(tau).
 template <class T>
@@ -257,6 +283,12 @@ template <class T>
   const auto k = detail::coefficients(tau.squared_norm());
   return detail::combine(k.sinc, k.a, k.b, tau);
 }
+
+/// left_jacobian of an Eigen 3-vector expression (tau; the scalar is deduced from it, and an
+/// expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto left_jacobian(const E& tau) noexcept { return left_jacobian(Vector3(tau)); }
 
 /// Jr(tau)^-1 = I + [tau]x / 2 + (1/t^2 - (1 + cos t)/(2 t sin t)) [tau]x^2;
 /// defined for |tau| < 2 pi, where Jr is invertible.
@@ -267,12 +299,28 @@ template <class T>
   return detail::combine(k.d, T(0.5), k.c, tau);
 }
 
+/// right_jacobian_inverse of an Eigen 3-vector expression (tau; the scalar is deduced from it, and
+/// an expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto right_jacobian_inverse(const E& tau) noexcept {
+  return right_jacobian_inverse(Vector3(tau));
+}
+
 /// Jl(tau)^-1 = Jr(-tau)^-1; defined for |tau| < 2 pi.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> left_jacobian_inverse(
     const Vector3<T>& tau) noexcept {
   const auto k = detail::inverse_coefficients(tau.squared_norm());
   return detail::combine(k.d, T(-0.5), k.c, tau);
+}
+
+/// left_jacobian_inverse of an Eigen 3-vector expression (tau; the scalar is deduced from it, and
+/// an expression is evaluated once).
+template <class E>
+requires hamilton::detail::EigenVector3Args<E>
+[[nodiscard]] auto left_jacobian_inverse(const E& tau) noexcept {
+  return left_jacobian_inverse(Vector3(tau));
 }
 
 /// The adjoint Ad(q) = R(q): Exp(Ad(q) tau) = q Exp(tau) q^-1.
@@ -285,7 +333,7 @@ template <class T>
 /// q (+) tau = q Exp(tau).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> plus(
-    const UnitQuaternion<T>& q, const Vector3<T>& tau) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& tau) noexcept {
   return q * exp(tau);
 }
 
@@ -324,7 +372,7 @@ struct ActJacobians {
 /// The Jacobians of plus(q, tau).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr PlusJacobians<T> plus_jacobians(
-    const UnitQuaternion<T>& q, const Vector3<T>& tau) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& tau) noexcept {
   static_cast<void>(q);  // the Jacobians of right plus do not depend on q
   return {exp(tau).to_matrix().transpose(), right_jacobian(tau)};
 }
@@ -355,7 +403,7 @@ template <class T>
 /// The Jacobians of q * p.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr ActJacobians<T> act_jacobians(
-    const UnitQuaternion<T>& q, const Vector3<T>& p) noexcept {
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& p) noexcept {
   const Matrix3<T> r = q.to_matrix();
   return {-(r * hat(p)), r};
 }

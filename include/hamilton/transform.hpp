@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: MIT
 // hamilton/transform.hpp - Transform<T>, a rigid motion p -> R p + t, and Matrix4<T>, the
 // literal 4x4 matrix its homogeneous form is given as.
 #ifndef HAMILTON_TRANSFORM_HPP
 #define HAMILTON_TRANSFORM_HPP
 
 #include <cstddef>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
@@ -21,6 +23,19 @@ class Matrix4 {
  public:
   using Scalar = T;  ///< The entry type.
   constexpr Matrix4() noexcept = default;
+  /// The same matrix in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix4<U> cast() const noexcept {
+    return Matrix4<U>(*this);
+  }
+  /// From a Matrix4 of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Matrix4(const Matrix4<U>& o) noexcept {
+    for (std::size_t i = 0; i < 16; ++i) m_[i] = static_cast<T>(o.data()[i]);
+  }
   /// The identity matrix.
   HAMILTON_HOST_DEVICE static constexpr Matrix4 identity() noexcept {
     Matrix4 m;
@@ -40,6 +55,12 @@ class Matrix4 {
   /// To an Eigen 4x4 matrix (implicit).
   operator Eigen::Matrix<T, 4, 4>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
+  }
+  /// From an Eigen 4x4 expression of scalar T (the converting constructor's named form).
+  template <class Derived>
+  requires EigenShape<Derived, T, 4, 4>
+  [[nodiscard]] static Matrix4 from_eigen(const Eigen::MatrixBase<Derived>& e) {
+    return Matrix4(e);
   }
   /// The same entries as an Eigen 4x4 matrix.
   [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
@@ -92,6 +113,17 @@ class Transform {
   using Scalar = T;  ///< The scalar type.
 
   constexpr Transform() noexcept = default;
+  /// The same motion in scalar U: the rotation as UnitQuaternion::cast (normalised again
+  /// in U), the translation converted with static_cast; cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<U> cast() const noexcept {
+    return Transform<U>(*this);
+  }
+  /// From a motion of another scalar, as cast<T>() (explicit).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Transform(const Transform<U>& o) noexcept
+      : r_(o.rotation()), t_(o.translation()) {}
   /// p -> rotation p + translation.
   HAMILTON_HOST_DEVICE constexpr Transform(const UnitQuaternion<T>& rotation,
                                            const Vector3<T>& translation) noexcept
@@ -111,13 +143,23 @@ class Transform {
   explicit Transform(const Eigen::Transform<T, 3, Eigen::Isometry>& iso)
       : Transform(UnitQuaternion<T>::from_matrix(Matrix3<T>(iso.linear())),
                   Vector3<T>(iso.translation())) {}
+  /// From an Eigen isometry (its linear part through from_matrix), as the explicit
+  /// constructor.
+  [[nodiscard]] static Transform from_eigen(const Eigen::Transform<T, 3, Eigen::Isometry>& iso) {
+    return Transform(iso);
+  }
   /// To an Eigen isometry: linear part the rotation's to_matrix(), the same translation.
-  [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> to_isometry() const {
+  [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> to_eigen() const {
     Eigen::Transform<T, 3, Eigen::Isometry> iso =
         Eigen::Transform<T, 3, Eigen::Isometry>::Identity();
     iso.linear() = r_.to_matrix().to_eigen();
     iso.translation() = t_.to_eigen();
     return iso;
+  }
+  /// Deprecated: to_eigen().
+  [[deprecated("use to_eigen()")]] [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry>
+  to_isometry() const {
+    return to_eigen();
   }
 
   /// The rotation R.
@@ -129,10 +171,10 @@ class Transform {
     return t_;
   }
 
-  /// R p + t.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_point(
-      const Vector3<T>& p) const noexcept {
-    return r_.rotate(p) + t_;
+  /// Deprecated: act(x, p), or x * p.
+  [[deprecated("use act(x, p) or x * p")]] [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T>
+  apply_to_point(const Vector3<T>& p) const noexcept {
+    return act(*this, p);
   }
   /// R d: directions (differences of points) are not translated.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> apply_to_direction(
@@ -160,10 +202,27 @@ class Transform {
                                                             const Transform& b) noexcept {
     return {a.r_ * b.r_, a.r_.rotate(b.t_) + a.t_};
   }
-  /// Applies the transform to a point.
-  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Transform& a,
+  /// The motion applied to a point: R p + t.
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> act(const Transform& x,
+                                                       const Vector3<T>& p) noexcept {
+    return x.r_.rotate(p) + x.t_;
+  }
+  /// act(x, p) of an Eigen 3-vector expression, as an Eigen vector.
+  template <class Derived>
+  requires EigenVector3<Derived, T>
+  friend Eigen::Matrix<T, 3, 1> act(const Transform& x, const Eigen::MatrixBase<Derived>& p) {
+    return act(x, Vector3<T>(p)).to_eigen();
+  }
+  /// Applies the transform to a point: act(x, p).
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const Transform& x,
                                                              const Vector3<T>& p) noexcept {
-    return a.apply_to_point(p);
+    return act(x, p);
+  }
+  /// act(x, p) of an Eigen 3-vector expression, as an Eigen vector.
+  template <class Derived>
+  requires EigenVector3<Derived, T>
+  friend Eigen::Matrix<T, 3, 1> operator*(const Transform& x, const Eigen::MatrixBase<Derived>& p) {
+    return act(x, p);
   }
   /// Exact component-wise equality of rotation and translation (the rotations q and -q compare
   /// unequal).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/unit_quaternion.hpp - UnitQuaternion<T>, a rotation of 3-space.
 //
 // Active rotations in right-handed frames: q rotates a point p as p' = q (0, p) conj(q),
@@ -37,6 +38,19 @@ class UnitQuaternion {
 
   /// The identity rotation 1 + 0i + 0j + 0k.
   constexpr UnitQuaternion() noexcept = default;
+  /// The same rotation in scalar U: the components converted with static_cast and
+  /// normalised again in U, so that the result is unit to U's rounding (a float rotation
+  /// widened to double is unit to float's rounding only, before the normalisation);
+  /// cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<U> cast() const noexcept {
+    return UnitQuaternion<U>(*this);
+  }
+  /// From a rotation of another scalar, as cast<T>() (explicit).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit UnitQuaternion(const UnitQuaternion<U>& o) noexcept
+      : q_(Quaternion<T>(o.quaternion()).normalized()) {}
   /// The identity rotation.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion identity() noexcept { return {}; }
   /// q / |q| as a rotation (Quaternion::normalized): the zero quaternion gives the
@@ -65,6 +79,34 @@ class UnitQuaternion {
   /// Wraps q without normalising. Precondition (not checked): |q| = 1 to rounding.
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion unchecked(const Quaternion<T>& q) noexcept {
     return UnitQuaternion(Adopt{}, q);
+  }
+  /// The rotation stored as four T at `xyzw`, in the order x, y, z, w, wrapped as they are
+  /// (no normalisation, as unchecked()). This is hamilton's storage order and Eigen's:
+  /// Eigen::Map<const Eigen::Quaternion<T>>(xyzw) reads the same buffer as the same
+  /// quaternion. It is not the order of Ceres' ceres/rotation.h or ceres::QuaternionManifold,
+  /// which are w first. Precondition (not checked): the four have norm 1 to rounding, as a
+  /// Ceres parameter block kept unit by UnitQuaternionManifold and a buffer written by
+  /// to_storage() have. For components read from outside, from_xyzw normalises them and
+  /// checked_from_xyzw (hamilton/checked.hpp) says whether they are a rotation.
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_storage(const T* xyzw) noexcept {
+    return UnitQuaternion(Adopt{}, Quaternion<T>{xyzw[3], xyzw[0], xyzw[1], xyzw[2]});
+  }
+  /// from_storage(xyzw.data()): the four components x, y, z, w of a span, wrapped as they are.
+  HAMILTON_HOST_DEVICE static constexpr UnitQuaternion from_storage(
+      std::span<const T, 4> xyzw) noexcept {
+    return from_storage(xyzw.data());
+  }
+  /// Writes the components to four T at `xyzw` in the order x, y, z, w (Eigen's order, read
+  /// back by from_storage() and by Eigen::Map<Eigen::Quaternion<T>>(xyzw)).
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* xyzw) const noexcept {
+    xyzw[0] = x();
+    xyzw[1] = y();
+    xyzw[2] = z();
+    xyzw[3] = w();
+  }
+  /// to_storage(xyzw.data()): writes x, y, z, w to a span of four.
+  HAMILTON_HOST_DEVICE constexpr void to_storage(std::span<T, 4> xyzw) const noexcept {
+    to_storage(xyzw.data());
   }
 
   /// The rotation by `angle` radians about `axis` (right-hand rule). The axis need not be
@@ -113,15 +155,16 @@ class UnitQuaternion {
     bool plain = true;
     if (std::is_constant_evaluated()) {
       const T m = detail::max_abs_entry(r);
-      plain = m == T(0) || detail::matrix_scale_is_safe(m * m);
+      plain = math::detail::exactly_equal(m, T(0)) || detail::matrix_scale_is_safe(m * m);
     }
     T n2 = plain ? detail::squared_frobenius(r) : T(0);
     if (!plain || !detail::matrix_scale_is_safe(n2)) {
       const T m = detail::max_abs_entry(r);
-      if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
+      if (math::detail::is_nan(m) ||
+          math::detail::exactly_equal(m, math::constants<T>::infinity())) {
         return unchecked(detail::nan_quaternion<T>());
       }
-      if (m == T(0)) return {};
+      if (math::detail::exactly_equal(m, T(0))) return {};
       for (std::size_t c = 0; c < 3; ++c) {
         for (std::size_t i = 0; i < 3; ++i) r(i, c) /= m;
       }
@@ -225,7 +268,9 @@ class UnitQuaternion {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion canonical() const noexcept {
     const T w = q_.w(), x = q_.x(), y = q_.y(), z = q_.z();
     bool flip = w < T(0);
-    if (w == T(0)) flip = x < T(0) || (x == T(0) && (y < T(0) || (y == T(0) && z < T(0))));
+    if (math::detail::exactly_equal(w, T(0)))
+      flip = x < T(0) || (math::detail::exactly_equal(x, T(0)) &&
+                          (y < T(0) || (math::detail::exactly_equal(y, T(0)) && z < T(0))));
     return flip ? -*this : *this;
   }
 
@@ -233,6 +278,12 @@ class UnitQuaternion {
   template <class Derived>
   explicit UnitQuaternion(const Eigen::QuaternionBase<Derived>& q)
       : UnitQuaternion(Quaternion<T>(q)) {}
+  /// From an Eigen quaternion (or a Map of one), normalised: the same as the explicit
+  /// constructor, the one way an Eigen quaternion becomes a rotation.
+  template <class Derived>
+  [[nodiscard]] static UnitQuaternion from_eigen(const Eigen::QuaternionBase<Derived>& q) {
+    return UnitQuaternion(q);
+  }
   /// To an Eigen quaternion with the same components (not renormalised).
   [[nodiscard]] Eigen::Quaternion<T> to_eigen() const { return q_.to_eigen(); }
   /// From an Eigen angle-axis pair (the axis is normalised here, as from_axis_angle does).
@@ -324,6 +375,17 @@ class UnitQuaternion {
   HAMILTON_HOST_DEVICE constexpr UnitQuaternion& operator*=(const UnitQuaternion& b) noexcept {
     return *this = *this * b;
   }
+  /// The rotation applied to a point: q.rotate(p).
+  HAMILTON_HOST_DEVICE friend constexpr Vector3<T> act(const UnitQuaternion& q,
+                                                       const Vector3<T>& p) noexcept {
+    return q.rotate(p);
+  }
+  /// act(q, p) of an Eigen 3-vector expression, as an Eigen vector.
+  template <class Derived>
+  requires EigenVector3<Derived, T>
+  friend Eigen::Matrix<T, 3, 1> act(const UnitQuaternion& q, const Eigen::MatrixBase<Derived>& p) {
+    return q.rotate(p);
+  }
   /// Rotates p: q.rotate(p).
   HAMILTON_HOST_DEVICE friend constexpr Vector3<T> operator*(const UnitQuaternion& q,
                                                              const Vector3<T>& p) noexcept {
@@ -392,7 +454,7 @@ HAMILTON_HOST_DEVICE constexpr T dot(const UnitQuaternion<T>& a,
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool is_same_rotation(
     const UnitQuaternion<T>& a, const UnitQuaternion<T>& b,
-    T tolerance = T(8) * math::constants<T>::epsilon()) noexcept {
+    std::type_identity_t<T> tolerance = T(8) * math::constants<T>::epsilon()) noexcept {
   return (a.conjugate() * b).angle() <= tolerance;
 }
 
@@ -409,8 +471,8 @@ struct SwingTwist {
 /// perpendicular to n) the twist is undefined and the identity is returned, so swing = q;
 /// a zero axis gives the same.
 template <class T>
-HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>& q,
-                                                         const Vector3<T>& axis) noexcept {
+HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(
+    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& axis) noexcept {
   const Vector3<T> n = axis.normalized();
   if (n == Vector3<T>{}) return {q, UnitQuaternion<T>{}};
   const Vector3<T> p = n * q.vec().dot(n);
@@ -427,11 +489,12 @@ HAMILTON_HOST_DEVICE constexpr SwingTwist<T> swing_twist(const UnitQuaternion<T>
 /// the axis is undefined) keeps its axis-free form: pow(1, t) = 1, pow(-1, t) =
 /// cos(t pi) + i sin(t pi), with the x axis as documented for axis().
 template <class T>
-HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> pow(const UnitQuaternion<T>& q, T t) noexcept {
+HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> pow(const UnitQuaternion<T>& q,
+                                                     std::type_identity_t<T> t) noexcept {
   const Vector3<T> v = q.vec();
   const T n = v.norm();
   const T theta = math::atan2(n, q.w());  // in [0, pi]
-  const Vector3<T> u = n == T(0) ? Vector3<T>::unit_x() : v / n;
+  const Vector3<T> u = math::detail::exactly_equal(n, T(0)) ? Vector3<T>::unit_x() : v / n;
   const auto sc = math::sin_cos(t * theta);
   return UnitQuaternion(Quaternion<T>{sc.cos, u * sc.sin});
 }

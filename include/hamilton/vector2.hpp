@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/vector2.hpp - Vector2<T> and Matrix2<T>, literal 2-D value types for
 // Rotation2D, converting to and from Eigen's fixed-size 2-vectors and 2x2 matrices.
 #ifndef HAMILTON_VECTOR2_HPP
@@ -21,6 +22,19 @@ class Vector2 {
  public:
   using Scalar = T;  ///< The component type.
   constexpr Vector2() noexcept = default;
+  /// The same vector in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector2<U> cast() const noexcept {
+    return Vector2<U>(*this);
+  }
+  /// From a Vector2 of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Vector2(const Vector2<U>& o) noexcept {
+    for (std::size_t i = 0; i < 2; ++i) v_[i] = static_cast<T>(o.data()[i]);
+  }
   /// (x, y).
   HAMILTON_HOST_DEVICE constexpr Vector2(T x, T y) noexcept : v_{x, y} {}
   /// From any Eigen 2x1 expression of scalar T (implicit; evaluated once).
@@ -35,6 +49,12 @@ class Vector2 {
   /// To an Eigen 2-vector (implicit).
   operator Eigen::Matrix<T, 2, 1>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
+  }
+  /// From an Eigen 2-vector expression of scalar T (the converting constructor's named form).
+  template <class Derived>
+  requires EigenShape<Derived, T, 2, 1>
+  [[nodiscard]] static Vector2 from_eigen(const Eigen::MatrixBase<Derived>& e) {
+    return Vector2(e);
   }
   /// The same components as an Eigen 2-vector.
   [[nodiscard]] Eigen::Matrix<T, 2, 1> to_eigen() const {
@@ -88,6 +108,19 @@ class Matrix2 {
  public:
   using Scalar = T;  ///< The entry type.
   constexpr Matrix2() noexcept = default;
+  /// The same matrix in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix2<U> cast() const noexcept {
+    return Matrix2<U>(*this);
+  }
+  /// From a Matrix2 of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Matrix2(const Matrix2<U>& o) noexcept {
+    for (std::size_t i = 0; i < 4; ++i) m_[i] = static_cast<T>(o.data()[i]);
+  }
   /// Entries in reading order: m00 m01 / m10 m11.
   HAMILTON_HOST_DEVICE constexpr Matrix2(T m00, T m01, T m10, T m11) noexcept
       : m_{m00, m10, m01, m11} {}
@@ -105,6 +138,12 @@ class Matrix2 {
   /// To an Eigen 2x2 matrix (implicit).
   operator Eigen::Matrix<T, 2, 2>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
+  }
+  /// From an Eigen 2x2 expression of scalar T (the converting constructor's named form).
+  template <class Derived>
+  requires EigenShape<Derived, T, 2, 2>
+  [[nodiscard]] static Matrix2 from_eigen(const Eigen::MatrixBase<Derived>& e) {
+    return Matrix2(e);
   }
   /// The same entries as an Eigen 2x2 matrix.
   [[nodiscard]] Eigen::Matrix<T, 2, 2> to_eigen() const {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/vector3.hpp - Vector3<T>, a literal 3-vector value type.
 //
 // Why not Eigen::Matrix<T,3,1>: Eigen 3.4's matrices are not literal types, so no
@@ -36,6 +37,19 @@ class Vector3 {
 
   /// The zero vector.
   constexpr Vector3() noexcept = default;
+  /// The same vector in scalar U, each entry converted with static_cast (as Eigen's
+  /// cast<U>()); cast<T>() is a copy.
+  template <Real U>
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<U> cast() const noexcept {
+    return Vector3<U>(*this);
+  }
+  /// From a Vector3 of another scalar, each entry converted with static_cast (explicit,
+  /// as cast<T>()).
+  template <Real U>
+  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
+      constexpr explicit Vector3(const Vector3<U>& o) noexcept {
+    for (std::size_t i = 0; i < 3; ++i) v_[i] = static_cast<T>(o.data()[i]);
+  }
   /// (x, y, z).
   HAMILTON_HOST_DEVICE constexpr Vector3(T x, T y, T z) noexcept : v_{x, y, z} {}
 
@@ -56,6 +70,12 @@ class Vector3 {
   /// To an Eigen column vector (implicit).
   operator Eigen::Matrix<T, 3, 1>() const {  // NOLINT(google-explicit-constructor)
     return to_eigen();
+  }
+  /// From an Eigen 3-vector expression of scalar T (the converting constructor's named form).
+  template <class Derived>
+  requires EigenShape<Derived, T, 3, 1>
+  [[nodiscard]] static Vector3 from_eigen(const Eigen::MatrixBase<Derived>& e) {
+    return Vector3(e);
   }
   /// The same components as an Eigen column vector.
   [[nodiscard]] Eigen::Matrix<T, 3, 1> to_eigen() const {
@@ -95,6 +115,19 @@ class Vector3 {
   HAMILTON_HOST_DEVICE constexpr T* data() noexcept { return v_; }
   /// Pointer to the storage x, y, z (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return v_; }
+  /// The vector stored as three T at `xyz`, in the order x, y, z (as
+  /// Eigen::Map<const Eigen::Matrix<T, 3, 1>>(xyz) reads them): for Ceres parameter blocks
+  /// and message buffers; the counterpart of UnitQuaternion::from_storage.
+  HAMILTON_HOST_DEVICE static constexpr Vector3 from_storage(const T* xyz) noexcept {
+    return {xyz[0], xyz[1], xyz[2]};
+  }
+  /// Writes the components to three T at `xyz` in the order x, y, z (read back by
+  /// from_storage() and by Eigen::Map<Eigen::Matrix<T, 3, 1>>(xyz)).
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* xyz) const noexcept {
+    xyz[0] = v_[0];
+    xyz[1] = v_[1];
+    xyz[2] = v_[2];
+  }
 
   /// The dot product x1 x2 + y1 y2 + z1 z2.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T dot(const Vector3& b) const noexcept {
@@ -195,7 +228,9 @@ class Vector3 {
   /// Exact component-wise equality (so NaN != NaN, and +0 == -0).
   HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Vector3& a,
                                                         const Vector3& b) noexcept {
-    return a.v_[0] == b.v_[0] && a.v_[1] == b.v_[1] && a.v_[2] == b.v_[2];
+    using math::detail::exactly_equal;
+    return exactly_equal(a.v_[0], b.v_[0]) && exactly_equal(a.v_[1], b.v_[1]) &&
+           exactly_equal(a.v_[2], b.v_[2]);
   }
 
  private:
@@ -210,6 +245,28 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) noexcept {
   return a.cross(b);
 }
+
+/// Vector3(e) of an Eigen 3-vector expression e is a Vector3 of e's scalar.
+template <class Derived>
+requires EigenFixed<Derived, 3, 1> Vector3(const Eigen::MatrixBase<Derived>&)
+->Vector3<typename Derived::Scalar>;
+
+namespace detail {
+template <class A>
+inline constexpr bool is_vector3 = false;
+template <class T>
+inline constexpr bool is_vector3<Vector3<T>> = true;
+
+template <class A, class... B>
+inline constexpr bool same_scalar = (std::is_same_v<typename A::Scalar, typename B::Scalar> && ...);
+
+// The arguments of a function's Eigen overload that stand for 3-vectors: each a Vector3 or an
+// Eigen 3-vector expression, all of one scalar, and at least one of them Eigen (calls with
+// hamilton vectors only go to the constexpr overload).
+template <class... A>
+concept EigenVector3Args = ((is_vector3<A> || EigenFixed<A, 3, 1>)&&...) &&
+                           !(is_vector3<A> && ...) && same_scalar<A...>;
+}  // namespace detail
 
 using Vector3f = Vector3<float>;
 using Vector3d = Vector3<double>;

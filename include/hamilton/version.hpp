@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/version.hpp - the library version, the single place it is written.
 // CMakeLists.txt reads these three lines, so keep their form.
 #ifndef HAMILTON_VERSION_HPP

@@ -17,7 +17,8 @@ if(HAMILTON_INSTALL)
 add_test(NAME consumer.install
   COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DPREFIX=${_staging}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/install_staging.cmake")
-set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP hamilton_staging)
+set_tests_properties(consumer.install PROPERTIES FIXTURES_SETUP hamilton_staging
+                     RESOURCE_LOCK hamilton_install_rules)
 
 # 2. find_package(hamilton 0.1 CONFIG REQUIRED) against the staged install.
 add_test(NAME consumer.find_package
@@ -71,4 +72,28 @@ if(HAMILTON_PKG_CONFIG)
 else()
   message(WARNING "pkg-config not found: the hamilton.pc consumer test is not registered")
 endif()
+endif()
+
+# 6. The Debian package (cmake/package.cmake): cpack -G DEB, its control fields and file
+#    list, then a consumer built against the extracted tree with find_package and with
+#    pkg-config (tests/consumer/check_deb.cmake). Needs dpkg-deb (Debian and Ubuntu).
+#    Installing it with dpkg is scripts/package-check's part (CI, as root).
+if(HAMILTON_INSTALL AND PROJECT_IS_TOP_LEVEL)
+  find_program(HAMILTON_DPKG_DEB dpkg-deb)
+  if(HAMILTON_DPKG_DEB)
+    add_test(NAME consumer.deb
+      COMMAND "${CMAKE_COMMAND}" "-DCPACK=${CMAKE_CPACK_COMMAND}" "-DDPKG_DEB=${HAMILTON_DPKG_DEB}"
+              "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DVERSION=${PROJECT_VERSION}"
+              "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb"
+              "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/find_package"
+              "-DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer.cpp"
+              "-DGENERATOR=${CMAKE_GENERATOR}" "-DCXX=${CMAKE_CXX_COMPILER}"
+              "-DPKG_CONFIG=${HAMILTON_PKG_CONFIG}"
+              -P "${CMAKE_CURRENT_SOURCE_DIR}/check_deb.cmake")
+    # cpack runs the install rules of this build tree, as consumer.install does.
+    set_tests_properties(consumer.deb PROPERTIES RESOURCE_LOCK hamilton_install_rules)
+    message(STATUS "hamilton: dpkg-deb found, the Debian package is tested (consumer.deb)")
+  else()
+    message(STATUS "hamilton: dpkg-deb not found, the Debian package test is skipped")
+  endif()
 endif()

@@ -40,6 +40,8 @@ template class hamilton::RotationSpline<float>;
 template class hamilton::RotationSpline<double>;
 template struct hamilton::Alignment<float>;
 template struct hamilton::Alignment<double>;
+template struct hamilton::Checked<hamilton::UnitQuaternion<float>>;
+template struct hamilton::Checked<hamilton::UnitQuaternion<double>>;
 
 namespace {
 
@@ -92,11 +94,11 @@ T use_lie_groups() {
                        angular_velocity_world(a, derivative_world(a, tau)) +
                        angular_velocity_body(a, k, T(0.1)) + se3::act_jacobians(x, tau).p * tau;
   const UnitDualQuaternion<T> d = UnitDualQuaternion<T>::from_transform(x);
-  const std::array<UnitDualQuaternion<T>, 2> ds{d, sclerp(d, d.inverse(), T(0.5))};
+  const std::array<UnitDualQuaternion<T>, 2> ds{d, interpolate(d, d.inverse(), T(0.5))};
   const std::array<T, 2> ws{T(1), T(2)};
   const UnitDualQuaternion<T> bl =
       blend(std::span<const UnitDualQuaternion<T>>(ds), std::span<const T>(ws));
-  return j(0, 0) + m(0, 0) + l[0] + w[0] + bl.apply(tau)[0] +
+  return j(0, 0) + m(0, 0) + l[0] + w[0] + act(bl, tau)[0] +
          UnitDualQuaternion<T>::from_matrix(d.to_matrix()).translation()[1];
 }
 

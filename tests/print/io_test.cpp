@@ -43,4 +43,11 @@ TEST_CASE("fmt::format applies the specification to every scalar", "[io][fmt]") 
   // Width and alignment apply per scalar too, and the result composes with other text.
   CHECK(fmt::format("q = {:>5}!", hamilton::Vector2<double>(1, 2)) == "q = (x=    1, y=    2)!");
 }
+
+TEST_CASE("fmt::format formats an enumeration's name as a string", "[io][fmt]") {
+  for (const auto& c :
+       print_test::enum_width_cases([](const auto& v) { return fmt::format("{:>10}", v); })) {
+    CHECK(c.got == c.expected);
+  }
+}
 #endif

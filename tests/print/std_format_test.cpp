@@ -26,6 +26,7 @@ int main() {
   };
   check(print_test::default_cases([](const auto& v) { return std::format("{}", v); }));
   check(print_test::precision_cases([](const auto& v) { return std::format("{:.3f}", v); }));
+  check(print_test::enum_width_cases([](const auto& v) { return std::format("{:>10}", v); }));
   check({{std::format("q = {:>5}!", hamilton::Vector2<double>(1, 2)), "q = (x=    1, y=    2)!"}});
   std::printf("std::format: %d of %d cases as expected\n", checked - failures, checked);
   return failures;

@@ -330,6 +330,57 @@ constexpr bool scipy_parity() {
 
 static_assert(scipy_parity<float>() && scipy_parity<double>() && scipy_parity<long double>());
 
+// Raw x, y, z, w (and x, y, z) storage: from_storage wraps as stored, to_storage writes the
+// same order back, both overloads.
+template <class T>
+constexpr bool raw_storage() {
+  using U = UnitQuaternion<T>;
+  const T raw[4] = {T(2), T(3), T(5), T(7)};  // distinct, so the order shows
+  const U a = U::from_storage(raw);
+  if (!(a.x() == 2 && a.y() == 3 && a.z() == 5 && a.w() == 7)) return false;
+  if (U::from_storage(std::span<const T, 4>(raw)) != a) return false;
+  const U q = U::from_axis_angle(Vector3<T>{T(1), T(2), T(2)}, T(0.75));
+  T buf[4] = {};
+  q.to_storage(buf);
+  if (!(buf[0] == q.x() && buf[1] == q.y() && buf[2] == q.z() && buf[3] == q.w())) return false;
+  std::array<T, 4> buf2{};
+  q.to_storage(buf2);
+  if (U::from_storage(buf) != q || U::from_storage(buf2) != q) return false;
+  const T xyz[3] = {T(2), T(3), T(5)};
+  const Vector3<T> v = Vector3<T>::from_storage(xyz);
+  if (v != Vector3<T>{T(2), T(3), T(5)}) return false;
+  T out[3] = {};
+  (v * T(0.1)).to_storage(out);
+  return Vector3<T>::from_storage(out) == v * T(0.1) && out[2] == v.z() * T(0.1);
+}
+
+static_assert(raw_storage<float>() && raw_storage<double>() && raw_storage<long double>());
+
+// Casts between scalars, and the non-deduced scalar parameters (issue 23).
+template <class T, class U>
+constexpr bool casts() {
+  const Vector3<T> v{T(0.5), T(-2), T(0.25)};  // exact in every floating type
+  if (v.template cast<U>() != Vector3<U>{U(0.5), U(-2), U(0.25)}) return false;
+  if (Vector3<U>(v) != v.template cast<U>()) return false;
+  const Matrix3<T> m{T(1), T(2), T(3), T(4), T(5), T(6), T(7), T(8), T(0.5)};
+  if (m.template cast<U>()(2, 2) != U(0.5) || Matrix3<U>(m)(0, 1) != U(2)) return false;
+  const auto q = UnitQuaternion<T>::from_axis_angle(Vector3<T>{T(0), T(0), T(1)}, T(0));
+  if (q.template cast<U>() != UnitQuaternion<U>{}) return false;  // the identity stays exact
+  const auto h = UnitQuaternion<T>::unchecked(Quaternion<T>{T(0), T(0), T(1), T(0)});
+  if (UnitQuaternion<U>(h) != UnitQuaternion<U>::unchecked(Quaternion<U>{U(0), U(0), U(1), U(0)}))
+    return false;
+  const Transform<T> x{h, v};
+  if (x.template cast<U>().translation() != Vector3<U>(v)) return false;
+  if (Rotation2D<T>{}.template cast<U>() != Rotation2D<U>{}) return false;
+  // t = 1 given as an int or a double, whatever T is
+  const auto r = slerp(q, h, 1);
+  const auto s = pow(h, 2);  // a half turn squared: the identity's other sheet, -1
+  return r == h && s.w() < T(-0.999) && nlerp(q, h, 0.0) == q;
+}
+
+static_assert(casts<float, double>() && casts<double, float>() && casts<long double, float>() &&
+              casts<double, long double>() && casts<float, float>());
+
 static_assert(interpolation<float>() && interpolation<double>() && interpolation<long double>());
 
 static_assert(representations<float>() && representations<double>() &&
@@ -339,5 +390,39 @@ static_assert(algebra<float>() && algebra<double>() && algebra<long double>());
 static_assert(rotations<float>() && rotations<double>() && rotations<long double>());
 static_assert(value_types<float>() && value_types<double>() && value_types<long double>());
 static_assert(math_layer<float>() && math_layer<double>() && math_layer<long double>());
+
+// Checked input (hamilton/checked.hpp): each reason, in constant evaluation, with finite
+// inputs (NaN cannot be formed there). The values are the unchecked factories'.
+template <class T>
+constexpr bool checked_input() {
+  using hamilton::InputError;
+  using U = UnitQuaternion<T>;
+  using M = Matrix3<T>;
+  const auto a = hamilton::checked_from_xyzw<T>(T(0.5), T(-0.5), T(0.5), T(0.5));
+  if (!a.ok() || !a || a.value != U::from_xyzw(T(0.5), T(-0.5), T(0.5), T(0.5))) return false;
+  const T raw[4] = {T(0), T(0), T(0), T(0)};
+  const auto zero = hamilton::checked_from_xyzw(std::span<const T, 4>(raw));
+  if (zero.error != InputError::not_unit || zero.value != U::identity()) return false;
+  if (hamilton::checked_from_wxyz<T>(T(2), T(0), T(0), T(0)).error != InputError::not_unit) {
+    return false;
+  }
+  if (hamilton::checked_from_wxyz<T>(T(1), T(0), T(0), T(0), T(-1)).error !=
+      InputError::bad_tolerance) {
+    return false;
+  }
+  const M rz{T(0), T(-1), T(0), T(1), T(0), T(0), T(0), T(0), T(1)};
+  const auto r = hamilton::checked_from_matrix(rz);
+  if (!r.ok() || r.value != U::from_matrix(rz)) return false;
+  if (hamilton::checked_from_matrix(-rz).error != InputError::not_proper) return false;
+  if (hamilton::checked_from_matrix(rz * T(2)).error != InputError::not_orthonormal) return false;
+  // Large entries: M^T M - I is formed from M scaled by its largest entry. (Not beyond
+  // sqrt(max) here: from_matrix, which gives the value, squares the largest entry in
+  // constant evaluation.)
+  const T big = T(1e15);
+  return hamilton::checked_from_matrix(rz * big).error == InputError::not_orthonormal &&
+         hamilton::checked_from_matrix(rz * big, std::numeric_limits<T>::infinity()).ok();
+}
+
+static_assert(checked_input<float>() && checked_input<double>() && checked_input<long double>());
 
 }  // namespace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/batch_kernels.hpp - the SIMD machinery of batch.hpp: registers of
 // several scalars with their transposition, the slerp tables broadcast to
 // registers, slerp over the lanes of a register, and the structure-of-arrays loop.
@@ -97,14 +98,12 @@ struct SplatPolys {
   decltype(splat(SlerpPolys<T>::cos)) cos = splat(SlerpPolys<T>::cos);
 };
 
-// slerp(a[i], b[i], t[i]) for the `width` elements from i: slerp_poly_core, one element
-// per lane. Lanes where that is not what slerp does (t not in (0, 1)) are redone with slerp
-// itself.
+// slerp over the lanes: av, bv (one register per component, as Pack::transpose gives
+// them) and tv to q, by slerp_poly_core, one element per lane. Lanes where that is not
+// what slerp does (t not in (0, 1)) are for the caller to redo with slerp_lane.
 template <class T>
-inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, const T* t,
-                        UnitQuaternion<T>* out) noexcept {
-  static_assert(sizeof(UnitQuaternion<T>) == 4 * sizeof(T) &&
-                std::is_trivially_copyable_v<UnitQuaternion<T>>);
+inline void slerp_lanes_core(const typename Pack<T>::V (&av)[4], const typename Pack<T>::V (&bv)[4],
+                             typename Pack<T>::V tv, typename Pack<T>::V (&q)[4]) noexcept {
   using P = Pack<T>;
   using V = typename P::V;
   using M = typename P::M;
@@ -114,10 +113,6 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
   // each uniform constant from a scalar (movsd + unpcklpd per coefficient).
   const SplatPolys<T>* polys = &tables;
   __asm__("" : "+r"(polys));
-  V av[4], bv[4], tv;
-  P::load(a, av);
-  P::load(b, bv);
-  std::memcpy(&tv, t, sizeof tv);
   // The side of the double cover: b' = -b where a.b < 0 (dot()'s order), by flipping
   // sign bits.
   const V ab = av[3] * bv[3] + av[0] * bv[0] + av[1] * bv[1] + av[2] * bv[2];
@@ -126,22 +121,76 @@ inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, 
   for (int i = 0; i < 4; ++i)
     dv[i] = reinterpret_cast<V>(reinterpret_cast<M>(bv[i]) ^ flip) - av[i];
   const V w = (dv[0] * dv[0] + dv[1] * dv[1]) + (dv[2] * dv[2] + dv[3] * dv[3]);
-  V q[4];
   slerp_poly_core<T>(
       av, dv, w, tv, *polys,
-      [](M c, V x, V y) {
-        return reinterpret_cast<V>((c & reinterpret_cast<M>(x)) | (~c & reinterpret_cast<M>(y)));
+      // c: a lane mask of the comparison's own integer type (GCC's long, M's long long).
+      [](auto c, V x, V y) {
+        const M m = reinterpret_cast<M>(c);
+        return reinterpret_cast<V>((m & reinterpret_cast<M>(x)) | (~m & reinterpret_cast<M>(y)));
       },
       q);
+}
+
+// Whether lane l is outside slerp_lanes_core's domain, and slerp itself for that lane.
+template <class T>
+inline bool slerp_lane_redo(typename Pack<T>::V tv, std::size_t l) noexcept {
+  return !(tv[l] > T(0) && tv[l] < T(1));
+}
+template <class T>
+inline UnitQuaternion<T> slerp_lane(const typename Pack<T>::V (&av)[4],
+                                    const typename Pack<T>::V (&bv)[4], typename Pack<T>::V tv,
+                                    std::size_t l) noexcept {
+  return slerp(UnitQuaternion<T>::unchecked(Quaternion<T>{av[3][l], av[0][l], av[1][l], av[2][l]}),
+               UnitQuaternion<T>::unchecked(Quaternion<T>{bv[3][l], bv[0][l], bv[1][l], bv[2][l]}),
+               tv[l]);
+}
+
+// slerp(a[i], b[i], t[i]) for the `width` elements from i, over arrays of UnitQuaternion.
+template <class T>
+inline void slerp_lanes(const UnitQuaternion<T>* a, const UnitQuaternion<T>* b, const T* t,
+                        UnitQuaternion<T>* out) noexcept {
+  static_assert(sizeof(UnitQuaternion<T>) == 4 * sizeof(T) &&
+                std::is_trivially_copyable_v<UnitQuaternion<T>>);
+  using P = Pack<T>;
+  using V = typename P::V;
+  V av[4], bv[4], tv, q[4];
+  P::load(a, av);
+  P::load(b, bv);
+  std::memcpy(&tv, t, sizeof tv);
+  slerp_lanes_core<T>(av, bv, tv, q);
   P::store(out, q);
   // The rare lanes outside the kernel's domain, after the store (so that out may be a).
-  const M ok = (tv > T(0)) & (tv < T(1));
   for (std::size_t l = 0; l < P::width; ++l) {
-    if (ok[l] == 0) {
-      out[l] =
-          slerp(UnitQuaternion<T>::unchecked(Quaternion<T>{av[3][l], av[0][l], av[1][l], av[2][l]}),
-                UnitQuaternion<T>::unchecked(Quaternion<T>{bv[3][l], bv[0][l], bv[1][l], bv[2][l]}),
-                tv[l]);
+    if (slerp_lane_redo<T>(tv, l)) out[l] = slerp_lane<T>(av, bv, tv, l);
+  }
+}
+
+// The same with each lane's element at its own address: 4 T (x, y, z, w) copied from a[l]
+// and b[l] and to out[l] (an element's scalar array, or a UnitQuaternion object). out[l]
+// may be a[l] or b[l].
+template <class T>
+inline void slerp_lanes_at(const void* const (&a)[Pack<T>::width],
+                           const void* const (&b)[Pack<T>::width], const T* t,
+                           void* const (&out)[Pack<T>::width]) noexcept {
+  using P = Pack<T>;
+  using V = typename P::V;
+  constexpr std::size_t bytes = 4 * sizeof(T);  // one quaternion
+  V ra[4], rb[4], av[4], bv[4], tv, q[4];
+  for (std::size_t l = 0; l < P::width; ++l) {
+    std::memcpy(reinterpret_cast<unsigned char*>(ra) + l * bytes, a[l], bytes);
+    std::memcpy(reinterpret_cast<unsigned char*>(rb) + l * bytes, b[l], bytes);
+  }
+  P::transpose(ra, av);
+  P::transpose(rb, bv);
+  std::memcpy(&tv, t, sizeof tv);
+  slerp_lanes_core<T>(av, bv, tv, q);
+  P::untranspose(q, ra);
+  for (std::size_t l = 0; l < P::width; ++l) {
+    if (slerp_lane_redo<T>(tv, l)) {
+      const UnitQuaternion<T> s = slerp_lane<T>(av, bv, tv, l);
+      std::memcpy(out[l], s.data(), bytes);
+    } else {
+      std::memcpy(out[l], reinterpret_cast<const unsigned char*>(ra) + l * bytes, bytes);
     }
   }
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/eigen4.hpp - the eigenvector of the largest eigenvalue of a symmetric
 // 4x4 matrix, for average.hpp (and the q-method of later alignment functions).
 #ifndef HAMILTON_DETAIL_EIGEN4_HPP
@@ -38,7 +39,7 @@ HAMILTON_HOST_DEVICE constexpr Quaternion<T> largest_eigenvector4(T (&m)[4][4]) 
     for (int p = 0; p < 3; ++p) {
       for (int q = p + 1; q < 4; ++q) {
         const T apq = m[p][q];
-        if (apq == T(0)) continue;
+        if (math::detail::exactly_equal(apq, T(0))) continue;
         // An off-diagonal entry below eps^2 of its diagonal no longer changes anything:
         // drop it (which also bounds |z| by about 1/eps^2, so z^2 cannot overflow).
         if (math::abs(apq) <= eps * eps * (math::abs(m[p][p]) + math::abs(m[q][q]))) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/kernels.hpp - the arithmetic of the Hamilton product and of rotating a
 // point, written once on components for U = a scalar or a SIMD register of scalars, so
 // that the per-element operators (Quaternion::operator*, UnitQuaternion::rotate) and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/math_dd.hpp - the arithmetic under math.hpp's constant-evaluation paths: NaN and
 // infinity tests, exact power-of-two scaling, Dekker's double-T ("dd") arithmetic and the
 // correctly rounded square root.
@@ -26,13 +27,29 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr T infinity() noexcept {
   return std::numeric_limits<T>::infinity();
 }
+// a == b, exactly. hamilton's exact floating-point comparisons are deliberate (a zero or an
+// infinity that selects a limit, a parameter at an end point, operator== of the value
+// types), so they are written with this function, and -Wfloat-equal, which flags every
+// == on floating point, is silenced here alone rather than in users' builds. The result is
+// a == b's own type: bool for scalars, a lane mask for SIMD registers (slerp_kernel.hpp).
+#if defined(__GNUC__) || defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wfloat-equal"
+#endif
+template <class A, class B>
+HAMILTON_HOST_DEVICE constexpr auto exactly_equal(const A& a, const B& b) noexcept {
+  return a == b;
+}
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool is_nan(T x) noexcept {
   return x != x;  // NOLINT(misc-redundant-expression): the NaN test that is constexpr
 }
+#if defined(__GNUC__) || defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 template <class T>
 HAMILTON_HOST_DEVICE constexpr bool is_inf(T x) noexcept {
-  return x == infinity<T>() || x == -infinity<T>();
+  return exactly_equal(x, infinity<T>()) || exactly_equal(x, -infinity<T>());
 }
 
 // copysign in constant evaluation. GCC and Clang both evaluate __builtin_copysign* at
@@ -255,8 +272,8 @@ HAMILTON_HOST_DEVICE constexpr T scale2_any(T x, int k) noexcept {
     x /= big;
     k += 30;
   }
-  if (k > std::numeric_limits<T>::max_exponent || x == T(0)) {
-    return x == T(0) ? x : (x > 0 ? infinity<T>() : -infinity<T>());
+  if (k > std::numeric_limits<T>::max_exponent || exactly_equal(x, T(0))) {
+    return exactly_equal(x, T(0)) ? x : (x > 0 ? infinity<T>() : -infinity<T>());
   }
   constexpr int lowest = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
   if (k < lowest - 1) {  // the remaining factor is not representable: two steps
@@ -328,7 +345,7 @@ HAMILTON_HOST_DEVICE constexpr T sqrt_short(T x) noexcept {
   const int k = (e - (e & 1)) / 2;                        // floor(e / 2)
   const T m = __builtin_bit_cast(
       T, (bits & ((U{1} << stored) - 1)) | (static_cast<U>(bias + e - 2 * k) << stored));
-  const L ml = m;
+  const L ml = static_cast<L>(m);
   L y = (L(2) + ml) / L(3);
   y = (y + ml / y) / L(2);
   y = (y + ml / y) / L(2);
@@ -342,8 +359,9 @@ HAMILTON_HOST_DEVICE constexpr T sqrt_short(T x) noexcept {
   if (gap <= L(1) / (pow2_small<L>(60))) {
     const dd<L> sq = two_prod(mid, mid);
     const L beyond = (ml - sq.hi) - sq.lo;  // > 0: sqrt(m) > mid
-    if (mid == above && beyond > L(0)) r += r >= T(2) ? T(2) * eps : eps;
-    if (mid == below && beyond < L(0)) r -= r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2));
+    if (exactly_equal(mid, above) && beyond > L(0)) r += r >= T(2) ? T(2) * eps : eps;
+    if (exactly_equal(mid, below) && beyond < L(0))
+      r -= r > T(2) ? T(2) * eps : (r > T(1) ? eps : eps / T(2));
   }
   return r * __builtin_bit_cast(T, static_cast<U>(bias + (subnormal ? k - 32 : k)) << stored);
 }
@@ -353,7 +371,7 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr T sqrt_ce(T x) noexcept {
   if (is_nan(x)) return x;
   if (x < T(0)) return quiet_nan<T>();
-  if (x == T(0) || x == infinity<T>()) return x;  // keeps the sign of -0
+  if (exactly_equal(x, T(0)) || exactly_equal(x, infinity<T>())) return x;  // keeps the sign of -0
 #if !defined(__CUDA_ARCH__)
   if constexpr (has_short_ce_path<T>) return sqrt_short(x);
 #endif
@@ -378,7 +396,7 @@ HAMILTON_HOST_DEVICE constexpr T sqrt_ce(T x) noexcept {
     --k;
   }
   // Newton from above converges monotonically; stop when it no longer decreases.
-  const L ml = m;
+  const L ml = static_cast<L>(m);
   L y = (ml + L(1)) / L(2);
   for (int i = 0; i < 64; ++i) {
     const L next = (y + ml / y) / L(2);

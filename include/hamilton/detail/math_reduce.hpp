@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/math_reduce.hpp - exact argument reduction modulo pi/2 for the
 // constant-evaluation sin and cos: Cody and Waite for moderate arguments, Payne and Hanek for all
 // others.
@@ -138,7 +139,7 @@ HAMILTON_HOST_DEVICE constexpr reduced reduce_half_pi(L ax) noexcept {  // ax fi
     ++quadrant;
     std::uint64_t carry = 1;
     for (int j = 7; j >= 0; --j) {
-      const std::uint64_t t = std::uint64_t{static_cast<std::uint32_t>(~chunk[j])} + carry;
+      const std::uint64_t t = std::uint64_t{~chunk[j]} + carry;
       chunk[j] = static_cast<std::uint32_t>(t);
       carry = t >> 32;
     }

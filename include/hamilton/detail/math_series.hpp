@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/math_series.hpp - the constant-evaluation sin, cos, atan2, exp and log: series in
 // dd<long double> on reduced arguments, rounded once to the result type.
 #ifndef HAMILTON_DETAIL_MATH_SERIES_HPP
@@ -183,7 +184,7 @@ HAMILTON_HOST_DEVICE constexpr T cos_ce(T x) noexcept {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr SinCos<T> sin_cos_ce(T x) noexcept {
   if (is_nan(x) || is_inf(x)) return {quiet_nan<T>(), quiet_nan<T>()};
-  if (x == T(0)) return {x, T(1)};
+  if (exactly_equal(x, T(0))) return {x, T(1)};
   const bool neg = x < T(0);
   if constexpr (has_short_ce_path<T>) {
     const L ax = neg ? -static_cast<L>(x) : static_cast<L>(x);
@@ -242,8 +243,8 @@ HAMILTON_HOST_DEVICE constexpr T atan2_ce(T y, T x) noexcept {
   if (is_nan(x) || is_nan(y)) return x + y;
   const T pi = static_cast<T>(pi_dd.hi);
   const T half_pi = static_cast<T>(half_pi_dd.hi);
-  if (y == T(0)) {
-    const bool toward_negative_x = x < T(0) || (x == T(0) && sign_bit(x));
+  if (exactly_equal(y, T(0))) {
+    const bool toward_negative_x = x < T(0) || (exactly_equal(x, T(0)) && sign_bit(x));
     return toward_negative_x ? copysign_ce(pi, y) : y;
   }
   if (is_inf(x)) {
@@ -254,7 +255,7 @@ HAMILTON_HOST_DEVICE constexpr T atan2_ce(T y, T x) noexcept {
     }
     return copysign_ce(x > T(0) ? T(0) : pi, y);
   }
-  if (x == T(0) || is_inf(y)) return copysign_ce(half_pi, y);
+  if (exactly_equal(x, T(0)) || is_inf(y)) return copysign_ce(half_pi, y);
   const L ax = x < T(0) ? -static_cast<L>(x) : static_cast<L>(x);
   const L ay = y < T(0) ? -static_cast<L>(y) : static_cast<L>(y);
   const bool swap = ay > ax;
@@ -295,11 +296,11 @@ inline constexpr dd<L> ln2_dd = [] {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr T exp_ce(T x) noexcept {
   if (is_nan(x)) return x;
-  if (x == infinity<T>()) return x;
-  if (x == -infinity<T>()) return T(0);
+  if (exactly_equal(x, infinity<T>())) return x;
+  if (exactly_equal(x, -infinity<T>())) return T(0);
   constexpr int max_e = std::numeric_limits<T>::max_exponent;
   constexpr int min_e = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
-  const L xl = x;
+  const L xl = static_cast<L>(x);
   // Far outside the range: no reduction needed (and k would not fit its exactness bound).
   if (xl > L(max_e + 1) * L(0.6931471805599453)) return infinity<T>();
   if (xl < L(min_e - 2) * L(0.6931471805599453)) return T(0);
@@ -344,8 +345,8 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr T log_ce(T x) noexcept {
   if (is_nan(x)) return x;
   if (x < T(0)) return quiet_nan<T>();
-  if (x == T(0)) return -infinity<T>();
-  if (x == infinity<T>()) return x;
+  if (exactly_equal(x, T(0))) return -infinity<T>();
+  if (exactly_equal(x, infinity<T>())) return x;
   // x = m 2^e with m in [sqrt(1/2), sqrt(2)); exact power-of-two scalings.
   int e = binade_exponent(static_cast<L>(x));
   L m = scale2_any(static_cast<L>(x), -e);  // in [1/2, 1)

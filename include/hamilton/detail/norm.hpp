@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/norm.hpp - overflow- and underflow-safe Euclidean norms of short arrays.
 #ifndef HAMILTON_DETAIL_NORM_HPP
 #define HAMILTON_DETAIL_NORM_HPP
@@ -103,8 +104,8 @@ template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr T scaled_norm(const T (&c)[N]) noexcept {
   T m = max_abs(c);  // not const: returned as it is (moved, for autodiff scalars)
   if (math::detail::is_nan(m)) return m;
-  if (m == T(0)) return T(0);
-  if (m == math::constants<T>::infinity()) return m;
+  if (math::detail::exactly_equal(m, T(0))) return T(0);
+  if (math::detail::exactly_equal(m, math::constants<T>::infinity())) return m;
   T s2 = T(0);
   for (std::size_t i = 0; i < N; ++i) {
     const T s = c[i] / m;
@@ -122,8 +123,9 @@ enum class ScaledUnit { unit, zero, invalid };
 template <class T, std::size_t N>
 HAMILTON_HOST_DEVICE constexpr ScaledUnit scaled_unit(const T (&c)[N], T (&out)[N]) noexcept {
   const T m = max_abs(c);
-  if (m == T(0)) return ScaledUnit::zero;
-  if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) return ScaledUnit::invalid;
+  if (math::detail::exactly_equal(m, T(0))) return ScaledUnit::zero;
+  if (math::detail::is_nan(m) || math::detail::exactly_equal(m, math::constants<T>::infinity()))
+    return ScaledUnit::invalid;
   T s[N]{};
   T s2 = T(0);
   for (std::size_t i = 0; i < N; ++i) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/rotation_kernels.hpp - the vector arithmetic behind UnitQuaternion's
 // factories: exact cross products, exact power-of-two scaling, a perpendicular, the safe
 // range of from_matrix, and the uniform reals of UnitQuaternion::random.
@@ -65,11 +66,11 @@ template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> scale_to_unit_binade(const Vector3<T>& v) noexcept {
   if constexpr (math::StandardFloat<T>) {
     const T m = max_abs<3>(v.data());  // NaN if any component is NaN
-    if (math::detail::is_nan(m) || m == math::constants<T>::infinity()) {
+    if (math::detail::is_nan(m) || math::detail::exactly_equal(m, math::constants<T>::infinity())) {
       const T nan = math::constants<T>::quiet_nan();
       return {nan, nan, nan};
     }
-    if (m == T(0)) return {};
+    if (math::detail::exactly_equal(m, T(0))) return {};
     const int k = math::detail::binade_exponent(m);
     if (std::is_constant_evaluated()) {
       return {math::detail::scale2_any(v[0], -k), math::detail::scale2_any(v[1], -k),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/simd.hpp - the SIMD building blocks of hamilton/batch.hpp: GCC/Clang
 // vector extensions on x86 with SSE2 or later and on 64-bit ARM (NEON, always present there).
 // HAMILTON_SIMD is 0 elsewhere, under nvcc

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/slerp_kernel.hpp - the slerp kernels: the great-circle arc with
 // trigonometric calls (constant evaluation, t outside (0, 1), the longer arc) and the
 // polynomial one, written once over a scalar or a SIMD register type so that slerp and
@@ -42,13 +43,13 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& 
   T s = p.norm();
   // theta = atan2(|p|, a.b): well conditioned at both ends, also when |a| and |b| are 1
   // only to rounding (2 atan2(d, e) is not, next to b == -a).
-  if (s == T(0) && d <= e) {
+  if (math::detail::exactly_equal(s, T(0)) && d <= e) {
     // a == b: a itself (p is zero), formed so that autodiff scalars keep the derivative
     // t p' in b, which the angle (|p| has no derivative at 0) cannot carry.
     return UnitQuaternion<T>(a + p * t);
   }
   T theta = math::atan2(s, dot(a, b));
-  if (s == T(0)) {
+  if (math::detail::exactly_equal(s, T(0))) {
     // b == -a: every great circle through a and -a is an arc; take the one through
     // a * i, which is perpendicular to a, so the motion is about a's own x axis.
     p = a * Quaternion<T>{T(0), T(1), T(0), T(0)};
@@ -68,7 +69,7 @@ HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> slerp_arc(const Quaternion<T>& 
   }
   const auto sc = math::sin_cos(x);
   // For s == 0 with a == b the limit sin(t theta) / sin(theta) is t, and p is 0 anyway.
-  const T k = s == T(0) ? t : sc.sin / s;
+  const T k = math::detail::exactly_equal(s, T(0)) ? t : sc.sin / s;
   return UnitQuaternion<T>(a * sc.cos + p * k);
 }
 
@@ -176,7 +177,7 @@ HAMILTON_HOST_DEVICE constexpr void slerp_poly_core(const U (&a)[4], const U (&d
   // so one Newton step from 1 renormalises to rounding without a square root or a
   // division. The sum in storage order, as squared_norm().
   const U f = T(1.5) - T(0.5) * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  const U scale = select(w == T(0), U{} + T(1), f);
+  const U scale = select(math::detail::exactly_equal(w, T(0)), U{} + T(1), f);
   q[0] = q[0] * scale;
   q[1] = q[1] * scale;
   q[2] = q[2] * scale;
@@ -234,7 +235,7 @@ inline UnitQuaternion<T> slerp_short_poly_simd(const Quaternion<T>& a, const Qua
   V4 q = av * g + diff * k;
   const V4 q2 = q * q;
   const T f = T(1.5) - T(0.5) * (q2[0] + q2[1] + q2[2] + q2[3]);
-  q = q * (w == T(0) ? T(1) : f);
+  q = q * (math::detail::exactly_equal(w, T(0)) ? T(1) : f);
   Quaternion<T> r;
   std::memcpy(r.data(), &q, sizeof q);
   return UnitQuaternion<T>::unchecked(r);

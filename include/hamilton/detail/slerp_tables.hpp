@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hamilton/detail/slerp_tables.hpp - the polynomial coefficients of the
 // trigonometry-free slerp, shared by interpolation.hpp and batch.hpp.
 #ifndef HAMILTON_DETAIL_SLERP_TABLES_HPP

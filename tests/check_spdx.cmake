@@ -1,0 +1,22 @@
+# cmake -DINCLUDE=... -P check_spdx.cmake
+# Every header under INCLUDE/hamilton (detail/ included) starts with the SPDX licence line,
+# so that a vendored copy of include/ keeps the notice (LICENSE is MIT).
+set(line "// SPDX-License-Identifier: MIT")
+file(GLOB_RECURSE headers "${INCLUDE}/hamilton/*")
+set(missing "")
+foreach(header IN LISTS headers)
+  file(READ "${header}" head LIMIT 64)
+  string(FIND "${head}" "${line}\n" at)
+  if(NOT at EQUAL 0)
+    list(APPEND missing "${header}")
+  endif()
+endforeach()
+list(LENGTH headers count)
+if(count LESS 30)
+  message(FATAL_ERROR "only ${count} files under ${INCLUDE}/hamilton: wrong directory?")
+endif()
+if(missing)
+  list(JOIN missing "\n  " missing)
+  message(FATAL_ERROR "these headers do not start with '${line}':\n  ${missing}")
+endif()
+message(STATUS "${count} headers, each starting with '${line}'")
