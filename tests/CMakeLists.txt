@@ -51,7 +51,7 @@ target_link_libraries(hamilton_constexpr_tables_test PRIVATE hamilton::hamilton)
 # equalities ([constexpr], [ieee]) and the checks under test::ieee (tests/support.hpp) are
 # left out, as docs/accuracy.md's "Under -ffast-math" says. math_test is left out whole: it
 # runs the constant-evaluation algorithms at run time, which hamilton never does.
-set(HAMILTON_TEST_AREAS math vector2 vector3 matrix3 vocabulary quaternion unit_quaternion rotation_vector mrp gibbs batch eigen
+set(HAMILTON_TEST_AREAS math vector2 vector3 matrix vocabulary quaternion unit_quaternion rotation_vector mrp gibbs batch eigen
     euler transform rotation2d orthonormalize interpolation average config autodiff so3 kinematics se3
     dual_quaternion alignment rotation_spline checked)
 set(HAMILTON_TEST_FILTER)
@@ -101,6 +101,14 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND "${CMAKE_COMMAND}" "-DTABLE=${PROJECT_SOURCE_DIR}/docs/degenerate-input.md"
             "-DTESTS=${CMAKE_CURRENT_SOURCE_DIR}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.cmake")
+
+  # The docs' quotes of the headers: every signature in a "signature (from the headers"
+  # table is in a header, and every count of the degenerate-input table the docs quote is
+  # its row count.
+  add_test(NAME doc_signatures_match
+    COMMAND "${CMAKE_COMMAND}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+            "-DDOCS=${PROJECT_SOURCE_DIR}/docs" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_doc_signatures.cmake")
 
   # README.md stays a five-minute read: at most 250 lines.
   add_test(NAME readme_length

@@ -509,7 +509,7 @@ TEST_CASE(
 // gives the span form's result bit for bit (rotation, rssd and sensitivity), mixed forms
 // included.
 TEMPLATE_TEST_CASE("align_vectors of Eigen containers equals the span form, bit for bit",
-                   "[alignment][containers]", float, double) {
+                   "[alignment][containers][ieee]", float, double) {
   using T = TestType;
   using E3 = Eigen::Matrix<T, 3, 1>;
   using M3X = Eigen::Matrix<T, 3, Eigen::Dynamic>;

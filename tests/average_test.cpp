@@ -144,7 +144,7 @@ TEMPLATE_TEST_CASE(
 // std::array or std::span, and a 4 x N matrix of x, y, z, w columns, give the span form's
 // average bit for bit, weighted and not.
 TEMPLATE_TEST_CASE("average of Eigen containers equals the span form, bit for bit",
-                   "[interpolation][containers]", float, double) {
+                   "[interpolation][containers][ieee]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   using EQ = Eigen::Quaternion<T>;

@@ -229,7 +229,7 @@ bool same_bits(const T* a, const T* b, std::size_t n) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("batch::rotate of Eigen containers equals the span form, bit for bit",
-                   "[rotation][batch][containers]", float, double) {
+                   "[rotation][batch][containers][ieee]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   using E3 = Eigen::Matrix<T, 3, 1>;
@@ -308,7 +308,7 @@ TEMPLATE_TEST_CASE("batch::rotate of Eigen containers equals the span form, bit 
 }
 
 TEMPLATE_TEST_CASE("batch::slerp of Eigen quaternions equals the span form, bit for bit",
-                   "[interpolation][batch][containers]", float, double) {
+                   "[interpolation][batch][containers][ieee]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   using EQ = Eigen::Quaternion<T>;

@@ -76,7 +76,11 @@ TEMPLATE_TEST_CASE("checked_from_xyzw and the other readings accept a rotation i
     CHECK(r.ok());
     CHECK(static_cast<bool>(r));
     CHECK(r.error == InputError::none);
-    CHECK(r.value == U::from_wxyz(T(0.5), T(0.5), T(-0.5), T(0.5)));
+    // the value is from_wxyz's: bit for bit where arithmetic is IEEE (under -ffast-math the
+    // two call sites may round differently), within 2 eps always
+    if (test::ieee) CHECK(r.value == U::from_wxyz(T(0.5), T(0.5), T(-0.5), T(0.5)));
+    CHECK((r.value.quaternion() - U::from_wxyz(T(0.5), T(0.5), T(-0.5), T(0.5)).quaternion())
+              .norm() <= 2 * test::eps<T>);
   }
   // The order is in the name: xyzw (0, 0, 1, 0) is the half-turn about z, wxyz the one about y.
   CHECK(checked_from_xyzw<T>(0, 0, 1, 0).value == U::unchecked({0, 0, 0, 1}));

@@ -61,7 +61,7 @@ TEST_CASE("indices past the dimension are reported and read the last entry", "[p
   CHECK(failures_of([&] { got = m(2, 1); }) == 0);
   CHECK(got == 8);
   CHECK(failures_of([&] { got = m(3, 0); }) == 1);
-  CHECK(last == "Matrix3 index out of range");
+  CHECK(last == "Matrix row index out of range");
   CHECK(got == 7);  // row 2
   CHECK(failures_of([&] { got = m(0, 5); }) == 1);
   CHECK(got == 3);  // column 2
@@ -70,7 +70,7 @@ TEST_CASE("indices past the dimension are reported and read the last entry", "[p
   CHECK(failures_of([&] { line = m.row(4); }) == 1);
   CHECK(line == hamilton::Vector3<double>{7, 8, 9});
   CHECK(failures_of([&] { line = m.col(3); }) == 1);
-  CHECK(last == "Matrix3 index out of range");
+  CHECK(last == "Matrix column index out of range");
   CHECK(line == hamilton::Vector3<double>{3, 6, 9});
   CHECK(failures_of([&] { line = m.row(1) + m.col(0); }) == 0);
   CHECK(line == hamilton::Vector3<double>{5, 9, 13});
@@ -79,13 +79,13 @@ TEST_CASE("indices past the dimension are reported and read the last entry", "[p
   CHECK(failures_of([&] { got = m2(1, 0); }) == 0);
   CHECK(got == 3);
   CHECK(failures_of([&] { got = m2(2, 0); }) == 1);
-  CHECK(last == "Matrix2 index out of range");
+  CHECK(last == "Matrix row index out of range");
   CHECK(got == 3);  // row 1
 
   hamilton::Matrix4<double> m4 = hamilton::Matrix4<double>::identity();
   CHECK(failures_of([&] { m4(0, 3) = 5; }) == 0);
   CHECK(failures_of([&] { got = m4(0, 9); }) == 1);
-  CHECK(last == "Matrix4 index out of range");
+  CHECK(last == "Matrix column index out of range");
   CHECK(got == 5);                                 // column 3
   CHECK(failures_of([&] { m4(7, 7) = 2; }) == 2);  // each index is checked
   CHECK(m4(3, 3) == 2);
@@ -160,7 +160,7 @@ TEST_CASE("B75: an index past the dimension fails HAMILTON_ASSERT and reads the 
   CHECK(gf == 5);
   const Matrix3<double> m(1, 2, 3, 4, 5, 6, 7, 8, 9);
   CHECK(failures_of([&] { got = m(5, 0); }) == 1);
-  CHECK(assert_last == "Matrix3 index out of range");
+  CHECK(assert_last == "Matrix row index out of range");
   CHECK(got == 7);
   CHECK(failures_of([&] { got = m(1, 3); }) == 1);
   CHECK(got == 6);
@@ -171,11 +171,11 @@ TEST_CASE("B75: an index past the dimension fails HAMILTON_ASSERT and reads the 
   CHECK(line == Vector3<double>{3, 6, 9});
   const Matrix2<double> m2(1, 2, 3, 4);
   CHECK(failures_of([&] { got = m2(0, 2); }) == 1);
-  CHECK(assert_last == "Matrix2 index out of range");
+  CHECK(assert_last == "Matrix column index out of range");
   CHECK(got == 2);
   Matrix4<double> m4 = Matrix4<double>::identity();
   CHECK(failures_of([&] { got = m4(4, 0); }) == 1);
-  CHECK(assert_last == "Matrix4 index out of range");
+  CHECK(assert_last == "Matrix row index out of range");
   CHECK(got == 0);                                 // row 3, column 0
   CHECK(failures_of([&] { m4(9, 9) = 6; }) == 2);  // one failure per index
   CHECK(m4(3, 3) == 6);

@@ -186,6 +186,15 @@ TEST_CASE("free functions take Eigen 3-vectors, Maps, blocks and expressions", "
       },
       e);
   check_vector_forms([&](const auto& v) { return Transform<double>(q, v); }, e);
+  check_vector_forms([&](const auto& v) { return derivative_world(q, v); }, e);
+  check_vector_forms([](const auto& v) { return UnitQuaterniond::from_axis_angle(v, 0.5); }, e);
+  const Transform<double> x{q, Vector3d{1, 2, 3}};
+  check_vector_forms([&](const auto& v) { return act(x, Vector3d(v)); }, e);
+  check_vector_forms([&](const auto& v) { return se3::act_jacobians(x, v).p; }, e);
+  // to_davenport's axes given as Eigen vectors (they convert inside the braces)
+  const Eigen::Vector3d n1(1, 0, 0), n2(0, 1, 1), n3(0, 1, -1);
+  CHECK(to_davenport(q, {n1, n2, n3}, EulerFrame::intrinsic) ==
+        to_davenport(q, {Vector3d(n1), Vector3d(n2), Vector3d(n3)}, EulerFrame::intrinsic));
 }
 
 TEST_CASE("free functions take Eigen 3x3 matrices and expressions", "[eigen]") {
@@ -199,7 +208,6 @@ TEST_CASE("free functions take Eigen 3x3 matrices and expressions", "[eigen]") {
   CHECK(orthonormalize(m.transpose(), Orthonormalization::nearest) ==
         orthonormalize(h.transpose(), Orthonormalization::nearest));
   CHECK(UnitQuaterniond::from_matrix(m.transpose()) == UnitQuaterniond::from_matrix(h.transpose()));
-  static_assert(std::is_same_v<decltype(Matrix3(m)), Matrix3d>);
   static_assert(std::is_same_v<decltype(Vector3(m.col(0))), Vector3d>);
 }
 
@@ -216,7 +224,7 @@ TEST_CASE("a hamilton matrix times an Eigen matrix is Eigen's product", "[eigen]
   const Eigen::Matrix3d r = q.to_matrix().to_eigen();
   const Eigen::Matrix3Xd expected = r * p;
   CHECK(rp.cols() == 7);
-  CHECK((rp - expected).cwiseAbs().maxCoeff() == 0);
+  CHECK((rp - expected).cwiseAbs().maxCoeff() <= (test::ieee ? 0.0 : 16 * test::eps<double>));
   // column by column, the same as rotating each point (to rounding: a different formula)
   for (Eigen::Index j = 0; j < p.cols(); ++j) {
     CHECK((rp.col(j) - q * Eigen::Vector3d(p.col(j))).norm() <= 8 * test::eps<double>);
@@ -234,7 +242,7 @@ TEST_CASE("a hamilton matrix times an Eigen matrix is Eigen's product", "[eigen]
   const se3::Matrix6<double> ad = se3::adjoint(x);
   const Eigen::Matrix<double, 6, 1> a = ad * xi;
   const Eigen::Matrix<double, 6, 1> b = ad.to_eigen() * xi;
-  CHECK((a - b).cwiseAbs().maxCoeff() == 0);
+  CHECK((a - b).cwiseAbs().maxCoeff() <= (test::ieee ? 0.0 : 16 * test::eps<double>));
   CHECK(se3::plus(x, xi) == se3::plus(x, se3::Twist<double>::from_eigen(xi)));
   CHECK(se3::right_jacobian(xi) == se3::right_jacobian(se3::Twist<double>::from_eigen(xi)));
   CHECK(se3::left_jacobian_inverse(xi) ==

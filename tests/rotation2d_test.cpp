@@ -21,9 +21,9 @@ template class hamilton::Rotation2D<long double>;
 template class hamilton::Vector2<float>;
 template class hamilton::Vector2<double>;
 template class hamilton::Vector2<long double>;
-template class hamilton::Matrix2<float>;
-template class hamilton::Matrix2<double>;
-template class hamilton::Matrix2<long double>;
+template class hamilton::Matrix<float, 2, 2>;
+template class hamilton::Matrix<double, 2, 2>;
+template class hamilton::Matrix<long double, 2, 2>;
 
 namespace {
 using test::pi_l;

@@ -247,7 +247,7 @@ TEMPLATE_TEST_CASE("B104: RotationSpline outside its knots extrapolates the end 
 // std::vector, std::array or 4 x N matrix of them; the scalar deduced) is the spline
 // through the same values as hamilton quaternions, bit for bit.
 TEMPLATE_TEST_CASE("RotationSpline from Eigen containers equals the span form, bit for bit",
-                   "[rotation_spline][containers]", float, double) {
+                   "[rotation_spline][containers][ieee]", float, double) {
   using T = TestType;
   using U = UnitQuaternion<T>;
   using EQ = Eigen::Quaternion<T>;

@@ -19,9 +19,9 @@ using hamilton::Vector3;
 template class hamilton::Transform<float>;
 template class hamilton::Transform<double>;
 template class hamilton::Transform<long double>;
-template class hamilton::Matrix4<float>;
-template class hamilton::Matrix4<double>;
-template class hamilton::Matrix4<long double>;
+template class hamilton::Matrix<float, 4, 4>;
+template class hamilton::Matrix<double, 4, 4>;
+template class hamilton::Matrix<long double, 4, 4>;
 
 TEMPLATE_TEST_CASE("Transform composes, inverts and matches its homogeneous matrix", "[transform]",
                    float, double, long double) {

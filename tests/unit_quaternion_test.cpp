@@ -33,9 +33,9 @@ template class hamilton::UnitQuaternion<long double>;
 template class hamilton::Vector3<float>;
 template class hamilton::Vector3<double>;
 template class hamilton::Vector3<long double>;
-template class hamilton::Matrix3<float>;
-template class hamilton::Matrix3<double>;
-template class hamilton::Matrix3<long double>;
+template class hamilton::Matrix<float, 3, 3>;
+template class hamilton::Matrix<double, 3, 3>;
+template class hamilton::Matrix<long double, 3, 3>;
 
 namespace {
 

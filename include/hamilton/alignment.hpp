@@ -23,7 +23,7 @@
 #include "hamilton/detail/eigen4.hpp"
 #include "hamilton/detail/rotation_kernels.hpp"
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector3.hpp"

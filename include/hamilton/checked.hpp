@@ -22,7 +22,7 @@
 #include "hamilton/config.hpp"
 #include "hamilton/detail/eigen_shape.hpp"
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/scalar.hpp"
 #include "hamilton/unit_quaternion.hpp"

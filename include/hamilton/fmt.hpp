@@ -53,20 +53,11 @@ template <class T>
 struct fmt::formatter<hamilton::Rotation2D<T>>
     : hamilton::detail::FmtFormatter<T, hamilton::Rotation2D<T>> {};
 template <class T>
-struct fmt::formatter<hamilton::Matrix2<T>>
-    : hamilton::detail::FmtFormatter<T, hamilton::Matrix2<T>> {};
-template <class T>
-struct fmt::formatter<hamilton::Matrix3<T>>
-    : hamilton::detail::FmtFormatter<T, hamilton::Matrix3<T>> {};
-template <class T>
-struct fmt::formatter<hamilton::Matrix4<T>>
-    : hamilton::detail::FmtFormatter<T, hamilton::Matrix4<T>> {};
-template <class T>
 struct fmt::formatter<hamilton::Transform<T>>
     : hamilton::detail::FmtFormatter<T, hamilton::Transform<T>> {};
 template <class T, std::size_t R, std::size_t C>
-struct fmt::formatter<hamilton::se3::Matrix<T, R, C>>
-    : hamilton::detail::FmtFormatter<T, hamilton::se3::Matrix<T, R, C>> {};
+struct fmt::formatter<hamilton::Matrix<T, R, C>>
+    : hamilton::detail::FmtFormatter<T, hamilton::Matrix<T, R, C>> {};
 template <class T>
 struct fmt::formatter<hamilton::se3::Twist<T>>
     : hamilton::detail::FmtFormatter<T, hamilton::se3::Twist<T>> {};

@@ -7,7 +7,7 @@
 //   scalar.hpp           the Real concept on every class template; RealOf, Plain
 //   math.hpp             constexpr sqrt, sin, cos, sin_cos, atan2, exp, log, abs, copysign
 //   vector3.hpp          Vector3<T>
-//   matrix3.hpp          Matrix3<T>
+//   matrix.hpp           Matrix<T, R, C>: Matrix2, Matrix3, Matrix4, Matrix6, Matrix3x6
 //   quaternion.hpp       Quaternion<T> (the algebra: products, norm, exp, log)
 //   unit_quaternion.hpp  UnitQuaternion<T> (rotations: axis-angle, matrices, two-vector
 //                        alignment, pow, swing-twist, random)
@@ -48,6 +48,7 @@
 #include "hamilton/interpolation.hpp"
 #include "hamilton/kinematics.hpp"
 #include "hamilton/math.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/matrix3.hpp"
 #include "hamilton/mrp.hpp"
 #include "hamilton/orthonormalize.hpp"

@@ -80,23 +80,9 @@ std::ostream& operator<<(std::ostream& os, const Rotation2D<T>& r) {
   detail::print_to(s, r);
   return os;
 }
-/// Rows in brackets: [[m00, m01], [m10, m11]].
-template <class T>
-std::ostream& operator<<(std::ostream& os, const Matrix2<T>& m) {
-  detail::OstreamSink s{os};
-  detail::print_to(s, m);
-  return os;
-}
-/// Three rows in brackets: [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]].
-template <class T>
-std::ostream& operator<<(std::ostream& os, const Matrix3<T>& m) {
-  detail::OstreamSink s{os};
-  detail::print_to(s, m);
-  return os;
-}
-/// Four rows in brackets.
-template <class T>
-std::ostream& operator<<(std::ostream& os, const Matrix4<T>& m) {
+/// Rows in brackets, e.g. [[m00, m01], [m10, m11]] for a Matrix2 (R rows of C entries).
+template <class T, std::size_t R, std::size_t C>
+std::ostream& operator<<(std::ostream& os, const Matrix<T, R, C>& m) {
   detail::OstreamSink s{os};
   detail::print_to(s, m);
   return os;
@@ -150,13 +136,6 @@ inline std::ostream& operator<<(std::ostream& os, InputError e) { return os << d
 
 // se3's types, in their own namespace (where argument-dependent lookup finds them).
 namespace hamilton::se3 {
-/// Rows in brackets: 6 (Matrix6) or 3 (Matrix3x6) rows of 6 entries.
-template <class T, std::size_t R, std::size_t C>
-std::ostream& operator<<(std::ostream& os, const Matrix<T, R, C>& m) {
-  hamilton::detail::OstreamSink s{os};
-  hamilton::detail::print_to(s, m);
-  return os;
-}
 /// {linear=(x=…, y=…, z=…), angular=(x=…, y=…, z=…)}.
 template <class T>
 std::ostream& operator<<(std::ostream& os, const Twist<T>& x) {
@@ -209,20 +188,11 @@ template <class T>
 struct std::formatter<hamilton::Rotation2D<T>, char>
     : hamilton::detail::StdFormatter<T, hamilton::Rotation2D<T>> {};
 template <class T>
-struct std::formatter<hamilton::Matrix2<T>, char>
-    : hamilton::detail::StdFormatter<T, hamilton::Matrix2<T>> {};
-template <class T>
-struct std::formatter<hamilton::Matrix3<T>, char>
-    : hamilton::detail::StdFormatter<T, hamilton::Matrix3<T>> {};
-template <class T>
-struct std::formatter<hamilton::Matrix4<T>, char>
-    : hamilton::detail::StdFormatter<T, hamilton::Matrix4<T>> {};
-template <class T>
 struct std::formatter<hamilton::Transform<T>, char>
     : hamilton::detail::StdFormatter<T, hamilton::Transform<T>> {};
 template <class T, std::size_t R, std::size_t C>
-struct std::formatter<hamilton::se3::Matrix<T, R, C>, char>
-    : hamilton::detail::StdFormatter<T, hamilton::se3::Matrix<T, R, C>> {};
+struct std::formatter<hamilton::Matrix<T, R, C>, char>
+    : hamilton::detail::StdFormatter<T, hamilton::Matrix<T, R, C>> {};
 template <class T>
 struct std::formatter<hamilton::se3::Twist<T>, char>
     : hamilton::detail::StdFormatter<T, hamilton::se3::Twist<T>> {};

@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>  // brings Eigen/SVD
 
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
@@ -158,7 +158,7 @@ constexpr T orthogonality_error(const Matrix3<T>& m) noexcept {
 template <class E>
 requires EigenFixed<E, 3, 3>
 [[nodiscard]] auto orthogonality_error(const E& m) noexcept {
-  return orthogonality_error(Matrix3(m));
+  return orthogonality_error(Matrix3<typename E::Scalar>(m));
 }
 
 /// M brought back to an orthonormal matrix by the chosen method (see Orthonormalization
@@ -212,7 +212,7 @@ constexpr Matrix3<T> orthonormalize(const Matrix3<T>& m, Orthonormalization meth
 template <class E>
 requires EigenFixed<E, 3, 3>
 [[nodiscard]] auto orthonormalize(const E& m, Orthonormalization method) noexcept {
-  return orthonormalize(Matrix3(m), method);
+  return orthonormalize(Matrix3<typename E::Scalar>(m), method);
 }
 
 }  // namespace hamilton

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "hamilton/math.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/scalar.hpp"
 #include "hamilton/vector2.hpp"
 

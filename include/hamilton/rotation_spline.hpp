@@ -27,7 +27,7 @@
 #include "hamilton/config.hpp"
 #include "hamilton/detail/containers.hpp"
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/orthonormalize.hpp"  // detail::inverse3
 #include "hamilton/quaternion.hpp"
 #include "hamilton/so3.hpp"

@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 
 #include "hamilton/interpolation.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/scalar.hpp"
 #include "hamilton/so3.hpp"
 #include "hamilton/transform.hpp"
@@ -24,149 +24,12 @@
 
 namespace hamilton::se3 {
 
-/// A literal R x C matrix of T, zero by default, entries by (row, column), stored row-major.
-/// se3 uses Matrix6 (6x6) and Matrix3x6 (the Jacobian of a point with respect to a pose).
-template <Real T, std::size_t R, std::size_t C>
-class Matrix {
- public:
-  using Scalar = T;                                    ///< The entry type.
-  using EigenType = Eigen::Matrix<T, int(R), int(C)>;  ///< The Eigen matrix of this shape.
-  constexpr Matrix() noexcept = default;
-  /// The same matrix in scalar U, each entry converted with static_cast (as Eigen's
-  /// cast<U>()); cast<T>() is a copy.
-  template <Real U>
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix<U, R, C> cast() const noexcept {
-    return Matrix<U, R, C>(*this);
-  }
-  /// From a Matrix of another scalar, each entry converted with static_cast (explicit,
-  /// as cast<T>()).
-  template <Real U>
-  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
-      constexpr explicit Matrix(const Matrix<U, R, C>& o) noexcept {
-    for (std::size_t i = 0; i < R * C; ++i) m_[i] = static_cast<T>(o.data()[i]);
-  }
-  /// The identity (square matrices only).
-  HAMILTON_HOST_DEVICE static constexpr Matrix identity() noexcept requires(R == C) {
-    Matrix m;
-    for (std::size_t i = 0; i < R; ++i) m(i, i) = T(1);
-    return m;
-  }
-  /// From any Eigen R x C expression of scalar T (implicit; evaluated once).
-  template <class Derived>
-  requires EigenShape<Derived, T, int(R), int(C)> Matrix(
-      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
-  {
-    const auto& m = e.eval();
-    for (std::size_t r = 0; r < R; ++r) {
-      for (std::size_t c = 0; c < C; ++c) (*this)(r, c) = m.coeff(Eigen::Index(r), Eigen::Index(c));
-    }
-  }
-  /// To an Eigen matrix (implicit).
-  operator EigenType() const {  // NOLINT(google-explicit-constructor)
-    return to_eigen();
-  }
-  /// From an Eigen R x C expression of scalar T (the converting constructor's named form).
-  template <class Derived>
-  requires EigenShape<Derived, T, int(R), int(C)>
-  [[nodiscard]] static Matrix from_eigen(const Eigen::MatrixBase<Derived>& e) { return Matrix(e); }
-  /// The same entries as an Eigen matrix.
-  [[nodiscard]] EigenType to_eigen() const {
-    EigenType m;
-    for (std::size_t r = 0; r < R; ++r) {
-      for (std::size_t c = 0; c < C; ++c) m(Eigen::Index(r), Eigen::Index(c)) = (*this)(r, c);
-    }
-    return m;
-  }
-  /// Entry (r, c); precondition r < R, c < C (HAMILTON_ASSERT; past it, the last row or
-  /// column).
-  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
-    return m_[C * hamilton::detail::checked_index<R>(r, "se3::Matrix index out of range") +
-              hamilton::detail::checked_index<C>(c, "se3::Matrix index out of range")];
-  }
-  /// Entry (r, c), read only.
-  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
-    return m_[C * hamilton::detail::checked_index<R>(r, "se3::Matrix index out of range") +
-              hamilton::detail::checked_index<C>(c, "se3::Matrix index out of range")];
-  }
-  /// The 3x3 block whose top-left entry is (r0, c0); precondition r0 + 3 <= R, c0 + 3 <= C.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> block(std::size_t r0,
-                                                                std::size_t c0) const noexcept {
-    Matrix3<T> b;
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (std::size_t j = 0; j < 3; ++j) b(i, j) = (*this)(r0 + i, c0 + j);
-    }
-    return b;
-  }
-  /// Sets the 3x3 block whose top-left entry is (r0, c0).
-  HAMILTON_HOST_DEVICE constexpr void set_block(std::size_t r0, std::size_t c0,
-                                                const Matrix3<T>& b) noexcept {
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (std::size_t j = 0; j < 3; ++j) (*this)(r0 + i, c0 + j) = b(i, j);
-    }
-  }
-  /// Row-major storage (read only).
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
-  /// The transpose.
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix<T, C, R> transpose() const noexcept {
-    Matrix<T, C, R> t;
-    for (std::size_t r = 0; r < R; ++r) {
-      for (std::size_t c = 0; c < C; ++c) t(c, r) = (*this)(r, c);
-    }
-    return t;
-  }
-  /// Times an Eigen matrix expression of C rows and scalar T (a 6-vector for a Matrix6, a
-  /// Matrix6X, ...): Eigen's product, evaluated, as an Eigen matrix.
-  template <class Derived>
-  requires(Derived::RowsAtCompileTime == int(C) &&
-           std::is_same_v<typename Derived::Scalar, T>) friend auto
-  operator*(const Matrix& a, const Eigen::MatrixBase<Derived>& b) {
-    return (a.to_eigen() * b.derived()).eval();
-  }
-  /// Matrix product.
-  template <std::size_t K>
-  HAMILTON_HOST_DEVICE friend constexpr Matrix<T, R, K> operator*(
-      const Matrix& a, const Matrix<T, C, K>& b) noexcept {
-    Matrix<T, R, K> p;
-    for (std::size_t r = 0; r < R; ++r) {
-      for (std::size_t k = 0; k < K; ++k) {
-        T s = T(0);
-        for (std::size_t c = 0; c < C; ++c) s += a(r, c) * b(c, k);
-        p(r, k) = s;
-      }
-    }
-    return p;
-  }
-  /// Entry-wise sum.
-  HAMILTON_HOST_DEVICE friend constexpr Matrix operator+(Matrix a, const Matrix& b) noexcept {
-    for (std::size_t i = 0; i < R * C; ++i) a.m_[i] += b.m_[i];
-    return a;
-  }
-  /// Entry-wise difference.
-  HAMILTON_HOST_DEVICE friend constexpr Matrix operator-(Matrix a, const Matrix& b) noexcept {
-    for (std::size_t i = 0; i < R * C; ++i) a.m_[i] -= b.m_[i];
-    return a;
-  }
-  /// Negation.
-  HAMILTON_HOST_DEVICE friend constexpr Matrix operator-(Matrix a) noexcept {
-    for (std::size_t i = 0; i < R * C; ++i) a.m_[i] = -a.m_[i];
-    return a;
-  }
-  /// Exact entry-wise equality.
-  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Matrix& a, const Matrix& b) noexcept {
-    for (std::size_t i = 0; i < R * C; ++i) {
-      if (!(a.m_[i] == b.m_[i])) return false;
-    }
-    return true;
-  }
-
- private:
-  T m_[R * C]{};
-};
-
-template <class T>
-using Matrix6 = Matrix<T, 6, 6>;  ///< 6x6: Jacobians and adjoints on twists.
-template <class T>
-using Matrix3x6 = Matrix<T, 3, 6>;  ///< 3x6: the Jacobian of a point with respect to a pose.
+// The matrices of SE(3) are hamilton's one matrix family (matrix.hpp): Matrix6 (6x6, the
+// Jacobians and adjoints on twists) and Matrix3x6 (the Jacobian of a point with respect to
+// a pose), column-major like every other.
+using hamilton::Matrix;
+using hamilton::Matrix3x6;
+using hamilton::Matrix6;
 
 /// A tangent vector of SE(3): linear part rho (first) and angular part theta. As an Eigen
 /// 6-vector, [linear; angular].

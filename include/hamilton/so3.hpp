@@ -23,7 +23,7 @@
 #include <type_traits>
 
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rotation_vector.hpp"
 #include "hamilton/unit_quaternion.hpp"
@@ -54,7 +54,7 @@ template <class T>
 /// expression is evaluated once).
 template <class E>
 requires EigenFixed<E, 3, 3>
-[[nodiscard]] auto vee(const E& m) noexcept { return vee(Matrix3(m)); }
+[[nodiscard]] auto vee(const E& m) noexcept { return vee(Matrix3<typename E::Scalar>(m)); }
 
 /// Exp: the rotation by |tau| about tau / |tau| (from_rotation_vector).
 template <class T>

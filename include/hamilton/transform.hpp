@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// hamilton/transform.hpp - Transform<T>, a rigid motion p -> R p + t, and Matrix4<T>, the
-// literal 4x4 matrix its homogeneous form is given as.
+// hamilton/transform.hpp - Transform<T>, a rigid motion p -> R p + t (its homogeneous form is
+// a Matrix4<T>, matrix.hpp).
 #ifndef HAMILTON_TRANSFORM_HPP
 #define HAMILTON_TRANSFORM_HPP
 
@@ -9,101 +9,12 @@
 
 #include <Eigen/Geometry>
 
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/scalar.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
-
-/// A 4x4 matrix of T; zero by default; entries by (row, column), stored column-major
-/// (Transform::to_matrix makes one, Transform::from_matrix reads one).
-template <Real T>
-class Matrix4 {
- public:
-  using Scalar = T;  ///< The entry type.
-  constexpr Matrix4() noexcept = default;
-  /// The same matrix in scalar U, each entry converted with static_cast (as Eigen's
-  /// cast<U>()); cast<T>() is a copy.
-  template <Real U>
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix4<U> cast() const noexcept {
-    return Matrix4<U>(*this);
-  }
-  /// From a Matrix4 of another scalar, each entry converted with static_cast (explicit,
-  /// as cast<T>()).
-  template <Real U>
-  requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE
-      constexpr explicit Matrix4(const Matrix4<U>& o) noexcept {
-    for (std::size_t i = 0; i < 16; ++i) m_[i] = static_cast<T>(o.data()[i]);
-  }
-  /// The identity matrix.
-  HAMILTON_HOST_DEVICE static constexpr Matrix4 identity() noexcept {
-    Matrix4 m;
-    for (std::size_t i = 0; i < 4; ++i) m(i, i) = T(1);
-    return m;
-  }
-  /// From any Eigen 4x4 expression of scalar T (implicit; evaluated once).
-  template <class Derived>
-  requires EigenShape<Derived, T, 4, 4> Matrix4(
-      const Eigen::MatrixBase<Derived>& e)  // NOLINT(google-explicit-constructor)
-  {
-    const auto& m = e.eval();
-    for (Eigen::Index c = 0; c < 4; ++c) {
-      for (Eigen::Index r = 0; r < 4; ++r) m_[4 * c + r] = m.coeff(r, c);
-    }
-  }
-  /// To an Eigen 4x4 matrix (implicit).
-  operator Eigen::Matrix<T, 4, 4>() const {  // NOLINT(google-explicit-constructor)
-    return to_eigen();
-  }
-  /// From an Eigen 4x4 expression of scalar T (the converting constructor's named form).
-  template <class Derived>
-  requires EigenShape<Derived, T, 4, 4>
-  [[nodiscard]] static Matrix4 from_eigen(const Eigen::MatrixBase<Derived>& e) {
-    return Matrix4(e);
-  }
-  /// The same entries as an Eigen 4x4 matrix.
-  [[nodiscard]] Eigen::Matrix<T, 4, 4> to_eigen() const {
-    return Eigen::Map<const Eigen::Matrix<T, 4, 4>>(m_);
-  }
-  /// Entry (r, c); precondition r, c < 4 (HAMILTON_ASSERT; past it, row or column 3).
-  HAMILTON_HOST_DEVICE constexpr T& operator()(std::size_t r, std::size_t c) noexcept {
-    return m_[4 * detail::checked_index<4>(c, "Matrix4 index out of range") +
-              detail::checked_index<4>(r, "Matrix4 index out of range")];
-  }
-  /// Entry (r, c), read only; precondition r, c < 4 (HAMILTON_ASSERT; past it, row or
-  /// column 3).
-  HAMILTON_HOST_DEVICE constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
-    return m_[4 * detail::checked_index<4>(c, "Matrix4 index out of range") +
-              detail::checked_index<4>(r, "Matrix4 index out of range")];
-  }
-  /// Column-major storage (read only).
-  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
-  /// Matrix product.
-  HAMILTON_HOST_DEVICE friend constexpr Matrix4 operator*(const Matrix4& a,
-                                                          const Matrix4& b) noexcept {
-    Matrix4 p;
-    for (std::size_t c = 0; c < 4; ++c) {
-      for (std::size_t r = 0; r < 4; ++r) {
-        T s = T(0);
-        for (std::size_t k = 0; k < 4; ++k) s += a(r, k) * b(k, c);
-        p(r, c) = s;
-      }
-    }
-    return p;
-  }
-  /// Exact entry-wise equality.
-  HAMILTON_HOST_DEVICE friend constexpr bool operator==(const Matrix4& a,
-                                                        const Matrix4& b) noexcept {
-    for (std::size_t i = 0; i < 16; ++i) {
-      if (!(a.m_[i] == b.m_[i])) return false;
-    }
-    return true;
-  }
-
- private:
-  T m_[16]{};
-};
 
 /// A rigid motion of 3-space: p -> R p + t, R a rotation (UnitQuaternion), t a
 /// translation. Default: the identity. (a * b) applies b first.

@@ -19,7 +19,7 @@
 #include "hamilton/detail/kernels.hpp"
 #include "hamilton/detail/rotation_kernels.hpp"
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/scalar.hpp"
 #include "hamilton/vector3.hpp"

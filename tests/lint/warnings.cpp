@@ -19,16 +19,16 @@
 #endif
 
 template class hamilton::Vector2<long double>;
-template class hamilton::Matrix2<long double>;
+template class hamilton::Matrix<long double, 2, 2>;
 template class hamilton::Vector3<long double>;
-template class hamilton::Matrix3<long double>;
+template class hamilton::Matrix<long double, 3, 3>;
 template class hamilton::Quaternion<long double>;
 template class hamilton::UnitQuaternion<long double>;
 template class hamilton::Rotation2D<long double>;
-template class hamilton::Matrix4<long double>;
+template class hamilton::Matrix<long double, 4, 4>;
 template class hamilton::Transform<long double>;
-template class hamilton::se3::Matrix<long double, 6, 6>;
-template class hamilton::se3::Matrix<long double, 3, 6>;
+template class hamilton::Matrix<long double, 6, 6>;
+template class hamilton::Matrix<long double, 3, 6>;
 template struct hamilton::se3::Twist<long double>;
 template class hamilton::UnitDualQuaternion<long double>;
 template class hamilton::RotationSpline<long double>;

@@ -5,7 +5,7 @@
 // below sends the labelled, order-explicit form of one value to it:
 //   Vector2     (x=…, y=…)                 Vector3     (x=…, y=…, z=…)
 //   Quaternion  (w=…, x=…, y=…, z=…)       UnitQuaternion  the same
-//   Rotation2D  (re=…, im=…)               Matrix2/3/4 [[row 0], [row 1], …]
+//   Rotation2D  (re=…, im=…)               Matrix2/3/4/6/3x6 [[row 0], [row 1], …]
 //   Transform   {rotation=(w=…, …), translation=(x=…, …)}
 //   se3::Matrix6, se3::Matrix3x6             [[row 0], [row 1], …] (6 or 3 rows of 6)
 //   se3::Twist  {linear=(x=…, …), angular=(x=…, …)}
@@ -27,7 +27,7 @@
 #include "hamilton/checked.hpp"
 #include "hamilton/dual_quaternion.hpp"
 #include "hamilton/euler.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/orthonormalize.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rotation2d.hpp"
@@ -101,17 +101,9 @@ void print_rows_to(Sink& s, const M& m) {
   s.text("]");
 }
 
-template <class Sink, class T>
-void print_to(Sink& s, const Matrix2<T>& m) {
-  print_rows_to<2>(s, m);
-}
-template <class Sink, class T>
-void print_to(Sink& s, const Matrix3<T>& m) {
-  print_rows_to<3>(s, m);
-}
-template <class Sink, class T>
-void print_to(Sink& s, const Matrix4<T>& m) {
-  print_rows_to<4>(s, m);
+template <class Sink, class T, std::size_t R, std::size_t C>
+void print_to(Sink& s, const Matrix<T, R, C>& m) {
+  print_rows_to<R, C>(s, m);
 }
 
 template <class Sink, class T>
@@ -121,11 +113,6 @@ void print_to(Sink& s, const Transform<T>& t) {
   s.text(", translation=");
   print_to(s, t.translation());
   s.text("}");
-}
-
-template <class Sink, class T, std::size_t R, std::size_t C>
-void print_to(Sink& s, const se3::Matrix<T, R, C>& m) {
-  print_rows_to<R, C>(s, m);
 }
 
 template <class Sink, class T>

@@ -11,7 +11,7 @@
 
 #include "hamilton/detail/norm.hpp"
 #include "hamilton/math.hpp"
-#include "hamilton/matrix3.hpp"
+#include "hamilton/matrix.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
