@@ -67,6 +67,14 @@ bool same_bits_or_both_nan(const UnitQuaternion<T>& a, const UnitQuaternion<T>& 
 }
 }  // namespace
 
+// The checked value against the unchecked factory's: the same call inside, so bit for bit
+// where arithmetic is IEEE; under -ffast-math the two call sites may round differently.
+template <class T>
+bool same_value(const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) {
+  if (test::ieee) return a == b;
+  return (a.quaternion() - b.quaternion()).norm() <= 4 * test::eps<T>;
+}
+
 TEMPLATE_TEST_CASE("checked_from_xyzw and the other readings accept a rotation in its own order",
                    "[checked]", float, double, long double) {
   using T = TestType;
@@ -83,9 +91,9 @@ TEMPLATE_TEST_CASE("checked_from_xyzw and the other readings accept a rotation i
               .norm() <= 2 * test::eps<T>);
   }
   // The order is in the name: xyzw (0, 0, 1, 0) is the half-turn about z, wxyz the one about y.
-  CHECK(checked_from_xyzw<T>(0, 0, 1, 0).value == U::unchecked({0, 0, 0, 1}));
-  CHECK(checked_from_wxyz<T>(0, 0, 1, 0).value == U::unchecked({0, 0, 1, 0}));
-  CHECK(checked_from_xyzw<T>(0, 0, 0, 1).value == U::identity());
+  CHECK(same_value(checked_from_xyzw<T>(0, 0, 1, 0).value, U::unchecked({0, 0, 0, 1})));
+  CHECK(same_value(checked_from_wxyz<T>(0, 0, 1, 0).value, U::unchecked({0, 0, 1, 0})));
+  CHECK(same_value(checked_from_xyzw<T>(0, 0, 0, 1).value, U::identity()));
 }
 
 TEST_CASE("Checked converts to bool only explicitly, and is usable in an if", "[checked]") {
@@ -128,7 +136,7 @@ TEMPLATE_TEST_CASE("the default tolerance is 1e-5 on | |q| - 1 |, on both sides 
   CHECK(checked_from_wxyz<T>(T(1 + 1.1e-5), 0, 0, 0, T(2e-5)).ok());
   CHECK(checked_from_wxyz<T>(1, 0, 0, 0, 0).ok());
   CHECK(checked_from_wxyz<T>(0.5, -0.5, 0.5, 0.5, 0).ok());
-  CHECK(checked_from_wxyz<T>(1, 0, 0, 0, 0).value == UnitQuaternion<T>{});
+  CHECK(same_value(checked_from_wxyz<T>(1, 0, 0, 0, 0).value, UnitQuaternion<T>{}));
 }
 
 TEST_CASE("the default tolerance accepts rotations stored in float or printed to six digits",
@@ -158,7 +166,7 @@ TEMPLATE_TEST_CASE("checked_from_matrix accepts rotation matrices and gives from
     const Matrix3<T> m = q.to_matrix();
     for (const auto& r : both_matrices(m)) {
       CHECK(r.ok());
-      CHECK(r.value == U::from_matrix(m));
+      CHECK(same_value(r.value, U::from_matrix(m)));
     }
   }
   // An Eigen expression, evaluated once: Rz(90)^2 = Rz(180).
@@ -331,7 +339,7 @@ TEMPLATE_TEST_CASE(
   for (const M& m : cases) {
     for (const auto& r : both_matrices(m)) {
       CHECK(r.error == InputError::not_orthonormal);
-      CHECK(r.value == U::from_matrix(m));
+      CHECK(same_value(r.value, U::from_matrix(m)));
     }
   }
   CHECK(rotation_diff(checked_from_matrix(q.to_matrix() * T(1.01)).value, q) <= 4 * eps<T>);

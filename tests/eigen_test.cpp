@@ -197,7 +197,7 @@ TEST_CASE("free functions take Eigen 3-vectors, Maps, blocks and expressions", "
         to_davenport(q, {Vector3d(n1), Vector3d(n2), Vector3d(n3)}, EulerFrame::intrinsic));
 }
 
-TEST_CASE("free functions take Eigen 3x3 matrices and expressions", "[eigen]") {
+TEST_CASE("free functions take Eigen 3x3 matrices and expressions", "[eigen][ieee]") {
   using namespace hamilton;
   Eigen::Matrix3d m;
   m << 1.0, 0.1, 0.02, -0.1, 1.0, 0.03, 0.0, -0.03, 1.1;
@@ -238,18 +238,21 @@ TEST_CASE("a hamilton matrix times an Eigen matrix is Eigen's product", "[eigen]
   Eigen::Matrix<double, 6, 1> xi;
   xi << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
   const auto x = se3::exp(xi);
-  CHECK(x == se3::exp(se3::Twist<double>::from_eigen(xi)));
+  if (test::ieee) CHECK(x == se3::exp(se3::Twist<double>::from_eigen(xi)));
   const se3::Matrix6<double> ad = se3::adjoint(x);
   const Eigen::Matrix<double, 6, 1> a = ad * xi;
   const Eigen::Matrix<double, 6, 1> b = ad.to_eigen() * xi;
   CHECK((a - b).cwiseAbs().maxCoeff() <= (test::ieee ? 0.0 : 16 * test::eps<double>));
-  CHECK(se3::plus(x, xi) == se3::plus(x, se3::Twist<double>::from_eigen(xi)));
-  CHECK(se3::right_jacobian(xi) == se3::right_jacobian(se3::Twist<double>::from_eigen(xi)));
-  CHECK(se3::left_jacobian_inverse(xi) ==
-        se3::left_jacobian_inverse(se3::Twist<double>::from_eigen(xi)));
+  if (test::ieee) CHECK(se3::plus(x, xi) == se3::plus(x, se3::Twist<double>::from_eigen(xi)));
+  if (test::ieee)
+    CHECK(se3::right_jacobian(xi) == se3::right_jacobian(se3::Twist<double>::from_eigen(xi)));
+  if (test::ieee) {  // the Eigen overloads call the Twist ones: bit for bit where IEEE
+    CHECK(se3::left_jacobian_inverse(xi) ==
+          se3::left_jacobian_inverse(se3::Twist<double>::from_eigen(xi)));
+  }
 }
 
-TEST_CASE("scalars are deduced from the objects, never from a plain number", "[eigen]") {
+TEST_CASE("scalars are deduced from the objects, never from a plain number", "[eigen][ieee]") {
   using namespace hamilton;
   const auto qf = UnitQuaternionf::from_axis_angle(Vector3f{0, 0, 1}, 1);  // int angle
   CHECK(qf == UnitQuaternionf::from_axis_angle(Vector3f{0, 0, 1}, 1.0f));

@@ -155,7 +155,11 @@ class UnitQuaternion {
     bool plain = true;
     if (std::is_constant_evaluated()) {
       const T m = detail::max_abs_entry(r);
-      plain = math::detail::exactly_equal(m, T(0)) || detail::matrix_scale_is_safe(m * m);
+      // m * m is formed only where it cannot overflow (m <= 1, or m itself in the safe
+      // range), since GCC rejects an overflow in constant evaluation.
+      plain =
+          math::detail::exactly_equal(m, T(0)) ||
+          ((m <= T(1) || detail::matrix_scale_is_safe(m)) && detail::matrix_scale_is_safe(m * m));
     }
     T n2 = plain ? detail::squared_frobenius(r) : T(0);
     if (!plain || !detail::matrix_scale_is_safe(n2)) {

@@ -415,12 +415,13 @@ constexpr bool checked_input() {
   if (!r.ok() || r.value != U::from_matrix(rz)) return false;
   if (hamilton::checked_from_matrix(-rz).error != InputError::not_proper) return false;
   if (hamilton::checked_from_matrix(rz * T(2)).error != InputError::not_orthonormal) return false;
-  // Large entries: M^T M - I is formed from M scaled by its largest entry. (Not beyond
-  // sqrt(max) here: from_matrix, which gives the value, squares the largest entry in
-  // constant evaluation.)
-  const T big = T(1e15);
+  // Large entries: M^T M - I is formed from M scaled by its largest entry, and from_matrix,
+  // which gives the value, squares no entry beyond sqrt(max) in constant evaluation: a
+  // rotation scaled by max / 2 is still that rotation.
+  const T big = std::numeric_limits<T>::max() / T(2);
   return hamilton::checked_from_matrix(rz * big).error == InputError::not_orthonormal &&
-         hamilton::checked_from_matrix(rz * big, std::numeric_limits<T>::infinity()).ok();
+         hamilton::checked_from_matrix(rz * big, std::numeric_limits<T>::infinity()).ok() &&
+         U::from_matrix(rz * big) == U::from_matrix(rz);
 }
 
 static_assert(checked_input<float>() && checked_input<double>() && checked_input<long double>());
