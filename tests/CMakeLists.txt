@@ -186,12 +186,15 @@ else()
 endif()
 
 # A failed HAMILTON_ASSERT (the default one) prints its message's text and aborts: a program
-# whose index check fails, run by a script that checks its exit and its stderr.
-add_executable(assert_message_program assert_message/program.cpp)
-target_link_libraries(assert_message_program PRIVATE hamilton::hamilton)
-add_test(NAME assert_message
-  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:assert_message_program>"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/assert_message/run.cmake")
+# whose index check fails, run by a script that checks its exit and its stderr. Native builds
+# only: the script runs the program itself, not through the cross build's emulator.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(assert_message_program assert_message/program.cpp)
+  target_link_libraries(assert_message_program PRIVATE hamilton::hamilton)
+  add_test(NAME assert_message
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:assert_message_program>"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/assert_message/run.cmake")
+endif()
 
 # Printing: operator<< always; fmt::format through hamilton/fmt.hpp when {fmt} is found.
 add_executable(io_test print/io_test.cpp)
