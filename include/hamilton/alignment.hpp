@@ -25,13 +25,14 @@
 #include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/unit_quaternion.hpp"
 #include "hamilton/vector3.hpp"
 
 namespace hamilton {
 
 /// The result of align_vectors.
-template <class T>
+template <Real T>
 struct Alignment {
   UnitQuaternion<T> rotation;  ///< C, taking b to a; w >= 0
   /// sqrt(sum w_i |a_i - C b_i|^2) = sqrt(2 loss), from the residuals (exact data gives a

@@ -34,6 +34,7 @@
 #include "hamilton/detail/kernels.hpp"
 #include "hamilton/detail/simd.hpp"
 #include "hamilton/interpolation.hpp"
+#include "hamilton/scalar.hpp"
 #include "hamilton/unit_quaternion.hpp"
 
 namespace hamilton::batch {
@@ -44,6 +45,7 @@ namespace hamilton::batch {
 /// to its read-only form. The arrays may be anything contiguous: four std::vectors, the
 /// rows of an Eigen::Array<T, 4, Eigen::Dynamic, Eigen::RowMajor>, ...
 template <class T>
+requires Real<std::remove_const_t<T>>  // T or const T (a read-only view)
 struct QuaternionArrays {
   T* w = nullptr;        ///< The w (scalar) components, `size` of them.
   T* x = nullptr;        ///< The x components, `size` of them.
@@ -60,6 +62,7 @@ struct QuaternionArrays {
 
 /// A view of `size` 3-vectors held as three arrays, as QuaternionArrays.
 template <class T>
+requires Real<std::remove_const_t<T>>  // T or const T (a read-only view)
 struct Vector3Arrays {
   T* x = nullptr;        ///< The x components, `size` of them.
   T* y = nullptr;        ///< The y components, `size` of them.

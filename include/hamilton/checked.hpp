@@ -141,7 +141,7 @@ template <Real T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Checked<UnitQuaternion<T>> checked_from_xyzw(
     std::span<const T, 4> xyzw,
     std::type_identity_t<T> tolerance = T(default_input_tolerance<T>)) noexcept {
-  return detail::check_quaternion(Quaternion<T>{xyzw[3], xyzw[0], xyzw[1], xyzw[2]}, tolerance);
+  return checked_from_xyzw(xyzw[0], xyzw[1], xyzw[2], xyzw[3], tolerance);
 }
 
 /// The rotation w + x i + y j + z k (scalar first), checked as checked_from_xyzw; the value
@@ -158,7 +158,7 @@ template <Real T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Checked<UnitQuaternion<T>> checked_from_wxyz(
     std::span<const T, 4> wxyz,
     std::type_identity_t<T> tolerance = T(default_input_tolerance<T>)) noexcept {
-  return detail::check_quaternion(Quaternion<T>{wxyz[0], wxyz[1], wxyz[2], wxyz[3]}, tolerance);
+  return checked_from_wxyz(wxyz[0], wxyz[1], wxyz[2], wxyz[3], tolerance);
 }
 
 /// The rotation of a rotation matrix, checked: InputError::none when every entry is finite,
