@@ -7,7 +7,7 @@
 // becomes overconfident about heading (the known inconsistency of that form; a first
 // version of this example showed it, a mean normalised error of 0.28 instead of 3).
 // The Jacobians come from so3.hpp: the noise enters through Ad(q+) Jr(phi) (adjoint and
-// plus_jacobians), the measurement through the chain act_jacobians(q^-1, g).q
+// plus_jacobians), the measurement through the chain act_jacobians(q^-1, g).x
 // inverse_jacobian(q) Ad(q)^T. The program checks that the estimate is within its own
 // uncertainty and that tilt stays small, and exits non-zero otherwise.
 #include <cmath>
@@ -83,7 +83,7 @@ Run run(std::uint64_t seed) {
       // d(q^-1 g)/d(q^-1) d(q^-1)/dq; a world-frame one is Ad(q) times a body one.
       const Vector3<double> z = (truth.inverse() * g_world + noise(sigma_accel)).normalized();
       const Vector3<double> h = q.inverse() * g_world;
-      const Matrix3<double> hj = so3::act_jacobians(q.inverse(), g_world).q *
+      const Matrix3<double> hj = so3::act_jacobians(q.inverse(), g_world).x *
                                  so3::inverse_jacobian(q) * so3::adjoint(q).transpose();
       const Matrix3<double> s = hj * p * hj.transpose() + r_accel;
       const Matrix3<double> gain = p * hj.transpose() * inverse(s);

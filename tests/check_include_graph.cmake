@@ -10,7 +10,8 @@ cmake_minimum_required(VERSION 3.25)
 
 set(layer_0 config.hpp version.hpp scalar.hpp detail/kernels.hpp detail/two_over_pi.hpp detail/simd.hpp)
 set(layer_1 math.hpp detail/math_dd.hpp detail/math_reduce.hpp detail/math_series.hpp)
-set(layer_2 vector2.hpp vector3.hpp matrix.hpp matrix3.hpp detail/eigen_shape.hpp detail/norm.hpp)
+set(layer_2 vector2.hpp vector3.hpp matrix.hpp matrix3.hpp detail/eigen_shape.hpp detail/norm.hpp
+    detail/lie_series.hpp detail/lie_mean.hpp detail/lie_random.hpp)
 set(layer_3 quaternion.hpp detail/eigen4.hpp)
 set(layer_4 unit_quaternion.hpp detail/rotation_kernels.hpp detail/containers.hpp)
 set(layer_5 euler.hpp rotation_vector.hpp rotation2d.hpp transform.hpp orthonormalize.hpp mrp.hpp gibbs.hpp

@@ -165,8 +165,8 @@ TEST_CASE("free functions take Eigen 3-vectors, Maps, blocks and expressions", "
   check_vector_forms([](const auto& v) { return so3::left_jacobian_inverse(v); }, e);
   const auto q = UnitQuaterniond::from_axis_angle(Vector3d{1, 2, 3}, 0.8);
   check_vector_forms([&](const auto& v) { return so3::plus(q, v); }, e);
-  check_vector_forms([&](const auto& v) { return so3::act_jacobians(q, v).q; }, e);
-  check_vector_forms([&](const auto& v) { return so3::plus_jacobians(q, v).q; }, e);
+  check_vector_forms([&](const auto& v) { return so3::act_jacobians(q, v).x; }, e);
+  check_vector_forms([&](const auto& v) { return so3::plus_jacobians(q, v).x; }, e);
   check_vector_forms([&](const auto& v) { return integrate_body(q, v, 0.01); }, e);
   check_vector_forms([&](const auto& v) { return integrate_world(q, v, 0.01); }, e);
   check_vector_forms([&](const auto& v) { return integrate_body(q, v, v, 0.01); }, e);

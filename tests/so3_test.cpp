@@ -252,7 +252,7 @@ TEST_CASE("every SO(3) Jacobian matches long-double central differences", "[so3]
     const Vec3L taul{tau[0], tau[1], tau[2]}, pl{p[0], p[1], p[2]};
 
     const auto pj = so3::plus_jacobians(a, tau);
-    CHECK(max_entry_diff(pj.q, central<QL>([&](const QL& x) { return so3::plus(x, taul); },
+    CHECK(max_entry_diff(pj.x, central<QL>([&](const QL& x) { return so3::plus(x, taul); },
                                            rot_perturb(al), rot_diff)) <= tol);
     CHECK(max_entry_diff(pj.tau, central<QL>([&](const Vec3L& t) { return so3::plus(al, t); },
                                              vec_perturb(taul), rot_diff)) <= tol);
@@ -270,7 +270,7 @@ TEST_CASE("every SO(3) Jacobian matches long-double central differences", "[so3]
                          central<QL>([](const QL& x) { return x.inverse(); }, rot_perturb(al),
                                      rot_diff)) <= tol);
     const auto aj = so3::act_jacobians(a, p);
-    CHECK(max_entry_diff(aj.q, central<Vec3L>([&](const QL& x) { return x * pl; }, rot_perturb(al),
+    CHECK(max_entry_diff(aj.x, central<Vec3L>([&](const QL& x) { return x * pl; }, rot_perturb(al),
                                               vec_diff)) <= tol);
     CHECK(max_entry_diff(aj.p, central<Vec3L>([&](const Vec3L& x) { return al * x; },
                                               vec_perturb(pl), vec_diff)) <= tol);
@@ -346,7 +346,7 @@ TEST_CASE("the Jacobians of plus, minus, compose, inverse and act match AutoDiff
     const auto pj = so3::plus_jacobians(a, tau);
     CHECK(diff(ad_jacobian(so3::minus(so3::plus(aa * so3::exp(d), ad_const(tau)),
                                       ad_const(so3::plus(a, tau)))),
-               pj.q) <= 1e-14);
+               pj.x) <= 1e-14);
     CHECK(
         diff(ad_jacobian(so3::minus(so3::plus(aa, ad_const(tau) + d), ad_const(so3::plus(a, tau)))),
              pj.tau) <= 1e-14);
@@ -359,7 +359,7 @@ TEST_CASE("the Jacobians of plus, minus, compose, inverse and act match AutoDiff
     CHECK(diff(ad_jacobian(so3::minus((aa * so3::exp(d)).inverse(), ad_const(a.inverse()))),
                so3::inverse_jacobian(a)) <= 1e-14);
     const auto aj = so3::act_jacobians(a, p);
-    CHECK(diff(ad_jacobian((aa * so3::exp(d)).rotate(ad_const(p))), aj.q) <= 1e-14);
+    CHECK(diff(ad_jacobian((aa * so3::exp(d)).rotate(ad_const(p))), aj.x) <= 1e-14);
     CHECK(diff(ad_jacobian(aa.rotate(ad_const(p) + d)), aj.p) <= 1e-14);
   }
 }

@@ -154,23 +154,23 @@ class Matrix {
   /// Column-major storage (read only).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr const T* data() const noexcept { return m_; }
 
-  /// The 3x3 block whose top-left entry is (r0, c0); precondition r0 + 3 <= R, c0 + 3 <= C
-  /// (each index checked as by operator()).
-  template <std::size_t R_ = R>
-  requires(R_ == R && R >= 3 && C >= 3) [[nodiscard]] HAMILTON_HOST_DEVICE
-      constexpr Matrix<T, 3, 3> block(std::size_t r0, std::size_t c0) const noexcept {
-    Matrix<T, 3, 3> b;
-    for (std::size_t j = 0; j < 3; ++j) {
-      for (std::size_t i = 0; i < 3; ++i) b(i, j) = (*this)(r0 + i, c0 + j);
+  /// The BR x BC block (3 x 3 unless given) whose top-left entry is (r0, c0); precondition
+  /// r0 + BR <= R, c0 + BC <= C (each index checked as by operator()).
+  template <std::size_t BR = 3, std::size_t BC = BR>
+  requires(BR <= R && BC <= C) [[nodiscard]] HAMILTON_HOST_DEVICE
+      constexpr Matrix<T, BR, BC> block(std::size_t r0, std::size_t c0) const noexcept {
+    Matrix<T, BR, BC> b;
+    for (std::size_t j = 0; j < BC; ++j) {
+      for (std::size_t i = 0; i < BR; ++i) b(i, j) = (*this)(r0 + i, c0 + j);
     }
     return b;
   }
-  /// Sets the 3x3 block whose top-left entry is (r0, c0); precondition as block().
-  template <std::size_t R_ = R>
-  requires(R_ == R && R >= 3 && C >= 3) HAMILTON_HOST_DEVICE
-      constexpr void set_block(std::size_t r0, std::size_t c0, const Matrix<T, 3, 3>& b) noexcept {
-    for (std::size_t j = 0; j < 3; ++j) {
-      for (std::size_t i = 0; i < 3; ++i) (*this)(r0 + i, c0 + j) = b(i, j);
+  /// Sets the block of b's shape whose top-left entry is (r0, c0); precondition as block().
+  template <std::size_t BR, std::size_t BC>
+  requires(BR <= R && BC <= C) HAMILTON_HOST_DEVICE
+      constexpr void set_block(std::size_t r0, std::size_t c0, const Matrix<T, BR, BC>& b) noexcept {
+    for (std::size_t j = 0; j < BC; ++j) {
+      for (std::size_t i = 0; i < BR; ++i) (*this)(r0 + i, c0 + j) = b(i, j);
     }
   }
 

@@ -43,7 +43,7 @@ namespace detail {
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Vector3<T> rate_nonlinear_term(const Vector3<T>& th,
                                                               const Vector3<T>& thd) noexcept {
-  const auto k = so3::detail::se3_coefficients<false>(th.squared_norm());
+  const auto k = hamilton::detail::lie::rotation_coefficients<false>(th.squared_norm());
   const T a1 = T(2) * k.e - k.b;
   const T b1 = T(-3) * k.g - k.e;
   const Vector3<T> cp = th.cross(thd);

@@ -10,10 +10,13 @@
 #define HAMILTON_SE3_HPP
 
 #include <cstddef>
+#include <span>
 #include <type_traits>
 
 #include <Eigen/Core>
 
+#include "hamilton/detail/lie_mean.hpp"
+#include "hamilton/detail/lie_random.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/scalar.hpp"
@@ -30,6 +33,9 @@ namespace hamilton::se3 {
 using hamilton::Matrix;
 using hamilton::Matrix3x6;
 using hamilton::Matrix6;
+
+/// The number of degrees of freedom.
+inline constexpr std::size_t dof = 6;
 
 /// A tangent vector of SE(3): linear part rho (first) and angular part theta. As an Eigen
 /// 6-vector, [linear; angular].
@@ -69,6 +75,10 @@ struct Twist {
     Eigen::Matrix<T, 6, 1> v;
     v << linear[0], linear[1], linear[2], angular[0], angular[1], angular[2];
     return v;
+  }
+  /// The squared Euclidean norm of [linear; angular].
+  [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T squared_norm() const noexcept {
+    return linear.squared_norm() + angular.squared_norm();
   }
   /// Component i of [linear; angular]; precondition i < 6.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T operator[](std::size_t i) const noexcept {
@@ -110,6 +120,41 @@ struct Twist {
   }
 };
 
+/// The group type: rigid motions.
+template <class T>
+using Element = Transform<T>;
+/// The tangent type: a Twist, [linear; angular].
+template <class T>
+using Tangent = Twist<T>;
+/// The type of every Jacobian and of the adjoint.
+template <class T>
+using Jacobian = Matrix6<T>;
+
+/// The Lie-algebra matrix of a twist: [[theta]x, rho; 0, 0], the 4x4 of to_matrix()'s shape.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix4<T> hat(const Twist<T>& tau) noexcept {
+  Matrix4<T> m;
+  m.set_block(0, 0, so3::hat(tau.angular));
+  for (std::size_t i = 0; i < 3; ++i) m(i, 3) = tau.linear[i];
+  return m;
+}
+
+/// The twist of a 4x4 matrix: linear part the top of the last column, angular part
+/// so3::vee of the top-left block (its skew part); the last row is not read.
+/// vee(hat(tau)) == tau exactly.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Twist<T> vee(const Matrix4<T>& m) noexcept {
+  return {Vector3<T>{m(0, 3), m(1, 3), m(2, 3)}, so3::vee(m.block(0, 0))};
+}
+
+/// The Lie bracket [a, b] = ad(a) b = (theta_a x rho_b - theta_b x rho_a, theta_a x theta_b)
+/// (vee of hat(a) hat(b) - hat(b) hat(a)).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Twist<T> bracket(
+    const Twist<T>& a, const std::type_identity_t<Twist<T>>& b) noexcept {
+  return {cross(a.angular, b.linear) - cross(b.angular, a.linear), cross(a.angular, b.angular)};
+}
+
 namespace detail {
 
 // [a b; 0 a] from 3x3 blocks: the shape of every SE(3) Jacobian and adjoint.
@@ -135,7 +180,7 @@ HAMILTON_HOST_DEVICE constexpr Matrix6<T> upper(const Matrix3<T>& a, const Matri
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Matrix3<T> q_block(
     const Vector3<T>& rho, const Vector3<T>& theta,
-    const so3::detail::SE3Coefficients<T>& k) noexcept {
+    const hamilton::detail::lie::RotationCoefficients<T>& k) noexcept {
   const T t2 = theta.squared_norm();
   const T f = (k.e + T(3) * k.g) / T(2);
   const T s = dot(theta, rho);
@@ -184,8 +229,8 @@ template <class T>
 /// The left Jacobian [Jl(theta), Q(rho, theta); 0, Jl(theta)].
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix6<T> left_jacobian(const Twist<T>& xi) noexcept {
-  const auto k = so3::detail::se3_coefficients<false>(xi.angular.squared_norm());
-  return detail::upper(so3::detail::combine(k.sinc, k.a, k.b, xi.angular),
+  const auto k = hamilton::detail::lie::rotation_coefficients<false>(xi.angular.squared_norm());
+  return detail::upper(hamilton::detail::lie::combine(k.sinc, k.a, k.b, xi.angular),
                        detail::q_block(xi.linear, xi.angular, k));
 }
 
@@ -200,8 +245,8 @@ requires EigenFixed<E, 6, 1>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix6<T> right_jacobian(
     const Twist<T>& xi) noexcept {
-  const auto k = so3::detail::se3_coefficients<false>(xi.angular.squared_norm());
-  return detail::upper(so3::detail::combine(k.sinc, -k.a, k.b, xi.angular),
+  const auto k = hamilton::detail::lie::rotation_coefficients<false>(xi.angular.squared_norm());
+  return detail::upper(hamilton::detail::lie::combine(k.sinc, -k.a, k.b, xi.angular),
                        detail::q_block(-xi.linear, -xi.angular, k));
 }
 
@@ -217,8 +262,8 @@ requires EigenFixed<E, 6, 1>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix6<T> left_jacobian_inverse(
     const Twist<T>& xi) noexcept {
-  const auto k = so3::detail::se3_coefficients<true>(xi.angular.squared_norm());
-  const Matrix3<T> ji = so3::detail::combine(k.d, T(-0.5), k.c, xi.angular);
+  const auto k = hamilton::detail::lie::rotation_coefficients<true>(xi.angular.squared_norm());
+  const Matrix3<T> ji = hamilton::detail::lie::combine(k.d, T(-0.5), k.c, xi.angular);
   return detail::upper(ji, -(ji * detail::q_block(xi.linear, xi.angular, k) * ji));
 }
 
@@ -234,8 +279,8 @@ requires EigenFixed<E, 6, 1>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix6<T> right_jacobian_inverse(
     const Twist<T>& xi) noexcept {
-  const auto k = so3::detail::se3_coefficients<true>(xi.angular.squared_norm());
-  const Matrix3<T> ji = so3::detail::combine(k.d, T(0.5), k.c, xi.angular);
+  const auto k = hamilton::detail::lie::rotation_coefficients<true>(xi.angular.squared_norm());
+  const Matrix3<T> ji = hamilton::detail::lie::combine(k.d, T(0.5), k.c, xi.angular);
   return detail::upper(ji, -(ji * detail::q_block(-xi.linear, -xi.angular, k) * ji));
 }
 
@@ -268,17 +313,56 @@ template <class T>
   return log(b.inverse() * a);
 }
 
-/// The Jacobians of plus(x, xi) with respect to x and xi.
+/// The left plus: Exp(tau) x.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> lplus(
+    const Transform<T>& x, const std::type_identity_t<Twist<T>>& tau) noexcept {
+  return exp(tau) * x;
+}
+
+/// The left minus: Log(a b^-1).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Twist<T> lminus(const Transform<T>& a,
+                                                             const Transform<T>& b) noexcept {
+  return log(a * b.inverse());
+}
+
+/// a^-1 b, the motion from a to b in a's frame: minus(b, a) == log(between(a, b)).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> between(const Transform<T>& a,
+                                                                  const Transform<T>& b) noexcept {
+  return a.inverse() * b;
+}
+
+/// The Jacobians of plus(x, tau) with respect to x and tau.
 template <class T>
 struct PlusJacobians {
-  Matrix6<T> x;    ///< Ad(Exp(xi))^-1 = Ad(Exp(-xi))
-  Matrix6<T> tau;  ///< Jr(xi)
+  Matrix6<T> x;    ///< Ad(Exp(tau))^-1 = Ad(Exp(-tau))
+  Matrix6<T> tau;  ///< Jr(tau)
 };
 /// The Jacobians of minus(a, b) with respect to a and b.
 template <class T>
 struct MinusJacobians {
-  Matrix6<T> a;  ///< Jr^-1(xi), xi = minus(a, b)
-  Matrix6<T> b;  ///< -Jl^-1(xi)
+  Matrix6<T> a;  ///< Jr^-1(tau), tau = minus(a, b)
+  Matrix6<T> b;  ///< -Jl^-1(tau)
+};
+/// The Jacobians of lplus(x, tau) with respect to x and tau.
+template <class T>
+struct LplusJacobians {
+  Matrix6<T> x;    ///< I
+  Matrix6<T> tau;  ///< Ad(x)^-1 Jr(tau)
+};
+/// The Jacobians of lminus(a, b) with respect to a and b.
+template <class T>
+struct LminusJacobians {
+  Matrix6<T> a;  ///< Jr^-1(tau) Ad(b), tau = lminus(a, b)
+  Matrix6<T> b;  ///< -Jr^-1(tau) Ad(b)
+};
+/// The Jacobians of between(a, b) with respect to a and b.
+template <class T>
+struct BetweenJacobians {
+  Matrix6<T> a;  ///< -Ad(a^-1 b)^-1
+  Matrix6<T> b;  ///< I
 };
 /// The Jacobians of a * b with respect to a and b.
 template <class T>
@@ -293,27 +377,49 @@ struct ActJacobians {
   Matrix3<T> p;    ///< R
 };
 
-/// The Jacobians of plus(x, xi).
+/// The Jacobians of plus(x, tau).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr PlusJacobians<T> plus_jacobians(
-    const Transform<T>& x, const std::type_identity_t<Twist<T>>& xi) noexcept {
+    const Transform<T>& x, const std::type_identity_t<Twist<T>>& tau) noexcept {
   static_cast<void>(x);
-  return {adjoint(exp(xi).inverse()), right_jacobian(xi)};
+  return {adjoint(exp(tau).inverse()), right_jacobian(tau)};
 }
 
 /// plus_jacobians with an Eigen 6-vector expression [linear; angular] as the twist.
 template <class T, class E>
 requires EigenShape<E, T, 6, 1>
-[[nodiscard]] auto plus_jacobians(const Transform<T>& x, const Eigen::MatrixBase<E>& xi) noexcept {
-  return plus_jacobians(x, Twist<T>::from_eigen(xi));
+[[nodiscard]] auto plus_jacobians(const Transform<T>& x, const Eigen::MatrixBase<E>& tau) noexcept {
+  return plus_jacobians(x, Twist<T>::from_eigen(tau));
 }
 
-/// The Jacobians of minus(a, b), at xi = minus(a, b).
+/// The Jacobians of minus(a, b), at tau = minus(a, b).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr MinusJacobians<T> minus_jacobians(
     const Transform<T>& a, const Transform<T>& b) noexcept {
-  const Twist<T> xi = minus(a, b);
-  return {right_jacobian_inverse(xi), -left_jacobian_inverse(xi)};
+  const Twist<T> tau = minus(a, b);
+  return {right_jacobian_inverse(tau), -left_jacobian_inverse(tau)};
+}
+
+/// The Jacobians of lplus(x, tau).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr LplusJacobians<T> lplus_jacobians(
+    const Transform<T>& x, const std::type_identity_t<Twist<T>>& tau) noexcept {
+  return {Matrix6<T>::identity(), adjoint(x.inverse()) * right_jacobian(tau)};
+}
+
+/// The Jacobians of lminus(a, b), at tau = lminus(a, b).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr LminusJacobians<T> lminus_jacobians(
+    const Transform<T>& a, const Transform<T>& b) noexcept {
+  const Matrix6<T> j = right_jacobian_inverse(lminus(a, b)) * adjoint(b);
+  return {j, -j};
+}
+
+/// The Jacobians of between(a, b).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr BetweenJacobians<T> between_jacobians(
+    const Transform<T>& a, const Transform<T>& b) noexcept {
+  return {-adjoint(between(b, a)), Matrix6<T>::identity()};
 }
 
 /// The Jacobians of a * b.
@@ -340,6 +446,98 @@ template <class T>
   j.set_block(0, 0, r);
   j.set_block(0, 3, -(r * so3::hat(p)));
   return {j, r};
+}
+
+/// A random pose: the rotation so3::random's (uniform), the translation's components
+/// standard normal (detail/lie_random.hpp).
+template <class T, class URBG>
+[[nodiscard]] Transform<T> random(URBG& g) {
+  const UnitQuaternion<T> r = so3::random<T>(g);
+  const auto a = hamilton::detail::lie::standard_normal_pair<T>(g);
+  const auto b = hamilton::detail::lie::standard_normal_pair<T>(g);
+  return {r, Vector3<T>{a.a, a.b, b.a}};
+}
+
+/// SE(3) as a type, for generic code (see so3::Group).
+struct Group {
+  static constexpr std::size_t dof = se3::dof;  ///< degrees of freedom
+  template <class T>
+  using Element = se3::Element<T>;  ///< the group type
+  template <class T>
+  using Tangent = se3::Tangent<T>;  ///< the tangent type
+  template <class T>
+  using Jacobian = se3::Jacobian<T>;  ///< the Jacobian type
+
+  /// se3::exp
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Element<T> exp(const Tangent<T>& tau) noexcept {
+    return se3::exp(tau);
+  }
+  /// se3::log
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Tangent<T> log(const Element<T>& x) noexcept {
+    return se3::log(x);
+  }
+  /// se3::hat
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Matrix4<T> hat(const Tangent<T>& tau) noexcept {
+    return se3::hat(tau);
+  }
+  /// se3::vee
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Tangent<T> vee(const Matrix4<T>& m) noexcept {
+    return se3::vee(m);
+  }
+  /// se3::adjoint
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> adjoint(const Element<T>& x) noexcept {
+    return se3::adjoint(x);
+  }
+  /// se3::right_jacobian
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> right_jacobian(const Tangent<T>& tau) noexcept {
+    return se3::right_jacobian(tau);
+  }
+  /// se3::left_jacobian
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> left_jacobian(const Tangent<T>& tau) noexcept {
+    return se3::left_jacobian(tau);
+  }
+  /// se3::right_jacobian_inverse
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> right_jacobian_inverse(
+      const Tangent<T>& tau) noexcept {
+    return se3::right_jacobian_inverse(tau);
+  }
+  /// se3::left_jacobian_inverse
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> left_jacobian_inverse(
+      const Tangent<T>& tau) noexcept {
+    return se3::left_jacobian_inverse(tau);
+  }
+  /// se3::plus
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Element<T> plus(const Element<T>& x,
+                                                        const Tangent<T>& tau) noexcept {
+    return se3::plus(x, tau);
+  }
+  /// se3::minus
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Tangent<T> minus(const Element<T>& a,
+                                                         const Element<T>& b) noexcept {
+    return se3::minus(a, b);
+  }
+};
+
+/// The weighted geodesic (Karcher) mean of poses: the pose m with
+/// sum_i w_i minus(x_i, m) = 0, iterated as so3::average (detail/lie_mean.hpp: the same
+/// start, stopping rule and weights). Where the translations are equal, its rotation is
+/// so3::average's and its translation the common one.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Transform<T> average(
+    std::span<const Transform<T>> xs,
+    std::span<const std::type_identity_t<T>> weights = {}) noexcept {
+  return hamilton::detail::lie::iterated_mean<Group, T>(xs, weights).mean;
 }
 
 }  // namespace hamilton::se3

@@ -20,8 +20,12 @@
 
 #include <cstddef>
 #include <limits>
+#include <span>
 #include <type_traits>
 
+#include "hamilton/detail/lie_mean.hpp"
+#include "hamilton/detail/lie_random.hpp"
+#include "hamilton/detail/lie_series.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/quaternion.hpp"
@@ -30,6 +34,18 @@
 #include "hamilton/vector3.hpp"
 
 namespace hamilton::so3 {
+
+/// The group type: rotations as unit quaternions.
+template <class T>
+using Element = UnitQuaternion<T>;
+/// The tangent type: the rotation vector, [x, y, z].
+template <class T>
+using Tangent = Vector3<T>;
+/// The number of degrees of freedom.
+inline constexpr std::size_t dof = 3;
+/// The type of every Jacobian and of the adjoint.
+template <class T>
+using Jacobian = Matrix3<T>;
 
 /// The skew-symmetric matrix [v]x with [v]x p == v x p.
 template <class T>
@@ -74,199 +90,15 @@ template <class T>
   return to_rotation_vector(q);
 }
 
-namespace detail {
-
-// sum_k c[k] x^k over the first n coefficients by Horner's rule, for the series in theta^2.
-template <class T, std::size_t N>
-HAMILTON_HOST_DEVICE constexpr T horner_n(const long double (&c)[N], std::size_t n,
-                                          const T& x) noexcept {
-  T s = T(static_cast<math::RealOf<T>>(c[n - 1]));
-  for (std::size_t i = n - 1; i-- > 0;) s = s * x + T(static_cast<math::RealOf<T>>(c[i]));
-  return s;
-}
-
-// The Taylor coefficients in theta^2: 1 / n! for the series sum_k (-1)^k t2^k / (2k + m)!,
-// and the Bernoulli numbers |B_2n| / (2n)! for the inverse Jacobians' coefficient. The
-// series use their first series_terms<T>() terms: 8 where long double is at most the x87
-// format (the first dropped term is below 1e-21 relative, and below 1e-22 for e and g up
-// to t^2 = 1/4), 14 for binary128 (below 1e-36).
-inline constexpr long double inverse_factorial[32] = {1.0L / 1.0L,
-                                                      1.0L / 1.0L,
-                                                      1.0L / 2.0L,
-                                                      1.0L / 6.0L,
-                                                      1.0L / 24.0L,
-                                                      1.0L / 120.0L,
-                                                      1.0L / 720.0L,
-                                                      1.0L / 5040.0L,
-                                                      1.0L / 40320.0L,
-                                                      1.0L / 362880.0L,
-                                                      1.0L / 3628800.0L,
-                                                      1.0L / 39916800.0L,
-                                                      1.0L / 479001600.0L,
-                                                      1.0L / 6227020800.0L,
-                                                      1.0L / 87178291200.0L,
-                                                      1.0L / 1307674368000.0L,
-                                                      1.0L / 20922789888000.0L,
-                                                      1.0L / 355687428096000.0L,
-                                                      1.0L / 6402373705728000.0L,
-                                                      1.0L / 121645100408832000.0L,
-                                                      1.0L / 2432902008176640000.0L,
-                                                      1.0L / 51090942171709440000.0L,
-                                                      1.0L / 1124000727777607680000.0L,
-                                                      1.0L / 25852016738884976640000.0L,
-                                                      1.0L / 620448401733239439360000.0L,
-                                                      1.0L / 15511210043330985984000000.0L,
-                                                      1.0L / 403291461126605635584000000.0L,
-                                                      1.0L / 10888869450418352160768000000.0L,
-                                                      1.0L / 304888344611713860501504000000.0L,
-                                                      1.0L / 8841761993739701954543616000000.0L,
-                                                      1.0L / 265252859812191058636308480000000.0L,
-                                                      1.0L / 8222838654177922817725562880000000.0L};
-inline constexpr long double c_series[14] = {  // (1 - (t/2) cot(t/2)) / t^2
-    1.0L / 6.0L / 2.0L,
-    1.0L / 30.0L / 24.0L,
-    1.0L / 42.0L / 720.0L,
-    1.0L / 30.0L / 40320.0L,
-    5.0L / 66.0L / 3628800.0L,
-    691.0L / 2730.0L / 479001600.0L,
-    7.0L / 6.0L / 87178291200.0L,
-    3617.0L / 510.0L / 20922789888000.0L,
-    43867.0L / 798.0L / 6402373705728000.0L,
-    174611.0L / 330.0L / 2432902008176640000.0L,
-    854513.0L / 138.0L / 1124000727777607680000.0L,
-    236364091.0L / 2730.0L / 620448401733239439360000.0L,
-    8553103.0L / 6.0L / 403291461126605635584000000.0L,
-    23749461029.0L / 870.0L / 304888344611713860501504000000.0L};
-template <class T>
-HAMILTON_HOST_DEVICE constexpr std::size_t series_terms() noexcept {
-  return std::numeric_limits<math::RealOf<T>>::digits > 64 ? 14 : 8;
-}
-
-// sum_k (-1)^k x^k / (2k + m)! over the first series_terms<T>() terms, negated when
-// `negate`: sin t / t (m = 1), (1 - cos t) / t^2 (2), (t - sin t) / t^3 (3),
-// (cos t - 1 + t^2/2) / t^4 (4) and, negated, (t - sin t - t^3/6) / t^5 (5).
-template <class T>
-HAMILTON_HOST_DEVICE constexpr T factorial_series(std::size_t m, bool negate, const T& x) noexcept {
-  const auto c = [&](std::size_t k) {
-    const long double v = inverse_factorial[2 * k + m];
-    return T(static_cast<math::RealOf<T>>((k % 2 == 0) != negate ? v : -v));
-  };
-  const std::size_t n = series_terms<T>();
-  T s = c(n - 1);
-  for (std::size_t i = n - 1; i-- > 0;) s = s * x + c(i);
-  return s;
-}
-
-// The coefficients of the Jacobians as functions of t = |tau|, from t^2.
-template <class T>
-struct Coefficients {
-  T sinc;  // sin t / t
-  T a;     // (1 - cos t) / t^2
-  T b;     // (t - sin t) / t^3
-};
-template <class T>
-struct InverseCoefficients {
-  T d;  // (t/2) cot(t/2) = 1 - t^2 c
-  T c;  // (1 - (t/2) cot(t/2)) / t^2
-};
-
-template <class T>
-HAMILTON_HOST_DEVICE constexpr bool use_series(const T& t2) noexcept {
-  return t2 < T(0.0625);
-}
-
-template <class T>
-HAMILTON_HOST_DEVICE constexpr Coefficients<T> coefficients(const T& t2) noexcept {
-  if (use_series(t2))
-    return {factorial_series(1, false, t2), factorial_series(2, false, t2),
-            factorial_series(3, false, t2)};
-  const T t = math::sqrt(t2);
-  const auto h = math::sin_cos(t / T(2));
-  const T sinc_h = h.sin / (t / T(2));
-  const T sinc = sinc_h * h.cos;  // sin t / t = sin(t/2) cos(t/2) / (t/2)
-  return {sinc, sinc_h * sinc_h / T(2), (T(1) - sinc) / t2};
-}
-
-template <class T>
-HAMILTON_HOST_DEVICE constexpr InverseCoefficients<T> inverse_coefficients(const T& t2) noexcept {
-  if (use_series(t2)) {
-    const T c = horner_n(c_series, series_terms<T>(), t2);
-    return {T(1) - t2 * c, c};
-  }
-  const T t = math::sqrt(t2);
-  const auto h = math::sin_cos(t / T(2));
-  const T d = (t / T(2)) * h.cos / h.sin;
-  return {d, (T(1) - d) / t2};
-}
-
-// Every coefficient the SE(3) Jacobians need, with one square root and one sin_cos: those
-// of coefficients() (and of inverse_coefficients() when Inverse, else d = c = 0), and
-// e = (cos t - 1 + t^2/2) / t^4 and g = (t - sin t - t^3/6) / t^5 for the Q block. The same
-// arithmetic as coefficients() and inverse_coefficients(), so the SO(3) blocks of the SE(3)
-// Jacobians equal the SO(3) Jacobians bit for bit.
-template <class T>
-struct SE3Coefficients {
-  T sinc, a, b, d, c, e, g;
-};
-template <bool Inverse, class T>
-HAMILTON_HOST_DEVICE constexpr SE3Coefficients<T> se3_coefficients(const T& t2) noexcept {
-  SE3Coefficients<T> k{T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
-  // e and g by their series up to t^2 = 1/4 (the first dropped term is below 1e-22
-  // relative): the closed form of g cancels as t^5 / 120 against t, which costs 2000 eps
-  // relative at t = 1/2.
-  if (t2 < T(0.25)) {
-    k.e = factorial_series(4, false, t2);
-    k.g = factorial_series(5, true, t2);
-  }
-  if (use_series(t2)) {
-    k.sinc = factorial_series(1, false, t2);
-    k.a = factorial_series(2, false, t2);
-    k.b = factorial_series(3, false, t2);
-    if constexpr (Inverse) {
-      k.c = horner_n(c_series, series_terms<T>(), t2);
-      k.d = T(1) - t2 * k.c;
-    }
-    return k;
-  }
-  const T t = math::sqrt(t2);
-  const auto h = math::sin_cos(t / T(2));
-  const T sinc_h = h.sin / (t / T(2));
-  k.sinc = sinc_h * h.cos;
-  k.a = sinc_h * sinc_h / T(2);
-  k.b = (T(1) - k.sinc) / t2;
-  if constexpr (Inverse) {
-    k.d = (t / T(2)) * h.cos / h.sin;
-    k.c = (T(1) - k.d) / t2;
-  }
-  if (!(t2 < T(0.25))) {
-    const T s = T(2) * h.sin * h.cos;              // sin t
-    const T one_minus_cos = T(2) * h.sin * h.sin;  // 1 - cos t, no cancellation
-    k.e = (t2 / T(2) - one_minus_cos) / (t2 * t2);
-    k.g = (t - s - t * t2 / T(6)) / (t2 * t2 * t);
-  }
-  return k;
-}
-
-// c0 I + c1 [v]x + c2 v v^T.
-template <class T>
-HAMILTON_HOST_DEVICE constexpr Matrix3<T> combine(const T& c0, const T& c1, const T& c2,
-                                                  const Vector3<T>& v) noexcept {
-  const T x = v[0], y = v[1], z = v[2];
-  return {c0 + c2 * x * x,     c2 * x * y - c1 * z, c2 * x * z + c1 * y,
-          c2 * x * y + c1 * z, c0 + c2 * y * y,     c2 * y * z - c1 * x,
-          c2 * x * z - c1 * y, c2 * y * z + c1 * x, c0 + c2 * z * z};
-}
-
-}  // namespace detail
 
 /// The right Jacobian Jr(tau) = I - (1 - cos t)/t^2 [tau]x + (t - sin t)/t^3 [tau]x^2,
 /// t = |tau|: Exp(tau + d) = Exp(tau) Exp(Jr d + O(|d|^2)).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> right_jacobian(
     const Vector3<T>& tau) noexcept {
-  const auto k = detail::coefficients(tau.squared_norm());
+  const auto k = hamilton::detail::lie::coefficients(tau.squared_norm());
   // [tau]x^2 = tau tau^T - t^2 I, and 1 - b t^2 = sin t / t.
-  return detail::combine(k.sinc, -k.a, k.b, tau);
+  return hamilton::detail::lie::combine(k.sinc, -k.a, k.b, tau);
 }
 
 /// right_jacobian of an Eigen 3-vector expression (tau; the scalar is deduced from it, and an
@@ -280,8 +112,8 @@ requires hamilton::detail::EigenVector3Args<E>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> left_jacobian(
     const Vector3<T>& tau) noexcept {
-  const auto k = detail::coefficients(tau.squared_norm());
-  return detail::combine(k.sinc, k.a, k.b, tau);
+  const auto k = hamilton::detail::lie::coefficients(tau.squared_norm());
+  return hamilton::detail::lie::combine(k.sinc, k.a, k.b, tau);
 }
 
 /// left_jacobian of an Eigen 3-vector expression (tau; the scalar is deduced from it, and an
@@ -295,8 +127,8 @@ requires hamilton::detail::EigenVector3Args<E>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> right_jacobian_inverse(
     const Vector3<T>& tau) noexcept {
-  const auto k = detail::inverse_coefficients(tau.squared_norm());
-  return detail::combine(k.d, T(0.5), k.c, tau);
+  const auto k = hamilton::detail::lie::inverse_coefficients(tau.squared_norm());
+  return hamilton::detail::lie::combine(k.d, T(0.5), k.c, tau);
 }
 
 /// right_jacobian_inverse of an Eigen 3-vector expression (tau; the scalar is deduced from it, and
@@ -311,8 +143,8 @@ requires hamilton::detail::EigenVector3Args<E>
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> left_jacobian_inverse(
     const Vector3<T>& tau) noexcept {
-  const auto k = detail::inverse_coefficients(tau.squared_norm());
-  return detail::combine(k.d, T(-0.5), k.c, tau);
+  const auto k = hamilton::detail::lie::inverse_coefficients(tau.squared_norm());
+  return hamilton::detail::lie::combine(k.d, T(-0.5), k.c, tau);
 }
 
 /// left_jacobian_inverse of an Eigen 3-vector expression (tau; the scalar is deduced from it, and
@@ -330,11 +162,11 @@ template <class T>
   return q.to_matrix();
 }
 
-/// q (+) tau = q Exp(tau).
+/// x (+) tau = x Exp(tau).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> plus(
-    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& tau) noexcept {
-  return q * exp(tau);
+    const UnitQuaternion<T>& x, const std::type_identity_t<Vector3<T>>& tau) noexcept {
+  return x * exp(tau);
 }
 
 /// a (-) b = Log(b^-1 a), in the ball |tau| <= pi.
@@ -344,10 +176,38 @@ template <class T>
   return log(b.inverse() * a);
 }
 
-/// The Jacobians of plus(q, tau) with respect to q and tau.
+/// The left plus: Exp(tau) x.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> lplus(
+    const UnitQuaternion<T>& x, const std::type_identity_t<Vector3<T>>& tau) noexcept {
+  return exp(tau) * x;
+}
+
+/// The left minus: Log(a b^-1), in the ball |tau| <= pi.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> lminus(const UnitQuaternion<T>& a,
+                                                               const UnitQuaternion<T>& b) noexcept {
+  return log(a * b.inverse());
+}
+
+/// a^-1 b, the motion from a to b in a's frame: minus(b, a) == log(between(a, b)).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> between(
+    const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+  return a.inverse() * b;
+}
+
+/// The Lie bracket [a, b] = ad(a) b = a x b.
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> bracket(
+    const Vector3<T>& a, const std::type_identity_t<Vector3<T>>& b) noexcept {
+  return cross(a, b);
+}
+
+/// The Jacobians of plus(x, tau) with respect to x and tau.
 template <class T>
 struct PlusJacobians {
-  Matrix3<T> q;    ///< R(Exp(tau))^T
+  Matrix3<T> x;    ///< R(Exp(tau))^T
   Matrix3<T> tau;  ///< Jr(tau)
 };
 /// The Jacobians of minus(a, b) with respect to a and b.
@@ -356,24 +216,42 @@ struct MinusJacobians {
   Matrix3<T> a;  ///< Jr^-1(tau), tau = minus(a, b)
   Matrix3<T> b;  ///< -Jl^-1(tau)
 };
+/// The Jacobians of lplus(x, tau) with respect to x and tau.
+template <class T>
+struct LplusJacobians {
+  Matrix3<T> x;    ///< I
+  Matrix3<T> tau;  ///< R(x)^T Jr(tau)
+};
+/// The Jacobians of lminus(a, b) with respect to a and b.
+template <class T>
+struct LminusJacobians {
+  Matrix3<T> a;  ///< Jr^-1(tau) R(b), tau = lminus(a, b)
+  Matrix3<T> b;  ///< -Jr^-1(tau) R(b)
+};
+/// The Jacobians of between(a, b) with respect to a and b.
+template <class T>
+struct BetweenJacobians {
+  Matrix3<T> a;  ///< -R(a^-1 b)^T
+  Matrix3<T> b;  ///< I
+};
 /// The Jacobians of a * b with respect to a and b.
 template <class T>
 struct ComposeJacobians {
   Matrix3<T> a;  ///< R(b)^T
   Matrix3<T> b;  ///< I
 };
-/// The Jacobians of q * p (rotating the point p) with respect to q and p.
+/// The Jacobians of x * p (rotating the point p) with respect to x and p.
 template <class T>
 struct ActJacobians {
-  Matrix3<T> q;  ///< -R(q) [p]x
-  Matrix3<T> p;  ///< R(q)
+  Matrix3<T> x;  ///< -R(x) [p]x
+  Matrix3<T> p;  ///< R(x)
 };
 
-/// The Jacobians of plus(q, tau).
+/// The Jacobians of plus(x, tau).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr PlusJacobians<T> plus_jacobians(
-    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& tau) noexcept {
-  static_cast<void>(q);  // the Jacobians of right plus do not depend on q
+    const UnitQuaternion<T>& x, const std::type_identity_t<Vector3<T>>& tau) noexcept {
+  static_cast<void>(x);  // the Jacobians of right plus do not depend on x
   return {exp(tau).to_matrix().transpose(), right_jacobian(tau)};
 }
 
@@ -385,6 +263,28 @@ template <class T>
   return {right_jacobian_inverse(tau), -left_jacobian_inverse(tau)};
 }
 
+/// The Jacobians of lplus(x, tau).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr LplusJacobians<T> lplus_jacobians(
+    const UnitQuaternion<T>& x, const std::type_identity_t<Vector3<T>>& tau) noexcept {
+  return {Matrix3<T>::identity(), x.to_matrix().transpose() * right_jacobian(tau)};
+}
+
+/// The Jacobians of lminus(a, b), at tau = lminus(a, b).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr LminusJacobians<T> lminus_jacobians(
+    const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+  const Matrix3<T> j = right_jacobian_inverse(lminus(a, b)) * b.to_matrix();
+  return {j, -j};
+}
+
+/// The Jacobians of between(a, b).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr BetweenJacobians<T> between_jacobians(
+    const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
+  return {-between(a, b).to_matrix().transpose(), Matrix3<T>::identity()};
+}
+
 /// The Jacobians of a * b.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr ComposeJacobians<T> compose_jacobians(
@@ -393,19 +293,114 @@ template <class T>
   return {b.to_matrix().transpose(), Matrix3<T>::identity()};
 }
 
-/// The Jacobian of q^-1 with respect to q: -R(q).
+/// The Jacobian of x^-1 with respect to x: -R(x).
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Matrix3<T> inverse_jacobian(
-    const UnitQuaternion<T>& q) noexcept {
-  return -q.to_matrix();
+    const UnitQuaternion<T>& x) noexcept {
+  return -x.to_matrix();
 }
 
-/// The Jacobians of q * p.
+/// The Jacobians of x * p.
 template <class T>
 [[nodiscard]] HAMILTON_HOST_DEVICE constexpr ActJacobians<T> act_jacobians(
-    const UnitQuaternion<T>& q, const std::type_identity_t<Vector3<T>>& p) noexcept {
-  const Matrix3<T> r = q.to_matrix();
+    const UnitQuaternion<T>& x, const std::type_identity_t<Vector3<T>>& p) noexcept {
+  const Matrix3<T> r = x.to_matrix();
   return {-(r * hat(p)), r};
+}
+
+/// A rotation drawn uniformly (Haar measure): four standard normal numbers, normalised
+/// (detail/lie_random.hpp: the same rotations for a seed with every standard library).
+template <class T, class URBG>
+[[nodiscard]] UnitQuaternion<T> random(URBG& g) {
+  const auto a = hamilton::detail::lie::standard_normal_pair<T>(g);
+  const auto b = hamilton::detail::lie::standard_normal_pair<T>(g);
+  return UnitQuaternion<T>::from_wxyz(a.a, a.b, b.a, b.b);
+}
+
+/// SO(3) as a type, for generic code (lie_spline.hpp, the means, the Ceres manifolds, the
+/// property suite): the types, dof, and the group's functions as static members.
+struct Group {
+  static constexpr std::size_t dof = so3::dof;  ///< degrees of freedom
+  template <class T>
+  using Element = so3::Element<T>;  ///< the group type
+  template <class T>
+  using Tangent = so3::Tangent<T>;  ///< the tangent type
+  template <class T>
+  using Jacobian = so3::Jacobian<T>;  ///< the Jacobian type
+
+  /// so3::exp
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Element<T> exp(const Tangent<T>& tau) noexcept {
+    return so3::exp(tau);
+  }
+  /// so3::log
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Tangent<T> log(const Element<T>& x) noexcept {
+    return so3::log(x);
+  }
+  /// so3::hat
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Matrix3<T> hat(const Tangent<T>& tau) noexcept {
+    return so3::hat(tau);
+  }
+  /// so3::vee
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Tangent<T> vee(const Matrix3<T>& m) noexcept {
+    return so3::vee(m);
+  }
+  /// so3::adjoint
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> adjoint(const Element<T>& x) noexcept {
+    return so3::adjoint(x);
+  }
+  /// so3::right_jacobian
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> right_jacobian(const Tangent<T>& tau) noexcept {
+    return so3::right_jacobian(tau);
+  }
+  /// so3::left_jacobian
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> left_jacobian(const Tangent<T>& tau) noexcept {
+    return so3::left_jacobian(tau);
+  }
+  /// so3::right_jacobian_inverse
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> right_jacobian_inverse(
+      const Tangent<T>& tau) noexcept {
+    return so3::right_jacobian_inverse(tau);
+  }
+  /// so3::left_jacobian_inverse
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Jacobian<T> left_jacobian_inverse(
+      const Tangent<T>& tau) noexcept {
+    return so3::left_jacobian_inverse(tau);
+  }
+  /// so3::plus
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Element<T> plus(const Element<T>& x,
+                                                        const Tangent<T>& tau) noexcept {
+    return so3::plus(x, tau);
+  }
+  /// so3::minus
+  template <class T>
+  HAMILTON_HOST_DEVICE static constexpr Tangent<T> minus(const Element<T>& a,
+                                                         const Element<T>& b) noexcept {
+    return so3::minus(a, b);
+  }
+};
+
+/// The weighted geodesic (Karcher) mean: the rotation m with sum_i w_i minus(x_i, m) = 0,
+/// by the iteration and stopping rule of detail/lie_mean.hpp (from the input of the largest
+/// weight; until the step is at most 4 eps (1 + r), r the data's spread, or stops
+/// shrinking; at most 64 steps). Weights as hamilton::average's: finite, >= 0, as many as
+/// xs, none meaning all 1; empty input or all weights zero give the identity. Unlike
+/// hamilton::average (chordal: the eigenvector of sum w q q^T), this is the mean of Sophus
+/// and manif users' geodesic averages; the two agree to O(spread^3).
+template <class T>
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr UnitQuaternion<T> average(
+    std::span<const UnitQuaternion<T>> xs,
+    std::span<const std::type_identity_t<T>> weights = {}) noexcept {
+  return hamilton::detail::lie::iterated_mean<Group, T>(xs, weights).mean;
 }
 
 }  // namespace hamilton::so3

@@ -77,9 +77,9 @@ T use_lie_groups() {
   const UnitQuaternion<T> a = so3::exp(tau), b = so3::plus(a, tau);
   const Matrix3<T> j =
       so3::right_jacobian(tau) * so3::left_jacobian(tau) * so3::right_jacobian_inverse(tau) *
-      so3::left_jacobian_inverse(tau) * so3::adjoint(a) * so3::plus_jacobians(a, tau).q *
+      so3::left_jacobian_inverse(tau) * so3::adjoint(a) * so3::plus_jacobians(a, tau).x *
       so3::minus_jacobians(a, b).b * so3::compose_jacobians(a, b).a * so3::inverse_jacobian(a) *
-      so3::act_jacobians(a, tau).q * so3::hat(so3::vee(so3::hat(tau)));
+      so3::act_jacobians(a, tau).x * so3::hat(so3::vee(so3::hat(tau)));
   const se3::Twist<T> xi{tau, tau};
   const Transform<T> x = se3::exp(xi), y = se3::plus(x, xi);
   const se3::Matrix6<T> m =
