@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <span>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -17,6 +18,7 @@
 #include <hamilton/se3.hpp>
 
 #include "bad_input_support.hpp"
+#include "lie_group_properties.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix3;
@@ -57,25 +59,14 @@ std::vector<Twist<T>> sample_twists(std::mt19937_64& g) {
   return out;
 }
 
-// exp of the 4x4 matrix [[theta]x rho; 0 0] in long double: scaling and squaring of the
-// Taylor series (independent of the closed forms).
+// exp of the 4x4 matrix [[theta]x rho; 0 0] in long double (lie_test::expm: scaling and
+// squaring of the Taylor series, independent of the closed forms).
 template <class T>
 M4L ref_exp(const Twist<T>& xi) {
   M4L a = M4L::Zero();
   const L x = xi.angular[0], y = xi.angular[1], z = xi.angular[2];
   a << 0, -z, y, L(xi.linear[0]), z, 0, -x, L(xi.linear[1]), -y, x, 0, L(xi.linear[2]), 0, 0, 0, 0;
-  int s = 0;
-  while (a.cwiseAbs().maxCoeff() > 0.25L) {
-    a /= 2;
-    ++s;
-  }
-  M4L e = M4L::Identity(), term = M4L::Identity();
-  for (int k = 1; k < 25; ++k) {
-    term = term * a / L(k);
-    e += term;
-  }
-  for (int i = 0; i < s; ++i) e = e * e;
-  return e;
+  return lie_test::expm(a);
 }
 
 template <class T>
@@ -133,11 +124,6 @@ TEMPLATE_TEST_CASE("SE(3) Exp matches the long-double matrix exponential; Log in
 
 namespace {
 using M3L = Eigen::Matrix<L, 3, 3>;
-M3L hat_l(L x, L y, L z) {
-  M3L m;
-  m << 0, -z, y, z, 0, -x, -y, x, 0;
-  return m;
-}
 // sum_k (-1)^k t2^k / (2k + m)!, in long double (the series of the coefficients).
 L alt_series(L t2, int m) {
   L sum = 0, term = 1;
@@ -166,7 +152,7 @@ M6L ref_se3_left_jacobian(const Twist<T>& xi) {
     e = (std::cos(t) - 1 + t2 / 2) / (t2 * t2);
     f = (2 * t - 3 * std::sin(t) + t * std::cos(t)) / (2 * t2 * t2 * t);
   }
-  const M3L th = hat_l(x, y, z), p = hat_l(xi.linear[0], xi.linear[1], xi.linear[2]);
+  const M3L th = lie_test::skew(x, y, z), p = lie_test::skew(xi.linear[0], xi.linear[1], xi.linear[2]);
   const M3L jl = M3L::Identity() + a * th + b * th * th;
   const M3L q = p / 2 + b * (th * p + p * th + th * p * th) +
                 e * (th * th * p + p * th * th - 3 * th * p * th) +
@@ -231,108 +217,7 @@ TEMPLATE_TEST_CASE("identities of the SE(3) Jacobians and the adjoint", "[se3]",
   }
 }
 
-namespace {
-using TL = Transform<L>;
-using TwL = Twist<L>;
 
-TwL basis6(int j, L h) {
-  TwL v{};
-  if (j < 3) {
-    v.linear[std::size_t(j)] = h;
-  } else {
-    v.angular[std::size_t(j - 3)] = h;
-  }
-  return v;
-}
-
-// Columns of a Jacobian by central differences (h = 1e-7, long double) of f composed with a
-// perturbation of the input (6 or 3 parameters) and a difference of outputs (6 or 3).
-template <int N, class P, class D, class F>
-Eigen::Matrix<L, Eigen::Dynamic, N> central(const F& f, const P& perturb, const D& diff, int rows) {
-  constexpr L h = 1e-7L;
-  Eigen::Matrix<L, Eigen::Dynamic, N> j(rows, N);
-  const auto y0 = f(perturb(0, L(0)));
-  for (int c = 0; c < N; ++c) {
-    const auto dp = diff(f(perturb(c, h)), y0), dm = diff(f(perturb(c, -h)), y0);
-    for (int r = 0; r < rows; ++r) j(r, c) = (dp[std::size_t(r)] - dm[std::size_t(r)]) / (2 * h);
-  }
-  return j;
-}
-auto pose_perturb(const TL& x) {
-  return [x](int c, L h) { return x * se3::exp(basis6(c, h)); };
-}
-auto twist_perturb(const TwL& xi) {
-  return [xi](int c, L h) { return xi + basis6(c, h); };
-}
-auto point_perturb(const Vector3<L>& p) {
-  return [p](int c, L h) {
-    Vector3<L> q = p;
-    q[std::size_t(c)] += h;
-    return q;
-  };
-}
-struct Six {
-  L v[6];
-  L operator[](std::size_t i) const { return v[i]; }
-};
-Six six(const TwL& t) { return {{t[0], t[1], t[2], t[3], t[4], t[5]}}; }
-const auto pose_diff = [](const TL& a, const TL& b) { return six(se3::minus(a, b)); };
-const auto twist_diff_l = [](const TwL& a, const TwL& b) { return six(a - b); };
-const auto point_diff = [](const Vector3<L>& a, const Vector3<L>& b) { return a - b; };
-
-template <class M, class R>
-double jac_diff(const M& got, const R& ref) {
-  return double((got.to_eigen().template cast<L>() - ref).cwiseAbs().maxCoeff());
-}
-TL to_l(const Transform<double>& x) {
-  const auto& q = x.rotation();
-  return {UnitQuaternion<L>::from_wxyz(q.w(), q.x(), q.y(), q.z()),
-          Vector3<L>{x.translation()[0], x.translation()[1], x.translation()[2]}};
-}
-}  // namespace
-
-TEST_CASE("every SE(3) Jacobian matches long-double central differences", "[se3]") {
-  auto g = test::rng(1423);
-  const double tol = 1e-8;
-  for (const Twist<double>& xi : sample_twists<double>(g)) {
-    if (xi.angular.norm() > 3.14) continue;  // the differences would straddle pi
-    const Transform<double> a = test::random_transform<Transform<double>>(g);
-    const Transform<double> b = se3::plus(a, -xi);  // minus(a, b) = xi
-    const Vector3<double> p{0.5, -2, 1.5};
-    const TL al = to_l(a), bl = to_l(b);
-    const TwL xl{{xi.linear[0], xi.linear[1], xi.linear[2]},
-                 {xi.angular[0], xi.angular[1], xi.angular[2]}};
-    const Vector3<L> pl{0.5L, -2, 1.5L};
-
-    CHECK(jac_diff(
-              se3::right_jacobian(xi),
-              central<6>([](const TwL& t) { return se3::exp(t); }, twist_perturb(xl),
-                         [&](const TL& y, const TL&) { return six(se3::minus(y, se3::exp(xl))); },
-                         6)) <= tol);
-    const auto pj = se3::plus_jacobians(a, xi);
-    CHECK(jac_diff(pj.x, central<6>([&](const TL& x) { return se3::plus(x, xl); }, pose_perturb(al),
-                                    pose_diff, 6)) <= tol);
-    CHECK(jac_diff(pj.tau, central<6>([&](const TwL& t) { return se3::plus(al, t); },
-                                      twist_perturb(xl), pose_diff, 6)) <= tol);
-    const auto mj = se3::minus_jacobians(a, b);
-    CHECK(jac_diff(mj.a, central<6>([&](const TL& x) { return se3::minus(x, bl); },
-                                    pose_perturb(al), twist_diff_l, 6)) <= tol);
-    CHECK(jac_diff(mj.b, central<6>([&](const TL& x) { return se3::minus(al, x); },
-                                    pose_perturb(bl), twist_diff_l, 6)) <= tol);
-    const auto cj = se3::compose_jacobians(a, b);
-    CHECK(jac_diff(cj.a, central<6>([&](const TL& x) { return x * bl; }, pose_perturb(al),
-                                    pose_diff, 6)) <= tol);
-    CHECK(jac_diff(cj.b, central<6>([&](const TL& x) { return al * x; }, pose_perturb(bl),
-                                    pose_diff, 6)) <= tol);
-    CHECK(jac_diff(se3::inverse_jacobian(a), central<6>([](const TL& x) { return x.inverse(); },
-                                                        pose_perturb(al), pose_diff, 6)) <= tol);
-    const auto aj = se3::act_jacobians(a, p);
-    CHECK(jac_diff(aj.x, central<6>([&](const TL& x) { return x * pl; }, pose_perturb(al),
-                                    point_diff, 3)) <= tol);
-    CHECK(jac_diff(aj.p, central<3>([&](const Vector3<L>& q) { return al * q; }, point_perturb(pl),
-                                    point_diff, 3)) <= tol);
-  }
-}
 
 namespace {
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
@@ -497,6 +382,17 @@ constexpr bool constexpr_se3() {
   }
   static_assert(se3::right_jacobian(xi) == se3::left_jacobian(-xi));
   static_assert(se3::compose_jacobians(x, x).b == Matrix6<T>::identity());
+  static_assert(se3::vee(se3::hat(xi)) == xi && se3::hat(xi)(0, 3) == T(0.5));
+  constexpr Transform<T> y = se3::exp(-xi * T(2));
+  static_assert(se3::lplus(x, xi) == se3::exp(xi) * x && se3::between(x, y) == x.inverse() * y);
+  static_assert(se3::lminus(x, y) == se3::log(x * y.inverse()));
+  static_assert(se3::lplus_jacobians(x, xi).x == Matrix6<T>::identity());
+  static_assert(se3::lminus_jacobians(x, y).a == -se3::lminus_jacobians(x, y).b);
+  static_assert(se3::between_jacobians(x, y).b == Matrix6<T>::identity());
+  static_assert(se3::bracket(xi, xi) == Twist<T>{});
+  static_assert(se3::Group::exp(xi) == x);
+  constexpr Transform<T> two[2] = {x, x};
+  static_assert(se3::average(std::span<const Transform<T>>(two)) == x);
   return true;
 }
 static_assert(constexpr_se3<float>() && constexpr_se3<double>() && constexpr_se3<long double>());
@@ -596,3 +492,6 @@ TEMPLATE_TEST_CASE("B84: Log and Exp of a half turn are finite", "[bad_input][B8
   CHECK(test::rotation_diff(back.rotation(), x.rotation()) <= 2 * e);
   CHECK((back.translation() - x.translation()).norm() <= 16 * e);
 }
+
+// The typed property suite of every group (tests/lie_group_properties.hpp).
+HAMILTON_LIE_GROUP_PROPERTIES(se3, hamilton::Vector3, 3, 3)

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <span>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -18,6 +19,7 @@
 #include <hamilton/so3.hpp>
 
 #include "bad_input_support.hpp"
+#include "lie_group_properties.hpp"
 #include "support.hpp"
 
 using hamilton::Matrix3;
@@ -34,12 +36,6 @@ using V3L = Eigen::Matrix<L, 3, 1>;
 template <class T>
 UnitQuaternion<T> random_rotation(std::mt19937_64& g) {
   return test::random_unit_quaternion<UnitQuaternion<T>>(g);
-}
-
-M3L hat_l(const V3L& v) {
-  M3L m;
-  m << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
-  return m;
 }
 
 // The coefficients (1 - cos t)/t^2 and (t - sin t)/t^3 in long double: below 1e-3 from
@@ -66,7 +62,7 @@ void ref_ab(L t, L& a, L& b) {
 M3L ref_jacobian(const V3L& tau, bool left, bool inverse) {
   L a, b;
   ref_ab(tau.norm(), a, b);
-  const M3L h = hat_l(tau);
+  const M3L h = lie_test::skew(tau);
   const M3L j = M3L::Identity() + (left ? a : -a) * h + b * h * h;
   return inverse ? M3L(j.inverse()) : j;
 }
@@ -197,89 +193,7 @@ TEMPLATE_TEST_CASE("the adjoint: Ad(q) tau = Log(q Exp(tau) q^-1)", "[so3]", flo
   }
 }
 
-namespace {
-// The local (right) derivative of f at x in long double, by central differences with step
-// h = 1e-7: truncation O(h^2) = 1e-14, rounding 1e-19 / h = 1e-12.
-using QL = UnitQuaternion<L>;
-using Vec3L = Vector3<L>;
 
-Vec3L basis(int j, L h) {
-  Vec3L v{};
-  v[std::size_t(j)] = h;
-  return v;
-}
-
-template <class Out, class F, class Plus, class Minus>
-M3L central(const F& f, const Plus& perturb, const Minus& diff) {
-  constexpr L h = 1e-7L;
-  M3L j;
-  const Out y0 = f(perturb(Vec3L{}));
-  for (int c = 0; c < 3; ++c) {
-    const Vec3L d =
-        (diff(f(perturb(basis(c, h))), y0) - diff(f(perturb(basis(c, -h))), y0)) / (2 * h);
-    for (int r = 0; r < 3; ++r) j(r, c) = d[std::size_t(r)];
-  }
-  return j;
-}
-
-// Perturbations: of a rotation, q Exp(d); of a vector, v + d. Differences likewise.
-auto rot_perturb(const QL& q) {
-  return [q](const Vec3L& d) { return q * so3::exp(d); };
-}
-auto vec_perturb(const Vec3L& v) {
-  return [v](const Vec3L& d) { return v + d; };
-}
-const auto rot_diff = [](const QL& a, const QL& b) { return so3::minus(a, b); };
-const auto vec_diff = [](const Vec3L& a, const Vec3L& b) { return a - b; };
-
-template <class T>
-QL to_l(const UnitQuaternion<T>& q) {
-  return QL::from_wxyz(q.w(), q.x(), q.y(), q.z());
-}
-
-}  // namespace
-
-TEST_CASE("every SO(3) Jacobian matches long-double central differences", "[so3]") {
-  using T = double;
-  auto g = test::rng(1404);
-  const T tol = 1e-9;
-  for (const Vector3<T>& tau : sample_vectors<T>(g)) {
-    if (tau.norm() > 3.14) continue;  // central differences straddle pi there
-    const UnitQuaternion<T> a = random_rotation<T>(g);
-    const UnitQuaternion<T> b = so3::plus(a, -tau);  // minus(a, b) = tau
-    const Vector3<T> p = test::random_unit_vector<Vector3<T>>(g) * T(2);
-    const QL al = to_l(a), bl = to_l(b);
-    const Vec3L taul{tau[0], tau[1], tau[2]}, pl{p[0], p[1], p[2]};
-
-    const auto pj = so3::plus_jacobians(a, tau);
-    CHECK(max_entry_diff(pj.x, central<QL>([&](const QL& x) { return so3::plus(x, taul); },
-                                           rot_perturb(al), rot_diff)) <= tol);
-    CHECK(max_entry_diff(pj.tau, central<QL>([&](const Vec3L& t) { return so3::plus(al, t); },
-                                             vec_perturb(taul), rot_diff)) <= tol);
-    const auto mj = so3::minus_jacobians(a, b);
-    CHECK(max_entry_diff(mj.a, central<Vec3L>([&](const QL& x) { return so3::minus(x, bl); },
-                                              rot_perturb(al), vec_diff)) <= tol);
-    CHECK(max_entry_diff(mj.b, central<Vec3L>([&](const QL& x) { return so3::minus(al, x); },
-                                              rot_perturb(bl), vec_diff)) <= tol);
-    const auto cj = so3::compose_jacobians(a, b);
-    CHECK(max_entry_diff(cj.a, central<QL>([&](const QL& x) { return x * bl; }, rot_perturb(al),
-                                           rot_diff)) <= tol);
-    CHECK(max_entry_diff(cj.b, central<QL>([&](const QL& x) { return al * x; }, rot_perturb(bl),
-                                           rot_diff)) <= tol);
-    CHECK(max_entry_diff(so3::inverse_jacobian(a),
-                         central<QL>([](const QL& x) { return x.inverse(); }, rot_perturb(al),
-                                     rot_diff)) <= tol);
-    const auto aj = so3::act_jacobians(a, p);
-    CHECK(max_entry_diff(aj.x, central<Vec3L>([&](const QL& x) { return x * pl; }, rot_perturb(al),
-                                              vec_diff)) <= tol);
-    CHECK(max_entry_diff(aj.p, central<Vec3L>([&](const Vec3L& x) { return al * x; },
-                                              vec_perturb(pl), vec_diff)) <= tol);
-    // The chain rule: d(a * b)^-1 / da = J_inv(ab) J_compose.a.
-    const Matrix3<T> chain = so3::inverse_jacobian(a * b) * cj.a;
-    CHECK(max_entry_diff(chain, central<QL>([&](const QL& x) { return (x * bl).inverse(); },
-                                            rot_perturb(al), rot_diff)) <= tol);
-  }
-}
 
 namespace {
 using AD = Eigen::AutoDiffScalar<Eigen::Vector3d>;
@@ -383,6 +297,18 @@ constexpr bool constexpr_so3() {
   constexpr auto mj = so3::minus_jacobians(a, UnitQuaternion<T>{});
   static_assert(mj.a(0, 0) == mj.b(0, 0) * T(-1));
   static_assert(so3::act_jacobians(a, Vector3<T>{1, 0, 0}).p == a.to_matrix());
+  // The left forms, between, the bracket and the mean (exact: the same arithmetic, or
+  // values that rounding does not reach).
+  constexpr auto b = so3::exp(tau);
+  static_assert(so3::lplus(a, tau) == b * a && so3::between(a, b) == a.inverse() * b);
+  static_assert(so3::lminus(a, b) == so3::log(a * b.inverse()));
+  static_assert(so3::lplus_jacobians(a, tau).x == Matrix3<T>::identity());
+  static_assert(so3::lminus_jacobians(a, b).a == -so3::lminus_jacobians(a, b).b);
+  static_assert(so3::between_jacobians(a, b).b == Matrix3<T>::identity());
+  static_assert(so3::bracket(Vector3<T>{1, 0, 0}, Vector3<T>{0, 1, 0}) == Vector3<T>{0, 0, 1});
+  static_assert(so3::Group::exp(tau) == so3::exp(tau) && so3::Group::log(b) == so3::log(b));
+  constexpr UnitQuaternion<T> two[2] = {a, a};
+  static_assert(so3::average(std::span<const UnitQuaternion<T>>(two)) == a);
   return true;
 }
 static_assert(constexpr_so3<float>() && constexpr_so3<double>() && constexpr_so3<long double>());
@@ -453,3 +379,6 @@ TEMPLATE_TEST_CASE("B80: the inverse Jacobians at |tau| = 2 pi are huge, not a d
   for (std::size_t i = 0; i < 9; ++i) CHECK(std::isfinite(j.data()[i]));
   CHECK(std::abs(j(0, 0)) <= 4 * test::eps<T>);  // sin(2 pi) / 2 pi: Jr is singular there
 }
+
+// The typed property suite of every group (tests/lie_group_properties.hpp).
+HAMILTON_LIE_GROUP_PROPERTIES(so3, hamilton::Vector3, 0, 3)

@@ -176,7 +176,7 @@ HAMILTON_HOST_DEVICE constexpr Matrix6<T> upper(const Matrix3<T>& a, const Matri
 //   Q = [w]x + b (rho theta^T + theta rho^T) + 2 s (f t^2 - b) I - 2 f s theta theta^T,
 //   w = (1/2 - e t^2) rho + (2e - b) s theta,   s = theta . rho,
 // about 60 operations instead of eight 3x3 products (tests/se3_test.cpp checks Q against
-// central differences of Exp).
+// central differences of Exp in tests/lie_group_properties.hpp).
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Matrix3<T> q_block(
     const Vector3<T>& rho, const Vector3<T>& theta,
