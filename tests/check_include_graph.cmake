@@ -15,10 +15,10 @@ set(layer_2 vector2.hpp vector3.hpp matrix.hpp matrix3.hpp detail/eigen_shape.hp
 set(layer_3 quaternion.hpp detail/eigen4.hpp)
 set(layer_4 unit_quaternion.hpp detail/rotation_kernels.hpp detail/containers.hpp)
 set(layer_5 euler.hpp rotation_vector.hpp rotation2d.hpp transform.hpp orthonormalize.hpp mrp.hpp gibbs.hpp
-    checked.hpp)
+    checked.hpp transform2d.hpp similarity.hpp extended_pose.hpp)
 set(layer_6 interpolation.hpp average.hpp batch.hpp detail/batch_kernels.hpp detail/slerp_kernel.hpp
-    detail/slerp_tables.hpp so3.hpp kinematics.hpp alignment.hpp)
-set(layer_7 se3.hpp dual_quaternion.hpp rotation_spline.hpp)
+    detail/slerp_tables.hpp so3.hpp so2.hpp kinematics.hpp alignment.hpp)
+set(layer_7 se3.hpp se2.hpp sim3.hpp se23.hpp dual_quaternion.hpp rotation_spline.hpp)
 set(layer_8 detail/print.hpp io.hpp fmt.hpp ceres.hpp hamilton.hpp)
 set(layers 0 1 2 3 4 5 6 7 8)
 

@@ -264,3 +264,36 @@ TEST_CASE("B105: the preconditions of Davenport angles, align_vectors and Rotati
     CHECK(all_nan(s.angular_acceleration(0.5)));
   }
 }
+
+TEMPLATE_TEST_CASE(
+    "B143: the geodesic mean with a bad weight or weight count fails HAMILTON_ASSERT",
+    "[bad_input][B143]", float, double) {
+  using T = TestType;
+  using U = UnitQuaternion<T>;
+  namespace so3 = hamilton::so3;
+  const U qs[] = {U::from_axis_angle(Vector3<T>{0, 0, 1}, T(0.2)),
+                  U::from_axis_angle(Vector3<T>{0, 0, 1}, T(1.0))};
+  const std::span<const U> xs(qs);
+  U got;
+  for (const T bad : {nan_v<T>(), inf_v<T>()}) {
+    const T w[] = {1, bad};
+    INFO("weight " << bad);
+    CHECK(failures_of([&] { got = so3::average(xs, std::span<const T>(w)); }) == 1);
+    CHECK(assert_last == "mean: weights must be finite and >= 0");
+    CHECK(all_nan(got));
+  }
+  // Too few weights: reported; the missing one counts as 1 (the mean of the angles 0.2, 1).
+  const T one[] = {1};
+  CHECK(failures_of([&] { got = so3::average(xs, std::span<const T>(one)); }) == 1);
+  CHECK(assert_last == "mean: as many weights as elements");
+  CHECK(std::abs(so3::log(got)[2] - T(0.6)) <= 4 * eps<T>);
+  // Too many: reported once; the extra one is not read.
+  const T three[] = {1, 3, nan_v<T>()};
+  const T two[] = {1, 3};
+  CHECK(failures_of([&] { got = so3::average(xs, std::span<const T>(three)); }) == 1);
+  CHECK(got == so3::average(xs, std::span<const T>(two)));
+  // A negative weight: reported, used as given: weights 2 and -1 extrapolate to 2 * 0.2 - 1.
+  const T negative[] = {2, -1};
+  CHECK(failures_of([&] { got = so3::average(xs, std::span<const T>(negative)); }) == 1);
+  CHECK(std::abs(so3::log(got)[2] - T(-0.6)) <= 8 * eps<T>);
+}

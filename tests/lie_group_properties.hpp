@@ -72,7 +72,9 @@ inline Eigen::Matrix<L, 3, 3> skew(L x, L y, L z) {
   m << 0, -z, y, z, 0, -x, -y, x, 0;
   return m;
 }
-inline Eigen::Matrix<L, 3, 3> skew(const Eigen::Matrix<L, 3, 1>& v) { return skew(v[0], v[1], v[2]); }
+inline Eigen::Matrix<L, 3, 3> skew(const Eigen::Matrix<L, 3, 1>& v) {
+  return skew(v[0], v[1], v[2]);
+}
 
 // Any hamilton matrix (or Eigen matrix) as an Eigen long-double matrix.
 template <class M>
@@ -208,7 +210,11 @@ void check_exp_log(std::uint64_t salt) {
     const auto x = G::exp(tau);
     // Exp against the long-double matrix exponential of hat(tau).
     const auto ref = expm(to_eigen_l(G::hat(to_l<Ops, T>(tau))));
-    CHECK(max_diff(x.to_matrix(), ref) <= tol<T>(16) * (L(1) + v.norm()) * (L(1) + max_abs(ref)));
+    // The reference's own error: about 2^s rounding steps of long double for s squarings
+    // (s <= 7 here), which matters only when T is long double itself.
+    const L ref_err = L(64) * L(test::eps<L>) * (L(1) + v.norm()) * (L(1) + v.norm());
+    CHECK(max_diff(x.to_matrix(), ref) <=
+          (tol<T>(16) * (L(1) + v.norm()) + ref_err) * (L(1) + max_abs(ref)));
     // hat and vee.
     CHECK(G::vee(G::hat(tau)) == tau);
     // log(exp(tau)) = tau (the angle below pi, where log is the principal branch).
@@ -252,8 +258,10 @@ void check_plus_minus(std::uint64_t salt) {
     const L s = (L(1) + v.norm()) * (L(1) + max_abs(G::adjoint(x)));
     CHECK((coords<Ops, T>(G::minus(G::plus(x, tau), x)) - v).norm() <= tol<T>(64) * s);
     CHECK((coords<Ops, T>(Ops::lminus(Ops::lplus(x, tau), x)) - v).norm() <= tol<T>(64) * s);
-    CHECK(distance<Ops, T>(G::plus(y, G::minus(x, y)), x) <= tol<T>(64) * s * (L(1) + max_abs(G::adjoint(y))));
-    CHECK(distance<Ops, T>(Ops::lplus(y, Ops::lminus(x, y)), x) <= tol<T>(64) * s * (L(1) + max_abs(G::adjoint(y))));
+    CHECK(distance<Ops, T>(G::plus(y, G::minus(x, y)), x) <=
+          tol<T>(64) * s * (L(1) + max_abs(G::adjoint(y))));
+    CHECK(distance<Ops, T>(Ops::lplus(y, Ops::lminus(x, y)), x) <=
+          tol<T>(64) * s * (L(1) + max_abs(G::adjoint(y))));
     // between(a, b) = a^-1 b, and minus(b, a) = log(between(a, b)) exactly as computed.
     CHECK(Ops::between(x, y) == x.inverse() * y);
     CHECK(G::minus(y, x) == G::log(Ops::between(x, y)));
@@ -275,7 +283,8 @@ void check_interpolation_and_mean(std::uint64_t salt) {
     // The mean of two is the geodesic's midpoint.
     const std::array<Elem<Ops, T>, 2> ab{a, b};
     const auto mid = hamilton::interpolate(a, b, T(0.5));
-    CHECK(distance<Ops, T>(Ops::average(std::span<const Elem<Ops, T>>(ab)), mid) <= tol<T>(256) * s);
+    CHECK(distance<Ops, T>(Ops::average(std::span<const Elem<Ops, T>>(ab)), mid) <=
+          tol<T>(256) * s);
     // Weights: 3:1 gives the point a quarter of the way from a.
     const std::array<T, 2> w{T(3), T(1)};
     CHECK(distance<Ops, T>(Ops::average(std::span<const Elem<Ops, T>>(ab), std::span<const T>(w)),
@@ -310,21 +319,26 @@ void check_jacobians(std::uint64_t salt) {
     {
       const auto e = GL::exp(taul);
       const ML<Ops> jr = numeric_jacobian<N, N>(
-          [&](const V& d) { return rdiff(GL::exp(tangent<Ops, L>(coords<Ops, L>(taul) + d)), e); }, h0);
+          [&](const V& d) { return rdiff(GL::exp(tangent<Ops, L>(coords<Ops, L>(taul) + d)), e); },
+          h0);
       CHECK(max_diff(G::right_jacobian(tau), jr) <= jac_tol<T>(max_abs(jr), h0));
       const ML<Ops> jl = numeric_jacobian<N, N>(
           [&](const V& d) {
-            return coords<Ops, L>(Ops::lminus(GL::exp(tangent<Ops, L>(coords<Ops, L>(taul) + d)), e));
+            return coords<Ops, L>(
+                Ops::lminus(GL::exp(tangent<Ops, L>(coords<Ops, L>(taul) + d)), e));
           },
           h0);
       CHECK(max_diff(G::left_jacobian(tau), jl) <= jac_tol<T>(max_abs(jl), h0));
       const ML<Ops> jri = numeric_jacobian<N, N>(
-          [&](const V& d) { return V(coords<Ops, L>(GL::log(rperturb(e, d))) - coords<Ops, L>(taul)); },
+          [&](const V& d) {
+            return V(coords<Ops, L>(GL::log(rperturb(e, d))) - coords<Ops, L>(taul));
+          },
           h0);
       CHECK(max_diff(G::right_jacobian_inverse(tau), jri) <= jac_tol<T>(max_abs(jri), h0));
       const ML<Ops> jli = numeric_jacobian<N, N>(
           [&](const V& d) {
-            return V(coords<Ops, L>(GL::log(Ops::lplus(e, tangent<Ops, L>(d)))) - coords<Ops, L>(taul));
+            return V(coords<Ops, L>(GL::log(Ops::lplus(e, tangent<Ops, L>(d)))) -
+                     coords<Ops, L>(taul));
           },
           h0);
       CHECK(max_diff(G::left_jacobian_inverse(tau), jli) <= jac_tol<T>(max_abs(jli), h0));
@@ -336,7 +350,10 @@ void check_jacobians(std::uint64_t salt) {
       const ML<Ops> jx = numeric_jacobian<N, N>(
           [&](const V& d) { return rdiff(GL::plus(rperturb(xl, d), taul), y); }, h0);
       const ML<Ops> jt = numeric_jacobian<N, N>(
-          [&](const V& d) { return rdiff(GL::plus(xl, tangent<Ops, L>(coords<Ops, L>(taul) + d)), y); }, h0);
+          [&](const V& d) {
+            return rdiff(GL::plus(xl, tangent<Ops, L>(coords<Ops, L>(taul) + d)), y);
+          },
+          h0);
       CHECK(max_diff(pj.x, jx) <= jac_tol<T>(max_abs(jx), h0));
       CHECK(max_diff(pj.tau, jt) <= jac_tol<T>(max_abs(jt), h0));
       const auto lj = Ops::lplus_jacobians(x, tau);
@@ -344,7 +361,9 @@ void check_jacobians(std::uint64_t salt) {
       const ML<Ops> lx = numeric_jacobian<N, N>(
           [&](const V& d) { return rdiff(Ops::lplus(rperturb(xl, d), taul), yl); }, h0);
       const ML<Ops> lt = numeric_jacobian<N, N>(
-          [&](const V& d) { return rdiff(Ops::lplus(xl, tangent<Ops, L>(coords<Ops, L>(taul) + d)), yl); },
+          [&](const V& d) {
+            return rdiff(Ops::lplus(xl, tangent<Ops, L>(coords<Ops, L>(taul) + d)), yl);
+          },
           h0);
       CHECK(max_diff(lj.x, lx) <= jac_tol<T>(max_abs(lx), h0));
       CHECK(max_diff(lj.tau, lt) <= jac_tol<T>(max_abs(lt), h0));
@@ -381,18 +400,23 @@ void check_jacobians(std::uint64_t salt) {
       const auto yl = to_l<Ops, T>(y);
       const auto cj = Ops::compose_jacobians(x, y);
       const auto xy = xl * yl;
-      const ML<Ops> ca = numeric_jacobian<N, N>([&](const V& d) { return rdiff(rperturb(xl, d) * yl, xy); }, h);
-      const ML<Ops> cb = numeric_jacobian<N, N>([&](const V& d) { return rdiff(xl * rperturb(yl, d), xy); }, h);
+      const ML<Ops> ca =
+          numeric_jacobian<N, N>([&](const V& d) { return rdiff(rperturb(xl, d) * yl, xy); }, h);
+      const ML<Ops> cb =
+          numeric_jacobian<N, N>([&](const V& d) { return rdiff(xl * rperturb(yl, d), xy); }, h);
       CHECK(max_diff(cj.a, ca) <= jac_tol<T>(max_abs(ca), h));
       CHECK(max_diff(cj.b, cb) <= jac_tol<T>(max_abs(cb), h));
       const auto bj = Ops::between_jacobians(x, y);
       const auto bt = Ops::between(xl, yl);
-      const ML<Ops> ba = numeric_jacobian<N, N>([&](const V& d) { return rdiff(Ops::between(rperturb(xl, d), yl), bt); }, h);
-      const ML<Ops> bb = numeric_jacobian<N, N>([&](const V& d) { return rdiff(Ops::between(xl, rperturb(yl, d)), bt); }, h);
+      const ML<Ops> ba = numeric_jacobian<N, N>(
+          [&](const V& d) { return rdiff(Ops::between(rperturb(xl, d), yl), bt); }, h);
+      const ML<Ops> bb = numeric_jacobian<N, N>(
+          [&](const V& d) { return rdiff(Ops::between(xl, rperturb(yl, d)), bt); }, h);
       CHECK(max_diff(bj.a, ba) <= jac_tol<T>(max_abs(ba), h));
       CHECK(max_diff(bj.b, bb) <= jac_tol<T>(max_abs(bb), h));
       const auto xi = xl.inverse();
-      const ML<Ops> ji = numeric_jacobian<N, N>([&](const V& d) { return rdiff(rperturb(xl, d).inverse(), xi); }, h);
+      const ML<Ops> ji = numeric_jacobian<N, N>(
+          [&](const V& d) { return rdiff(rperturb(xl, d).inverse(), xi); }, h);
       CHECK(max_diff(Ops::inverse_jacobian(x), ji) <= jac_tol<T>(max_abs(ji), h));
 
       using P = typename Ops::template Point<T>;
@@ -409,7 +433,8 @@ void check_jacobians(std::uint64_t salt) {
       const Eigen::Matrix<L, D, N> ax = numeric_jacobian<D, N>(
           [&](const V& d) { return PV((rperturb(xl, d) * pl).to_eigen() - q0); }, h);
       const Eigen::Matrix<L, D, D> ap = numeric_jacobian<D, D>(
-          [&](const PV& d) { return PV((xl * PL::from_eigen(pl.to_eigen() + d)).to_eigen() - q0); }, h);
+          [&](const PV& d) { return PV((xl * PL::from_eigen(pl.to_eigen() + d)).to_eigen() - q0); },
+          h);
       CHECK(max_diff(aj.x, ax) <= jac_tol<T>(max_abs(ax), h));
       CHECK(max_diff(aj.p, ap) <= jac_tol<T>(max_abs(ap), h));
     }
@@ -421,74 +446,75 @@ void check_jacobians(std::uint64_t salt) {
 // The adapter the suite calls: the group's descriptor, its point type, and its free
 // functions by their namespace (ADL cannot find them: the elements of so3 and se3 live in
 // namespace hamilton).
-#define HAMILTON_LIE_GROUP_OPS(NS, POINT, ROT_BEGIN, ROT_SIZE)                                  \
-  struct NS##_lie_ops {                                                                          \
-    using G = hamilton::NS::Group;                                                               \
-    template <class T>                                                                           \
-    using Point = POINT<T>;                                                                      \
-    static constexpr int rot_begin = ROT_BEGIN;                                                  \
-    static constexpr int rot_size = ROT_SIZE;                                                    \
-    static constexpr const char* name = #NS;                                                     \
-    template <class T, class R>                                                                  \
-    static auto random(R& g) {                                                                   \
-      return hamilton::NS::random<T>(g);                                                         \
-    }                                                                                            \
-    static auto lplus(const auto& x, const auto& t) { return hamilton::NS::lplus(x, t); }        \
-    static auto lminus(const auto& a, const auto& b) { return hamilton::NS::lminus(a, b); }      \
-    static auto between(const auto& a, const auto& b) { return hamilton::NS::between(a, b); }    \
-    static auto plus_jacobians(const auto& x, const auto& t) {                                   \
-      return hamilton::NS::plus_jacobians(x, t);                                                 \
-    }                                                                                            \
-    static auto minus_jacobians(const auto& a, const auto& b) {                                  \
-      return hamilton::NS::minus_jacobians(a, b);                                                \
-    }                                                                                            \
-    static auto lplus_jacobians(const auto& x, const auto& t) {                                  \
-      return hamilton::NS::lplus_jacobians(x, t);                                                \
-    }                                                                                            \
-    static auto lminus_jacobians(const auto& a, const auto& b) {                                 \
-      return hamilton::NS::lminus_jacobians(a, b);                                               \
-    }                                                                                            \
-    static auto between_jacobians(const auto& a, const auto& b) {                                \
-      return hamilton::NS::between_jacobians(a, b);                                              \
-    }                                                                                            \
-    static auto compose_jacobians(const auto& a, const auto& b) {                                \
-      return hamilton::NS::compose_jacobians(a, b);                                              \
-    }                                                                                            \
-    static auto inverse_jacobian(const auto& x) { return hamilton::NS::inverse_jacobian(x); }    \
-    static auto act_jacobians(const auto& x, const auto& p) {                                    \
-      return hamilton::NS::act_jacobians(x, p);                                                  \
-    }                                                                                            \
-    template <class E, class... W>                                                               \
-    static auto average(std::span<const E> xs, W... w) {                                         \
-      return hamilton::NS::average(xs, w...);                                                    \
-    }                                                                                            \
+#define HAMILTON_LIE_GROUP_OPS(NS, POINT, ROT_BEGIN, ROT_SIZE)                                \
+  struct NS##_lie_ops {                                                                       \
+    using G = hamilton::NS::Group;                                                            \
+    template <class T>                                                                        \
+    using Point = POINT<T>;                                                                   \
+    static constexpr int rot_begin = ROT_BEGIN;                                               \
+    static constexpr int rot_size = ROT_SIZE;                                                 \
+    static constexpr const char* name = #NS;                                                  \
+    template <class T, class R>                                                               \
+    static auto random(R& g) {                                                                \
+      return hamilton::NS::random<T>(g);                                                      \
+    }                                                                                         \
+    static auto lplus(const auto& x, const auto& t) { return hamilton::NS::lplus(x, t); }     \
+    static auto lminus(const auto& a, const auto& b) { return hamilton::NS::lminus(a, b); }   \
+    static auto between(const auto& a, const auto& b) { return hamilton::NS::between(a, b); } \
+    static auto plus_jacobians(const auto& x, const auto& t) {                                \
+      return hamilton::NS::plus_jacobians(x, t);                                              \
+    }                                                                                         \
+    static auto minus_jacobians(const auto& a, const auto& b) {                               \
+      return hamilton::NS::minus_jacobians(a, b);                                             \
+    }                                                                                         \
+    static auto lplus_jacobians(const auto& x, const auto& t) {                               \
+      return hamilton::NS::lplus_jacobians(x, t);                                             \
+    }                                                                                         \
+    static auto lminus_jacobians(const auto& a, const auto& b) {                              \
+      return hamilton::NS::lminus_jacobians(a, b);                                            \
+    }                                                                                         \
+    static auto between_jacobians(const auto& a, const auto& b) {                             \
+      return hamilton::NS::between_jacobians(a, b);                                           \
+    }                                                                                         \
+    static auto compose_jacobians(const auto& a, const auto& b) {                             \
+      return hamilton::NS::compose_jacobians(a, b);                                           \
+    }                                                                                         \
+    static auto inverse_jacobian(const auto& x) { return hamilton::NS::inverse_jacobian(x); } \
+    static auto act_jacobians(const auto& x, const auto& p) {                                 \
+      return hamilton::NS::act_jacobians(x, p);                                               \
+    }                                                                                         \
+    template <class E, class... W>                                                            \
+    static auto average(std::span<const E> xs, W... w) {                                      \
+      return hamilton::NS::average(xs, w...);                                                 \
+    }                                                                                         \
   };
 
 // The suite for one group: five test cases, each in float, double and long double.
 #define HAMILTON_LIE_GROUP_PROPERTIES(NS, POINT, ROT_BEGIN, ROT_SIZE)                           \
-  namespace {                                                                                    \
-  HAMILTON_LIE_GROUP_OPS(NS, POINT, ROT_BEGIN, ROT_SIZE)                                         \
-  }                                                                                              \
-  TEMPLATE_TEST_CASE(#NS " properties: Exp against the matrix exponential, exp and log, hat "    \
-                         "and vee",                                                              \
-                     "[" #NS "][lie]", float, double, long double) {                             \
-    lie_test::check_exp_log<NS##_lie_ops, TestType>(101);                                        \
-  }                                                                                              \
-  TEMPLATE_TEST_CASE(#NS " properties: the adjoint", "[" #NS "][lie]", float, double,            \
-                     long double) {                                                              \
-    lie_test::check_adjoint<NS##_lie_ops, TestType>(102);                                        \
-  }                                                                                              \
-  TEMPLATE_TEST_CASE(#NS " properties: plus and minus, left and right, and between",             \
-                     "[" #NS "][lie]", float, double, long double) {                             \
-    lie_test::check_plus_minus<NS##_lie_ops, TestType>(103);                                     \
-  }                                                                                              \
-  TEMPLATE_TEST_CASE(#NS " properties: interpolation's ends and the mean of two",                \
-                     "[" #NS "][lie]", float, double, long double) {                             \
-    lie_test::check_interpolation_and_mean<NS##_lie_ops, TestType>(104);                         \
-  }                                                                                              \
+  namespace {                                                                                   \
+  HAMILTON_LIE_GROUP_OPS(NS, POINT, ROT_BEGIN, ROT_SIZE)                                        \
+  }                                                                                             \
+  TEMPLATE_TEST_CASE(#NS                                                                        \
+                     " properties: Exp against the matrix exponential, exp and log, hat "       \
+                     "and vee",                                                                 \
+                     "[" #NS "][lie]", float, double, long double) {                            \
+    lie_test::check_exp_log<NS##_lie_ops, TestType>(101);                                       \
+  }                                                                                             \
+  TEMPLATE_TEST_CASE(#NS " properties: the adjoint", "[" #NS "][lie]", float, double,           \
+                     long double) {                                                             \
+    lie_test::check_adjoint<NS##_lie_ops, TestType>(102);                                       \
+  }                                                                                             \
+  TEMPLATE_TEST_CASE(#NS " properties: plus and minus, left and right, and between",            \
+                     "[" #NS "][lie]", float, double, long double) {                            \
+    lie_test::check_plus_minus<NS##_lie_ops, TestType>(103);                                    \
+  }                                                                                             \
+  TEMPLATE_TEST_CASE(#NS " properties: interpolation's ends and the mean of two",               \
+                     "[" #NS "][lie]", float, double, long double) {                            \
+    lie_test::check_interpolation_and_mean<NS##_lie_ops, TestType>(104);                        \
+  }                                                                                             \
   TEMPLATE_TEST_CASE(#NS " properties: every Jacobian against long-double central differences", \
-                     "[" #NS "][lie]", float, double, long double) {                             \
-    lie_test::check_jacobians<NS##_lie_ops, TestType>(105);                                      \
+                     "[" #NS "][lie]", float, double, long double) {                            \
+    lie_test::check_jacobians<NS##_lie_ops, TestType>(105);                                     \
   }
 
 #endif  // HAMILTON_TESTS_LIE_GROUP_PROPERTIES_HPP

@@ -152,7 +152,8 @@ M6L ref_se3_left_jacobian(const Twist<T>& xi) {
     e = (std::cos(t) - 1 + t2 / 2) / (t2 * t2);
     f = (2 * t - 3 * std::sin(t) + t * std::cos(t)) / (2 * t2 * t2 * t);
   }
-  const M3L th = lie_test::skew(x, y, z), p = lie_test::skew(xi.linear[0], xi.linear[1], xi.linear[2]);
+  const M3L th = lie_test::skew(x, y, z),
+            p = lie_test::skew(xi.linear[0], xi.linear[1], xi.linear[2]);
   const M3L jl = M3L::Identity() + a * th + b * th * th;
   const M3L q = p / 2 + b * (th * p + p * th + th * p * th) +
                 e * (th * th * p + p * th * th - 3 * th * p * th) +
@@ -216,8 +217,6 @@ TEMPLATE_TEST_CASE("identities of the SE(3) Jacobians and the adjoint", "[se3]",
     }
   }
 }
-
-
 
 namespace {
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
@@ -495,3 +494,187 @@ TEMPLATE_TEST_CASE("B84: Log and Exp of a half turn are finite", "[bad_input][B8
 
 // The typed property suite of every group (tests/lie_group_properties.hpp).
 HAMILTON_LIE_GROUP_PROPERTIES(se3, hamilton::Vector3, 3, 3)
+
+// ---------------------------------------------------------------------------------------
+// The geodesic mean (so3::average, se3::average: detail/lie_mean.hpp).
+
+namespace {
+// The weighted sum of residuals sum_i w_i minus(x_i, m) / sum_i w_i in long double: zero at
+// the mean (its defining condition, checked independently of the iteration).
+template <class G, class E, class T>
+L residual(const std::vector<E>& xs, const std::vector<T>& w, const E& m) {
+  using EL = typename G::template Element<L>;
+  const EL ml = m.template cast<L>();
+  Eigen::Matrix<L, int(G::dof), 1> s = Eigen::Matrix<L, int(G::dof), 1>::Zero();
+  L total = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    s += L(w[i]) * G::minus(xs[i].template cast<L>(), ml).to_eigen();
+    total += L(w[i]);
+  }
+  return (s / total).norm();
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("the geodesic mean meets its defining condition and converges by its rule",
+                   "[se3][so3][average]", float, double, long double) {
+  using T = TestType;
+  auto g = test::rng(2406);
+  std::uniform_real_distribution<double> u(0.1, 2);
+  for (int trial = 0; trial < 20; ++trial) {
+    // Poses spread about a random centre by up to 0.5 rad and 1 in translation, unequal
+    // weights.
+    const Transform<T> c = se3::random<T>(g);
+    std::vector<Transform<T>> xs;
+    std::vector<UnitQuaternion<T>> qs;
+    std::vector<T> w;
+    for (int i = 0; i < 7; ++i) {
+      const auto d = test::random_unit_vector<Vector3<T>>(g);
+      const auto e = test::random_unit_vector<Vector3<T>>(g);
+      xs.push_back(se3::plus(c, Twist<T>{d * T(u(g) / 2), e * T(u(g) / 4)}));
+      qs.push_back(xs.back().rotation());
+      w.push_back(T(u(g)));
+    }
+    const auto r = hamilton::detail::lie::iterated_mean<se3::Group, T>(xs, w);
+    CHECK(r.converged);
+    CHECK(r.iterations <= 12);
+    // The scale of the data is about 1: the residual is a few eps.
+    CHECK(residual<se3::Group>(xs, w, r.mean) <= 64 * test::eps<T>);
+    CHECK(se3::average(std::span<const Transform<T>>(xs), std::span<const T>(w)) == r.mean);
+    const auto q = hamilton::detail::lie::iterated_mean<so3::Group, T>(qs, w);
+    CHECK(q.converged);
+    CHECK(residual<so3::Group>(qs, w, q.mean) <= 32 * test::eps<T>);
+  }
+}
+
+TEMPLATE_TEST_CASE(
+    "the SE(3) mean of poses with one translation is the SO(3) mean, near the "
+    "chordal average",
+    "[se3][so3][average]", float, double) {
+  using T = TestType;
+  auto g = test::rng(2407);
+  for (const double spread : {0.02, 0.2}) {
+    const Vector3<T> t{T(1), T(-2), T(0.5)};
+    const UnitQuaternion<T> c = so3::random<T>(g);
+    std::vector<Transform<T>> xs;
+    std::vector<UnitQuaternion<T>> qs;
+    for (int i = 0; i < 6; ++i) {
+      const UnitQuaternion<T> q =
+          so3::plus(c, test::random_unit_vector<Vector3<T>>(g) * T(spread * (0.5 + 0.1 * i)));
+      qs.push_back(q);
+      xs.push_back({q, t});
+    }
+    const Transform<T> m = se3::average(std::span<const Transform<T>>(xs));
+    const UnitQuaternion<T> q = so3::average(std::span<const UnitQuaternion<T>>(qs));
+    // The translations' residuals are 0 (b^-1 a has translation R^T (t - t) = 0), so the
+    // iteration is SO(3)'s step for step: the same rotation, the common translation.
+    if constexpr (test::ieee) {
+      CHECK(m.rotation() == q);
+      CHECK(m.translation() == t);
+    }
+    CHECK(so3::minus(m.rotation(), q).norm() <= 4 * test::eps<T>);
+    // The chordal average (hamilton::average) agrees to third order in the spread: within
+    // spread^3 / 4 here (0.043 spread^3 at most in 200 draws of this kind).
+    const UnitQuaternion<T> chordal = hamilton::average(std::span<const UnitQuaternion<T>>(qs));
+    const double d = double(so3::minus(chordal, q).norm());
+    CHECK(d <= spread * spread * spread / 4 + 8 * double(test::eps<T>));
+  }
+}
+
+TEMPLATE_TEST_CASE(
+    "B138: the geodesic mean of no elements, or of weights all zero, is the identity",
+    "[bad_input][B138]", float, double) {
+  using T = TestType;
+  CHECK(so3::average(std::span<const UnitQuaternion<T>>{}) == UnitQuaternion<T>::identity());
+  CHECK(se3::average(std::span<const Transform<T>>{}) == Transform<T>::identity());
+  const UnitQuaternion<T> qs[] = {bad_input::some_rotation<T>(), bad_input::rz90<T>()};
+  const Transform<T> xs[] = {{qs[0], Vector3<T>{1, 2, 3}}, {qs[1], Vector3<T>{}}};
+  const T zero[] = {0, 0};
+  CHECK(so3::average(std::span<const UnitQuaternion<T>>(qs), std::span<const T>(zero)) ==
+        UnitQuaternion<T>::identity());
+  CHECK(se3::average(std::span<const Transform<T>>(xs), std::span<const T>(zero)) ==
+        Transform<T>::identity());
+}
+
+TEMPLATE_TEST_CASE("B139: a NaN element gives an all-NaN geodesic mean, after one step",
+                   "[bad_input][B139]", float, double) {
+  using T = TestType;
+  const T n = bad_input::nan_v<T>();
+  const UnitQuaternion<T> bad = UnitQuaternion<T>::unchecked(hamilton::Quaternion<T>{n, n, n, n});
+  const std::vector<UnitQuaternion<T>> qs = {bad_input::some_rotation<T>(), bad};
+  const auto r = hamilton::detail::lie::iterated_mean<so3::Group, T>(qs, {});
+  CHECK(bad_input::all_nan(r.mean));
+  CHECK(r.iterations == 1);
+  CHECK_FALSE(r.converged);
+  const std::vector<Transform<T>> xs = {Transform<T>{}, {UnitQuaternion<T>{}, Vector3<T>{n, 0, 0}}};
+  const auto s = hamilton::detail::lie::iterated_mean<se3::Group, T>(xs, {});
+  CHECK(std::isnan(s.mean.translation()[0]));
+  CHECK(s.iterations == 1);
+  CHECK_FALSE(s.converged);
+}
+
+TEMPLATE_TEST_CASE(
+    "B140: elements with no unique mean give one of the means; spread data stops "
+    "at the cap",
+    "[bad_input][B140]", float, double) {
+  using T = TestType;
+  // a and a half turn from it: both midpoints, a Exp(+-pi/2 x), are means.
+  const UnitQuaternion<T> a = bad_input::some_rotation<T>();
+  const Vector3<T> axis{1, 0, 0};
+  const T pi = hamilton::math::pi<T>;
+  const std::vector<UnitQuaternion<T>> qs = {a, so3::plus(a, axis * pi)};
+  const auto r = hamilton::detail::lie::iterated_mean<so3::Group, T>(qs, {});
+  const T d = std::min(so3::minus(r.mean, so3::plus(a, axis * (pi / 2))).norm(),
+                       so3::minus(r.mean, so3::plus(a, axis * (-pi / 2))).norm());
+  CHECK(d <= 8 * test::eps<T>);
+  CHECK(r.converged);
+  // Rotations spread over the whole group: a defined unit result within the 64 steps.
+  auto g = test::rng(2408);
+  std::vector<UnitQuaternion<T>> spread;
+  for (int i = 0; i < 40; ++i) spread.push_back(so3::random<T>(g));
+  const auto s = hamilton::detail::lie::iterated_mean<so3::Group, T>(spread, {});
+  CHECK(s.iterations <= hamilton::detail::lie::mean_max_iterations);
+  CHECK(bad_input::unit_error(s.mean) <= 4 * test::eps<T>);
+}
+
+TEMPLATE_TEST_CASE("B141: NaN in lplus, lminus, between and their Jacobians", "[bad_input][B141]",
+                   float, double) {
+  using T = TestType;
+  const T n = bad_input::nan_v<T>();
+  const UnitQuaternion<T> bad = UnitQuaternion<T>::unchecked(hamilton::Quaternion<T>{n, n, n, n});
+  const UnitQuaternion<T> a = bad_input::some_rotation<T>();
+  const Vector3<T> tau{T(0.1), T(0.2), T(-0.3)};
+  CHECK(bad_input::all_nan(so3::lplus(bad, tau)));
+  CHECK(bad_input::all_nan(so3::lplus(a, Vector3<T>{n, 0, 0})));
+  CHECK(bad_input::all_nan(so3::lminus(bad, a)));
+  CHECK(bad_input::all_nan(so3::between(a, bad)));
+  // The Jacobians that do not depend on an argument keep their exact value (I).
+  CHECK(so3::lplus_jacobians(bad, tau).x == Matrix3<T>::identity());
+  CHECK(bad_input::all_nan(so3::lplus_jacobians(bad, tau).tau));
+  CHECK(bad_input::all_nan(so3::lminus_jacobians(bad, a).a));
+  CHECK(bad_input::all_nan(so3::lminus_jacobians(a, bad).b));
+  CHECK(bad_input::all_nan(so3::between_jacobians(bad, a).a));
+  CHECK(so3::between_jacobians(bad, a).b == Matrix3<T>::identity());
+  const Transform<T> x{a, Vector3<T>{1, 2, 3}}, nx{bad, Vector3<T>{}};
+  const Twist<T> xi{Vector3<T>{1, 0, 0}, tau};
+  CHECK(bad_input::all_nan(se3::lplus(nx, xi).rotation()));
+  CHECK(bad_input::all_nan(se3::lminus(nx, x).angular));
+  CHECK(bad_input::all_nan(se3::between(x, nx).rotation()));
+  CHECK(se3::lplus_jacobians(nx, xi).x == Matrix6<T>::identity());
+  CHECK(std::isnan(se3::lplus_jacobians(nx, xi).tau(0, 0)));
+  CHECK(std::isnan(se3::lminus_jacobians(nx, x).a(3, 3)));
+  CHECK(se3::between_jacobians(nx, x).b == Matrix6<T>::identity());
+}
+
+TEMPLATE_TEST_CASE("B142: lminus of a half turn is on the principal branch, |tau| = pi",
+                   "[bad_input][B142]", float, double) {
+  using T = TestType;
+  const T pi = hamilton::math::pi<T>;
+  const UnitQuaternion<T> a = bad_input::some_rotation<T>();
+  const UnitQuaternion<T> half = UnitQuaternion<T>::from_wxyz(0, 0, 0, 1);  // pi about z
+  const Vector3<T> t = so3::lminus(half * a, a);
+  CHECK(std::abs(t.norm() - pi) <= 4 * test::eps<T>);
+  CHECK(std::abs(std::abs(t[2]) - pi) <= 4 * test::eps<T>);
+  const Twist<T> s = se3::lminus(Transform<T>{half, Vector3<T>{1, 0, 0}}, Transform<T>{});
+  CHECK(std::abs(s.angular.norm() - pi) <= 4 * test::eps<T>);
+  CHECK(std::isfinite(s.linear[0]));
+}

@@ -193,8 +193,6 @@ TEMPLATE_TEST_CASE("the adjoint: Ad(q) tau = Log(q Exp(tau) q^-1)", "[so3]", flo
   }
 }
 
-
-
 namespace {
 using AD = Eigen::AutoDiffScalar<Eigen::Vector3d>;
 

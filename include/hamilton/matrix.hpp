@@ -168,7 +168,8 @@ class Matrix {
   /// Sets the block of b's shape whose top-left entry is (r0, c0); precondition as block().
   template <std::size_t BR, std::size_t BC>
   requires(BR <= R && BC <= C) HAMILTON_HOST_DEVICE
-      constexpr void set_block(std::size_t r0, std::size_t c0, const Matrix<T, BR, BC>& b) noexcept {
+      constexpr void set_block(std::size_t r0, std::size_t c0,
+                               const Matrix<T, BR, BC>& b) noexcept {
     for (std::size_t j = 0; j < BC; ++j) {
       for (std::size_t i = 0; i < BR; ++i) (*this)(r0 + i, c0 + j) = b(i, j);
     }

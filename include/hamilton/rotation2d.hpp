@@ -90,9 +90,11 @@ class Rotation2D {
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T real() const noexcept { return c_[0]; }
   /// The imaginary part (the sine of the angle).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T imag() const noexcept { return c_[1]; }
-  /// The angle in (-pi, pi], from atan2.
+  /// The angle in (-pi, pi], from atan2: never -pi (an imaginary part just below zero
+  /// beside a real part -1 has an atan2 that rounds to -pi; it is returned as +pi).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
-    return math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi, never -pi
+    const T a = math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi
+    return math::detail::exactly_equal(a, -math::pi<T>) ? math::pi<T> : a;
   }
   /// The inverse rotation, the conjugate re - i im.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D inverse() const noexcept {

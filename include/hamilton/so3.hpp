@@ -90,7 +90,6 @@ template <class T>
   return to_rotation_vector(q);
 }
 
-
 /// The right Jacobian Jr(tau) = I - (1 - cos t)/t^2 [tau]x + (t - sin t)/t^3 [tau]x^2,
 /// t = |tau|: Exp(tau + d) = Exp(tau) Exp(Jr d + O(|d|^2)).
 template <class T>
@@ -185,8 +184,8 @@ template <class T>
 
 /// The left minus: Log(a b^-1), in the ball |tau| <= pi.
 template <class T>
-[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> lminus(const UnitQuaternion<T>& a,
-                                                               const UnitQuaternion<T>& b) noexcept {
+[[nodiscard]] HAMILTON_HOST_DEVICE constexpr Vector3<T> lminus(
+    const UnitQuaternion<T>& a, const UnitQuaternion<T>& b) noexcept {
   return log(a * b.inverse());
 }
 

@@ -409,15 +409,17 @@ class UnitQuaternion {
   // Arithmetic that leaves the unit sphere gives a general Quaternion.
   /// Component-wise sum, as a general Quaternion. Deprecated: a rotation type offers no
   /// sum (a Lie-group user reads a - b as the group minus); the algebra is Quaternion's.
-  [[deprecated("use a.quaternion() + b.quaternion(); for the rotation from b to a, so3::minus(a, b)")]]
-  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator+(const UnitQuaternion& a,
-                                                                const UnitQuaternion& b) noexcept {
+  [[deprecated(
+      "use a.quaternion() + b.quaternion(); for the rotation from b to a, so3::minus(a, "
+      "b)")]] HAMILTON_HOST_DEVICE friend constexpr Quaternion<T>
+  operator+(const UnitQuaternion& a, const UnitQuaternion& b) noexcept {
     return a.q_ + b.q_;
   }
   /// Component-wise difference, as a general Quaternion. Deprecated as operator+.
-  [[deprecated("use a.quaternion() - b.quaternion(); for the rotation from b to a, so3::minus(a, b)")]]
-  HAMILTON_HOST_DEVICE friend constexpr Quaternion<T> operator-(const UnitQuaternion& a,
-                                                                const UnitQuaternion& b) noexcept {
+  [[deprecated(
+      "use a.quaternion() - b.quaternion(); for the rotation from b to a, so3::minus(a, "
+      "b)")]] HAMILTON_HOST_DEVICE friend constexpr Quaternion<T>
+  operator-(const UnitQuaternion& a, const UnitQuaternion& b) noexcept {
     return a.q_ - b.q_;
   }
   /// Each component times s, as a general Quaternion.

@@ -6,6 +6,9 @@
 #include <type_traits>
 
 #include <hamilton/hamilton.hpp>
+#include <hamilton/se2.hpp>
+#include <hamilton/se23.hpp>
+#include <hamilton/sim3.hpp>
 
 namespace {
 
@@ -425,5 +428,138 @@ constexpr bool checked_input() {
 }
 
 static_assert(checked_input<float>() && checked_input<double>() && checked_input<long double>());
+
+}  // namespace
+
+namespace {
+
+// Sim(3): Exp(0) is the identity, Log(Exp(tau)) == tau to a few eps, vee(hat) exactly, the
+// Jacobians at 0 the identity and J Jinv == I, in constant evaluation.
+template <class T>
+constexpr bool sim3_constexpr() {
+  namespace sim3 = hamilton::sim3;
+  using V = hamilton::Vector3<T>;
+  if (!(sim3::exp(sim3::Tangent<T>{}) == hamilton::Similarity<T>::identity())) return false;
+  if (!(sim3::left_jacobian(sim3::Tangent<T>{}) == sim3::Jacobian<T>::identity())) return false;
+  const sim3::Tangent<T> tau{V{T(1), T(-2), T(0.5)}, V{T(0.3), T(-0.2), T(0.9)}, T(0.7)};
+  if (!(sim3::vee(sim3::hat(tau)) == tau)) return false;
+  const sim3::Tangent<T> back = sim3::log(sim3::exp(tau));
+  const T tol = T(64) * std::numeric_limits<T>::epsilon();
+  for (std::size_t i = 0; i < 7; ++i) {
+    const T d = back[i] - tau[i];
+    if (d > tol || d < -tol) return false;
+  }
+  const auto p = sim3::left_jacobian(tau) * sim3::left_jacobian_inverse(tau);
+  for (std::size_t i = 0; i < 7; ++i) {
+    for (std::size_t j = 0; j < 7; ++j) {
+      const T d = p(i, j) - (i == j ? T(1) : T(0));
+      if (d > tol || d < -tol) return false;
+    }
+  }
+  return true;
+}
+
+static_assert(sim3_constexpr<float>() && sim3_constexpr<double>() && sim3_constexpr<long double>());
+
+}  // namespace
+
+namespace {
+
+// SO(2) and SE(2): Exp(0) is the identity and the Jacobians at 0 are I exactly, vee(hat) is
+// exact, Log(Exp(tau)) == tau and Jr Jr^-1 == I to a few eps, the half turn's Log is +pi, in
+// constant evaluation.
+template <class T>
+constexpr bool se2_constexpr() {
+  namespace so2 = hamilton::so2;
+  namespace se2 = hamilton::se2;
+  using V = hamilton::Vector2<T>;
+  const T tol = T(16) * std::numeric_limits<T>::epsilon();
+  if (!(so2::exp(so2::Tangent<T>{}) == hamilton::Rotation2D<T>::identity())) return false;
+  const so2::Tangent<T> a{T(2.5)};
+  const T da = so2::log(so2::plus(hamilton::Rotation2D<T>{}, a)).angle - a.angle;
+  if (da > tol || da < -tol || !(so2::vee(so2::hat(a)) == a)) return false;
+  if (!(so2::minus_jacobians(so2::exp(a), so2::exp(a)).b == -so2::Jacobian<T>::identity())) {
+    return false;
+  }
+  if (!(se2::exp(se2::Tangent<T>{}) == hamilton::Transform2D<T>::identity())) return false;
+  const auto i3 = se2::Jacobian<T>::identity();
+  const se2::Tangent<T> zero{};
+  if (!(se2::right_jacobian(zero) == i3 && se2::left_jacobian(zero) == i3 &&
+        se2::right_jacobian_inverse(zero) == i3 && se2::left_jacobian_inverse(zero) == i3)) {
+    return false;
+  }
+  const se2::Tangent<T> tau{V{T(1), T(-2)}, T(2.5)};
+  if (!(se2::vee(se2::hat(tau)) == tau)) return false;
+  const se2::Tangent<T> back = se2::log(se2::exp(tau));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const T d = back[i] - tau[i];
+    if (d > tol || d < -tol) return false;
+  }
+  const auto p = se2::right_jacobian(tau) * se2::right_jacobian_inverse(tau);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const T d = p(i, j) - (i == j ? T(1) : T(0));
+      if (d > tol || d < -tol) return false;
+    }
+  }
+  const hamilton::Transform2D<T> half{hamilton::Rotation2D<T>::from_complex(T(-1), T(0)),
+                                      V{T(1), T(2)}};
+  if (!(se2::log(half).angular == hamilton::math::pi<T>)) return false;
+  const auto j = se2::lminus_jacobians(half, hamilton::Transform2D<T>{});
+  return hamilton::interpolate(half, half, T(0)) == half * se2::exp(se2::Tangent<T>{}) &&
+         j.a == -j.b;
+}
+
+static_assert(se2_constexpr<float>() && se2_constexpr<double>() && se2_constexpr<long double>());
+
+// SE_2(3) (hamilton/se23.hpp): Exp, Log, hat/vee, the Jacobians and their inverses, the
+// adjoint, plus/minus, lplus/lminus, between and interpolate in constant evaluation.
+template <class T>
+constexpr bool se23_group() {
+  using Tg = se23::Tangent<T>;
+  using X = ExtendedPose<T>;
+  using J = se23::Jacobian<T>;
+  if (se23::exp(Tg{}) != X::identity()) return false;
+  if (se23::right_jacobian(Tg{}) != J::identity()) return false;
+  if (se23::left_jacobian_inverse(Tg{}) != J::identity()) return false;
+  const Tg tau{{T(0.5), T(-1), T(2)}, {T(0.3), T(-0.2), T(0.9)}, {T(1), T(2), T(-3)}};
+  if (se23::vee(se23::hat(tau)) != tau) return false;
+  const X x = se23::exp(tau);
+  const Tg l = se23::log(x);
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (!near(l[i], tau[i], T(16))) return false;
+  }
+  const J p = se23::right_jacobian(tau) * se23::right_jacobian_inverse(tau);
+  const J q = se23::left_jacobian(tau) * se23::left_jacobian_inverse(tau);
+  for (std::size_t r = 0; r < 9; ++r) {
+    for (std::size_t c = 0; c < 9; ++c) {
+      if (!near(p(r, c), r == c ? T(1) : T(0), T(32))) return false;
+      if (!near(q(r, c), r == c ? T(1) : T(0), T(32))) return false;
+    }
+  }
+  // The half turn about z with v = (1, 2, 3), p = (4, 5, 6): by hand (tests/se23_test.cpp,
+  // B132), rho = (5 pi / 2, -2 pi, 6), theta = (0, 0, pi), nu = (pi, -pi / 2, 3).
+  const T pi = math::pi<T>;
+  const Tg h = se23::log(
+      X{UnitQuaternion<T>::from_wxyz(0, 0, 0, 1), Vector3<T>{1, 2, 3}, Vector3<T>{4, 5, 6}});
+  const Tg want{{T(5) * pi / T(2), T(-2) * pi, T(6)}, {T(0), T(0), pi}, {pi, -pi / T(2), T(3)}};
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (!near(h[i], want[i], T(16))) return false;
+  }
+  const X y = se23::plus(x, tau);
+  const Tg m = se23::minus(y, x), lm = se23::lminus(se23::lplus(x, tau), x);
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (!near(m[i], tau[i], T(64)) || !near(lm[i], tau[i], T(64))) return false;
+  }
+  if (se23::between(x, y) != x.inverse() * y) return false;
+  if (interpolate(x, y, T(0)) != x) return false;
+  const J ad = se23::adjoint(x) * se23::adjoint(x.inverse());
+  return near(ad(4, 4), T(1), T(32)) && near(ad(6, 3), T(0), T(64)) &&
+         se23::inverse_jacobian(x) == -se23::adjoint(x) &&
+         se23::act_jacobians(x, Vector3<T>{1, 2, 3}).p == x.rotation().to_matrix() &&
+         se23::Group::exp(tau) == x;
+}
+
+static_assert(se23_group<float>() && se23_group<double>() && se23_group<long double>());
 
 }  // namespace

@@ -47,8 +47,7 @@ HAMILTON_HOST_DEVICE constexpr MeanResult<typename G::template Element<T>> itera
   using Element = typename G::template Element<T>;
   using Tangent = typename G::template Tangent<T>;
   const bool weighted = !weights.empty();
-  HAMILTON_ASSERT(!weighted || weights.size() == xs.size(),
-                  "mean: as many weights as elements");
+  HAMILTON_ASSERT(!weighted || weights.size() == xs.size(), "mean: as many weights as elements");
   const auto weight = [&](std::size_t i) -> T {
     return weighted ? (i < weights.size() ? weights[i] : T(1)) : T(1);
   };

@@ -140,9 +140,9 @@ HAMILTON_HOST_DEVICE constexpr InverseCoefficients<T> inverse_coefficients(const
   return {d, (T(1) - d) / t2};
 }
 
-// Every coefficient the SE(3), Sim(3) and SE_2(3) Jacobians need, with one square root and one sin_cos: those
-// of coefficients() (and of inverse_coefficients() when Inverse, else d = c = 0), and
-// e = (cos t - 1 + t^2/2) / t^4 and g = (t - sin t - t^3/6) / t^5 for the Q block. The same
+// Every coefficient the SE(3), Sim(3) and SE_2(3) Jacobians need, with one square root and one
+// sin_cos: those of coefficients() (and of inverse_coefficients() when Inverse, else d = c = 0),
+// and e = (cos t - 1 + t^2/2) / t^4 and g = (t - sin t - t^3/6) / t^5 for the Q block. The same
 // arithmetic as coefficients() and inverse_coefficients(), so the SO(3) blocks of the SE(3)
 // Jacobians equal the SO(3) Jacobians bit for bit.
 template <class T>
