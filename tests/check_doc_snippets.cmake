@@ -12,7 +12,7 @@
 # between pages (or a block losing its ```cpp) cannot drop checks silently: when blocks
 # are added, raise it to the count printed at the end.
 cmake_minimum_required(VERSION 3.25)
-set(MIN_BLOCKS 48)
+set(MIN_BLOCKS 49)
 
 foreach(var DOCS CXX INCLUDE EIGEN WORK)
   if(NOT DEFINED ${var})

@@ -1,5 +1,6 @@
 // One vocabulary across the groups and value types (issue 23): every group G (rotations of
-// 3-space and of the plane, rigid motions as transforms and as dual quaternions) composes
+// 3-space and of the plane, rigid motions of both as transforms, and as dual quaternions,
+// similarities, extended poses) composes
 // with a * b, acts on a point with g * p and act(g, p), inverts with inverse(), has the
 // geodesic interpolate(a, b, t) with a non-deduced t, an identity, to_matrix(), to_eigen()
 // and G::from_eigen, cast<U>() and explicit converting constructors between scalars. Every
@@ -47,6 +48,14 @@ concept ValueVocabulary = requires(const V<T> a) {
 
 template <class T>
 using Twist = se3::Twist<T>;
+template <class T>
+using So2Tangent = so2::Tangent<T>;
+template <class T>
+using Se2Tangent = se2::Tangent<T>;
+template <class T>
+using Sim3Tangent = sim3::Tangent<T>;
+template <class T>
+using Se23Tangent = se23::Tangent<T>;
 
 template <class T>
 constexpr bool every_group_has_the_vocabulary() {
@@ -54,6 +63,9 @@ constexpr bool every_group_has_the_vocabulary() {
   static_assert(GroupVocabulary<Rotation2D<T>, Vector2<T>>);
   static_assert(GroupVocabulary<Transform<T>, Vector3<T>>);
   static_assert(GroupVocabulary<UnitDualQuaternion<T>, Vector3<T>>);
+  static_assert(GroupVocabulary<Transform2D<T>, Vector2<T>>);
+  static_assert(GroupVocabulary<Similarity<T>, Vector3<T>>);
+  static_assert(GroupVocabulary<ExtendedPose<T>, Vector3<T>>);
   static_assert(ValueVocabulary<UnitQuaternion, T>);
   static_assert(ValueVocabulary<Rotation2D, T>);
   static_assert(ValueVocabulary<Transform, T>);
@@ -67,6 +79,13 @@ constexpr bool every_group_has_the_vocabulary() {
   static_assert(ValueVocabulary<Matrix6, T>);
   static_assert(ValueVocabulary<Matrix3x6, T>);
   static_assert(ValueVocabulary<Twist, T>);
+  static_assert(ValueVocabulary<Transform2D, T>);
+  static_assert(ValueVocabulary<Similarity, T>);
+  static_assert(ValueVocabulary<ExtendedPose, T>);
+  static_assert(ValueVocabulary<So2Tangent, T>);
+  static_assert(ValueVocabulary<Se2Tangent, T>);
+  static_assert(ValueVocabulary<Sim3Tangent, T>);
+  static_assert(ValueVocabulary<Se23Tangent, T>);
   return true;
 }
 static_assert(std::is_same_v<se3::Matrix6<double>, Matrix<double, 6, 6>>);  // one matrix family
@@ -128,6 +147,15 @@ TEMPLATE_TEST_CASE("the verbs mean the same thing on every group", "[vocabulary]
   check_group(xa, xb, p3, 3, tol);
   check_group(UnitDualQuaternion<T>::from_transform(xa), UnitDualQuaternion<T>::from_transform(xb),
               p3, 3, tol);
+  check_group(Transform2D<T>{Rotation2D<T>::from_angle(T(0.4)), Vector2<T>{T(1), T(-2)}},
+              Transform2D<T>{Rotation2D<T>::from_angle(T(-2.5)), Vector2<T>{T(0.5), T(0.25)}}, p2,
+              3, tol);
+  check_group(Similarity<T>{qa, Vector3<T>{T(0.1), T(0.2), T(-0.3)}, T(1.5)},
+              Similarity<T>{qb, Vector3<T>{T(-0.4), T(0.5), T(0.25)}, T(0.75)}, p3, 3, tol);
+  check_group(
+      ExtendedPose<T>{qa, Vector3<T>{T(1), T(0), T(2)}, Vector3<T>{T(0.1), T(0.2), T(-0.3)}},
+      ExtendedPose<T>{qb, Vector3<T>{T(0), T(-1), T(0.5)}, Vector3<T>{T(-0.4), T(0.5), T(0.25)}},
+      p3, 3, tol);
 }
 
 TEST_CASE("the value types round-trip through to_eigen and from_eigen exactly", "[vocabulary]") {

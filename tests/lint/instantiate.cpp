@@ -4,6 +4,7 @@
 // all of the library's code and not only what the examples happen to use. Built as an
 // object library by CTest's build as well, so it also stays compilable.
 #include <array>
+#include <random>
 #include <span>
 #include <sstream>
 
@@ -123,6 +124,36 @@ T use_scipy_parity() {
   return al.rssd + al.sensitivity(0, 0) + w[0] + s(T(1.5)).w() + s.angular_rate(T(2))[0] +
          s.angular_acceleration(T(0.5))[1] + static_cast<T>(flips);
 }
+
+// Every function of the shape every Lie group has (docs/adding-a-group.md), for each group.
+#define HAMILTON_LINT_GROUP(NS, POINT)                                                           \
+  template <class T>                                                                             \
+  T use_##NS() {                                                                                 \
+    using namespace hamilton;                                                                    \
+    std::mt19937 g(1);                                                                           \
+    const NS::Element<T> x = NS::random<T>(g), y = NS::random<T>(g);                             \
+    const NS::Tangent<T> tau = NS::minus(y, x);                                                  \
+    const NS::Jacobian<T> j = NS::right_jacobian(tau) * NS::left_jacobian(tau) *                 \
+                              NS::right_jacobian_inverse(tau) * NS::left_jacobian_inverse(tau) * \
+                              NS::adjoint(x) * NS::plus_jacobians(x, tau).x *                    \
+                              NS::minus_jacobians(x, y).b * NS::lplus_jacobians(x, tau).tau *    \
+                              NS::lminus_jacobians(x, y).a * NS::between_jacobians(x, y).a *     \
+                              NS::compose_jacobians(x, y).a * NS::inverse_jacobian(x);           \
+    const NS::Tangent<T> t = NS::vee(NS::hat(tau)) + NS::lminus(NS::lplus(x, tau), x) +          \
+                             NS::log(NS::between(x, NS::plus(x, tau)));                          \
+    const std::array<NS::Element<T>, 2> xs{x, y};                                                \
+    const NS::Element<T> m = NS::average(std::span<const NS::Element<T>>(xs));                   \
+    const auto aj = NS::act_jacobians(x, POINT<T>{});                                            \
+    return j(0, 0) + t.squared_norm() + NS::Group::log(m).squared_norm() + aj.p(0, 0) +          \
+           (interpolate(x, y, T(0.5)) * POINT<T>{})[0] + NS::Group::exp(t).to_matrix()(0, 0);    \
+  }
+HAMILTON_LINT_GROUP(so2, Vector2)
+HAMILTON_LINT_GROUP(so3, Vector3)
+HAMILTON_LINT_GROUP(se2, Vector2)
+HAMILTON_LINT_GROUP(se3, Vector3)
+HAMILTON_LINT_GROUP(sim3, Vector3)
+HAMILTON_LINT_GROUP(se23, Vector3)
+#undef HAMILTON_LINT_GROUP
 }  // namespace
 
 float lint_use_parity_float() { return use_scipy_parity<float>(); }
@@ -131,3 +162,11 @@ float lint_use_lie_float() { return use_lie_groups<float>(); }
 double lint_use_lie_double() { return use_lie_groups<double>(); }
 float lint_use_float() { return use_free_functions<float>(); }
 double lint_use_double() { return use_free_functions<double>(); }
+double lint_use_groups_double() {
+  return use_so2<double>() + use_so3<double>() + use_se2<double>() + use_se3<double>() +
+         use_sim3<double>() + use_se23<double>();
+}
+float lint_use_groups_float() {
+  return use_so2<float>() + use_so3<float>() + use_se2<float>() + use_se3<float>() +
+         use_sim3<float>() + use_se23<float>();
+}
