@@ -2,7 +2,12 @@
 // Jacobians are finite, Jr = Jl(-tau) = Jl^T bit for bit, |entries of Jr| <= 1, and
 // Jr tau = tau; for |tau| <= 3, Jr Jr^-1 = I. SE(3): Log(Exp xi) = xi for |theta| <= 3 and
 // moderate rho, Exp(Log X) = X for every unit rotation and finite translation, and the dual
-// quaternion of X gives X back.
+// quaternion of X gives X back. The geodesic mean of up to four rotations (so3::average):
+// it ends within its cap for any input, is unit for finite input, meets its defining
+// condition (the weighted residuals sum to zero) when the inputs lie within pi / 4 of the
+// first, and the SE(3) mean of poses with one translation is the SO(3) mean bit for bit.
+#include <vector>
+
 #include "common.hpp"
 
 namespace {
@@ -65,6 +70,41 @@ void one(fuzz::Bytes& in) {
     const auto d = hamilton::UnitDualQuaternion<T>::from_transform(x);
     const long double dd = norm_l(d.translation() - rho);
     FUZZ_CHECK(dd <= 16 * eps * (1 + r), dd / (eps * (1 + r)));
+  }
+  // The geodesic mean of 1 to 4 rotations with weights in [1/16, 16].
+  const std::size_t n = 1 + in.get<std::uint8_t>() % 4;
+  std::vector<hamilton::UnitQuaternion<T>> qs;
+  std::vector<hamilton::Transform<T>> xs;
+  std::vector<T> ws;
+  bool finite_in = fuzz::finite(rho);
+  for (std::size_t i = 0; i < n; ++i) {
+    qs.emplace_back(fuzz::quaternion<T>(in));
+    xs.push_back({qs.back(), rho});
+    ws.push_back(std::ldexp(T(1 + in.get<std::uint8_t>() % 16), -4 + int(i)));
+    finite_in = finite_in && fuzz::finite(qs.back());
+  }
+  const auto m = hamilton::detail::lie::iterated_mean<so3::Group, T>(qs, ws);
+  FUZZ_CHECK(m.iterations <= hamilton::detail::lie::mean_max_iterations, m.iterations);
+  if (finite_in) {
+    FUZZ_CHECK(fuzz::finite(m.mean), 0);
+    bool close = true;
+    for (const auto& qi : qs) close = close && fuzz::angle_between(qi, qs[0]) <= 0.785L;
+    if (close) {
+      FUZZ_CHECK(m.converged, m.iterations);
+      long double s[3] = {0, 0, 0}, total = 0;
+      const hamilton::UnitQuaternion<long double> ml = m.mean.template cast<long double>();
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto d = so3::minus(qs[i].template cast<long double>(), ml);
+        for (std::size_t k = 0; k < 3; ++k) s[k] += (long double)ws[i] * d[k];
+        total += ws[i];
+      }
+      const long double res = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) / total;
+      FUZZ_CHECK(res <= 64 * eps, res / eps);
+      if (norm_l(rho) <= 1e6L) {  // R^T t - R^T t is exactly 0: the translations cancel
+        const auto p = hamilton::detail::lie::iterated_mean<se3::Group, T>(xs, ws);
+        FUZZ_CHECK(p.mean.rotation() == m.mean, 0);
+      }
+    }
   }
 }
 }  // namespace
