@@ -2,7 +2,7 @@
 # compare.py can put any two side by side. Build in Release: the flags are printed by the
 # benchmark itself (see the context lines of its output).
 find_package(benchmark REQUIRED)
-add_executable(hamilton_bench main.cpp compose.cpp rotate.cpp convert.cpp slerp.cpp peak.cpp lie.cpp alignment.cpp)
+add_executable(hamilton_bench main.cpp compose.cpp rotate.cpp convert.cpp slerp.cpp peak.cpp lie.cpp lie_groups.cpp alignment.cpp)
 target_link_libraries(hamilton_bench PRIVATE hamilton::hamilton benchmark::benchmark)
 
 # The optional contenders, compiled in when their headers are found (Debian: libglm-dev,

@@ -8,6 +8,7 @@
 // (autodiff cost functions, the same for all three). Each iteration restarts from the same
 // dead-reckoning initial values and solves to convergence; counters give the iterations
 // and the final cost. Plus_* time one Plus and its Jacobian per call, over 1024 inputs.
+// PlusJac_<group>_* and MinusJac_<group>_* do the same for every group's manifold (below).
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -158,6 +159,107 @@ void Plus_AutoDiffManifold(benchmark::State& s) {
 BENCHMARK(Plus_HamiltonManifold);
 BENCHMARK(Plus_CeresManifold);
 BENCHMARK(Plus_AutoDiffManifold);
+
+// Every group's manifold: Plus + PlusJacobian and Minus + MinusJacobian per call, over 1024
+// random elements of the group (its random()) and N(0, 0.1) tangents, hamilton's analytic
+// LieGroupManifold<G> against ceres::AutoDiffManifold of the same functor
+// (LieGroupPlusMinus<G>). The SO(3) rows also run Ceres' EigenQuaternionManifold.
+template <class G>
+struct Inputs {
+  static constexpr int A = hamilton::LieGroupManifold<G>::ambient_size;
+  static constexpr int N = hamilton::LieGroupManifold<G>::tangent_size;
+  std::vector<std::array<double, A>> x, y;
+  std::vector<std::array<double, N>> d;
+  template <class Draw>
+  explicit Inputs(Draw draw) {
+    std::mt19937_64 g(11);
+    std::normal_distribution<double> n(0, 0.1);
+    for (int i = 0; i < 1024; ++i) {
+      draw(g).to_storage(x.emplace_back().data());
+      auto& di = d.emplace_back();
+      for (double& v : di) v = n(g);
+      y.emplace_back();
+      hamilton::LieGroupManifold<G>{}.Plus(x.back().data(), di.data(), y.back().data());
+    }
+  }
+};
+template <class G, class Draw>
+void group_plus(benchmark::State& s, const ceres::Manifold& m, Draw draw) {
+  const Inputs<G> in(draw);
+  std::vector<std::array<double, Inputs<G>::A*(Inputs<G>::N + 1)>> out(in.x.size());
+  for (auto _ : s) {
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < in.x.size(); ++i) {
+      m.Plus(in.x[i].data(), in.d[i].data(), out[i].data());
+      m.PlusJacobian(in.x[i].data(), out[i].data() + Inputs<G>::A);
+    }
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(std::int64_t(s.iterations()) * std::int64_t(in.x.size()));
+}
+template <class G, class Draw>
+void group_minus(benchmark::State& s, const ceres::Manifold& m, Draw draw) {
+  const Inputs<G> in(draw);
+  std::vector<std::array<double, Inputs<G>::N*(Inputs<G>::A + 1)>> out(in.x.size());
+  for (auto _ : s) {
+    benchmark::DoNotOptimize(out.data());
+    for (std::size_t i = 0; i < in.x.size(); ++i) {
+      m.Minus(in.y[i].data(), in.x[i].data(), out[i].data());
+      m.MinusJacobian(in.x[i].data(), out[i].data() + Inputs<G>::N);
+    }
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(std::int64_t(s.iterations()) * std::int64_t(in.x.size()));
+}
+template <class G>
+using AutoDiffOf =
+    ceres::AutoDiffManifold<hamilton::LieGroupPlusMinus<G>, Inputs<G>::A, Inputs<G>::N>;
+
+#define HAMILTON_BENCH_GROUP(NAME, NS)                                                             \
+  void PlusJac_##NAME##_Hamilton(benchmark::State& s) {                                            \
+    group_plus<hamilton::NS::Group>(                                                               \
+        s, hamilton::LieGroupManifold<hamilton::NS::Group>{},                                      \
+        [](std::mt19937_64& g) { return hamilton::NS::random<double>(g); });                       \
+  }                                                                                                \
+  void PlusJac_##NAME##_AutoDiff(benchmark::State& s) {                                            \
+    group_plus<hamilton::NS::Group>(s, AutoDiffOf<hamilton::NS::Group>{}, [](std::mt19937_64& g) { \
+      return hamilton::NS::random<double>(g);                                                      \
+    });                                                                                            \
+  }                                                                                                \
+  void MinusJac_##NAME##_Hamilton(benchmark::State& s) {                                           \
+    group_minus<hamilton::NS::Group>(                                                              \
+        s, hamilton::LieGroupManifold<hamilton::NS::Group>{},                                      \
+        [](std::mt19937_64& g) { return hamilton::NS::random<double>(g); });                       \
+  }                                                                                                \
+  void MinusJac_##NAME##_AutoDiff(benchmark::State& s) {                                           \
+    group_minus<hamilton::NS::Group>(                                                              \
+        s, AutoDiffOf<hamilton::NS::Group>{},                                                      \
+        [](std::mt19937_64& g) { return hamilton::NS::random<double>(g); });                       \
+  }                                                                                                \
+  BENCHMARK(PlusJac_##NAME##_Hamilton);                                                            \
+  BENCHMARK(PlusJac_##NAME##_AutoDiff);                                                            \
+  BENCHMARK(MinusJac_##NAME##_Hamilton);                                                           \
+  BENCHMARK(MinusJac_##NAME##_AutoDiff)
+
+HAMILTON_BENCH_GROUP(SO2, so2);
+HAMILTON_BENCH_GROUP(SO3, so3);
+HAMILTON_BENCH_GROUP(SE2, se2);
+HAMILTON_BENCH_GROUP(SE3, se3);
+HAMILTON_BENCH_GROUP(Sim3, sim3);
+HAMILTON_BENCH_GROUP(SE23, se23);
+
+// Ceres' own SO(3) manifold on the same inputs (its tangent differs: left, half angle; the
+// cost per call is what is compared).
+void PlusJac_SO3_Ceres(benchmark::State& s) {
+  group_plus<so3::Group>(s, ceres::EigenQuaternionManifold{},
+                         [](std::mt19937_64& g) { return so3::random<double>(g); });
+}
+void MinusJac_SO3_Ceres(benchmark::State& s) {
+  group_minus<so3::Group>(s, ceres::EigenQuaternionManifold{},
+                          [](std::mt19937_64& g) { return so3::random<double>(g); });
+}
+BENCHMARK(PlusJac_SO3_Ceres);
+BENCHMARK(MinusJac_SO3_Ceres);
 
 }  // namespace
 

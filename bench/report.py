@@ -246,6 +246,20 @@ def lie_report(ctx, med):
             h, e = ns(op, "Hamilton", sc), ns(op, "Eigen", sc)
             cell = lambda v: "—" if v is None else f"{v:.1f}"
             out.append(f"| {name} | {sc} | {cell(h)} | {cell(e)} | {ratio(e, h)} |")
+    out += ["", "### Exp, Log and right Jacobians of every group against the same closed forms on Eigen "
+            "types (bench/lie_groups.cpp), N = 1024", "",
+            "| group | operation | scalar | hamilton (ns) | Eigen (ns) | Eigen / hamilton (speed-up) |",
+            "|---|---|---|---|---|---|"]
+    for g, label in [("SO2", "SO(2)"), ("SE2", "SE(2)"), ("SO3", "SO(3)"), ("SE3", "SE(3)"),
+                     ("Sim3", "Sim(3)"), ("SE23", "SE_2(3)")]:
+        for op, name in [(f"Exp_{g}", "Exp"), (f"Log_{g}", "Log"), (f"Jacobian_Right{g}", "Jr"),
+                         (f"Jacobian_RightInverse{g}", "Jr⁻¹")]:
+            for sc in ["float", "double"]:
+                h, e = ns(op, "Hamilton", sc), ns(op, "Eigen", sc)
+                if h is None and e is None:
+                    continue
+                cell = lambda v: "—" if v is None else f"{v:.1f}"
+                out.append(f"| {label} | {name} | {sc} | {cell(h)} | {cell(e)} | {ratio(e, h)} |")
     out += ["", "### Attitude integrators, one step each, N = 1024", "",
             "| step | scalar | ns | cost against the first-order step |", "|---|---|---|---|"]
     for op, name in [("Integrate_Magnus4", "Magnus, fourth order"), ("Integrate_ConstantRate", "q Exp(w dt)"),

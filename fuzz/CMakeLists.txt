@@ -6,7 +6,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HAMILTON_BUILD_FUZZERS needs Clang (libFuzzer)")
 endif()
-foreach(target matrix euler rotation_vector two_vectors interpolation lie alignment mrp se2)
+foreach(target matrix euler rotation_vector two_vectors interpolation lie alignment mrp se2 sim3 se23)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE hamilton::hamilton)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)

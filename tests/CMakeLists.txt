@@ -53,7 +53,7 @@ target_link_libraries(hamilton_constexpr_tables_test PRIVATE hamilton::hamilton)
 # runs the constant-evaluation algorithms at run time, which hamilton never does.
 set(HAMILTON_TEST_AREAS math vector2 vector3 matrix vocabulary quaternion unit_quaternion rotation_vector mrp gibbs batch eigen
     euler transform rotation2d orthonormalize interpolation average config autodiff so3 kinematics se3 so2 se2
-    dual_quaternion alignment rotation_spline checked se23 sim3)
+    dual_quaternion alignment rotation_spline checked se23 sim3 lie_spline)
 set(HAMILTON_TEST_FILTER)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
 if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type}}" MATCHES "-ffast-math|-Ofast")

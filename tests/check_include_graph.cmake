@@ -19,7 +19,7 @@ set(layer_5 euler.hpp rotation_vector.hpp rotation2d.hpp transform.hpp orthonorm
 set(layer_6 interpolation.hpp average.hpp batch.hpp detail/batch_kernels.hpp detail/slerp_kernel.hpp
     detail/slerp_tables.hpp so3.hpp so2.hpp kinematics.hpp alignment.hpp)
 set(layer_7 se3.hpp se2.hpp sim3.hpp se23.hpp dual_quaternion.hpp rotation_spline.hpp)
-set(layer_8 detail/print.hpp io.hpp fmt.hpp ceres.hpp hamilton.hpp)
+set(layer_8 detail/print.hpp io.hpp fmt.hpp ceres.hpp hamilton.hpp lie_spline.hpp)
 set(layers 0 1 2 3 4 5 6 7 8)
 
 get_filename_component(root "${INCLUDE}/hamilton" ABSOLUTE)

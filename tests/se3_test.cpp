@@ -678,3 +678,23 @@ TEMPLATE_TEST_CASE("B142: lminus of a half turn is on the principal branch, |tau
   CHECK(std::abs(s.angular.norm() - pi) <= 4 * test::eps<T>);
   CHECK(std::isfinite(s.linear[0]));
 }
+
+TEMPLATE_TEST_CASE(
+    "B157: the SE(3) Jacobians at huge finite rotation angles are finite and fix "
+    "their twist",
+    "[bad_input][B157]", float, double) {
+  using T = TestType;
+  // Q's coefficients are formed from a, b and t^2 alone: t^5, which float overflows from
+  // t = 5.2e7, is never formed (fixed: Jr tau - tau was 4 at t = 5.05e7 in float, 2.25e15 at
+  // t = 6.06e7). Jr(xi) xi = xi holds for every twist.
+  for (const T t : {T(5.05e7), T(6.06e7), T(1e9), T(1e15)}) {
+    const Twist<T> xi{Vector3<T>{1, 2, 3}, Vector3<T>{T(0.6), T(0), T(0.8)} * t};
+    const Matrix6<T> jr = se3::right_jacobian(xi);
+    const Twist<T> fixed = jr * xi - xi;
+    INFO("theta " << t);
+    for (std::size_t i = 0; i < 6; ++i) CHECK(std::isfinite(fixed[i]));
+    CHECK(std::sqrt(fixed.squared_norm()) <= 64 * test::eps<T> * std::sqrt(xi.squared_norm()));
+    const Twist<T> l = se3::left_jacobian(xi) * xi - xi;
+    CHECK(std::sqrt(l.squared_norm()) <= 64 * test::eps<T> * std::sqrt(xi.squared_norm()));
+  }
+}

@@ -513,3 +513,18 @@ TEST_CASE("Similarity: from_matrix/to_matrix, Eigen, casts, inverse and interpol
 // The typed property suite of every group (tests/lie_group_properties.hpp).
 #include "lie_group_properties.hpp"
 HAMILTON_LIE_GROUP_PROPERTIES(sim3, hamilton::Vector3, 3, 3)
+
+TEST_CASE("B158: Sim(3) Exp at a huge finite rotation angle and a large scale is finite",
+          "[bad_input][B158]") {
+  // W's coefficient A is formed with e (t^2 a) = e (1 - cos t), never t^2 e, which float
+  // overflows here (fixed: the translation was NaN; found by fuzz_sim3).
+  using T = float;
+  const Tangent<T> tau{hamilton::Vector3<T>{0, 0, 0}, hamilton::Vector3<T>{T(5.76e17), 0, T(0.598)},
+                       T(10)};
+  const Similarity<T> x = sim3::exp(tau);
+  CHECK(x.translation() == hamilton::Vector3<T>{0, 0, 0});
+  CHECK(std::abs(x.scale() - std::exp(10.0f)) <= 4 * test::eps<T> * std::exp(10.0f));
+  const Tangent<T> u{hamilton::Vector3<T>{1, 0, 0}, tau.angular, T(10)};
+  const Similarity<T> y = sim3::exp(u);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(std::isfinite(y.translation()[i]));
+}

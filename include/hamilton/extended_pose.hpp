@@ -50,6 +50,23 @@ class ExtendedPose {
   /// The identity: no rotation, zero velocity and position.
   HAMILTON_HOST_DEVICE static constexpr ExtendedPose identity() noexcept { return {}; }
 
+  /// The number of T in the storage layout read by from_storage and written by to_storage.
+  static constexpr std::size_t storage_size = 10;
+  /// From ten values (px, py, pz, qx, qy, qz, qw, vx, vy, vz), manif's SE_2_3 layout:
+  /// the position, the rotation as UnitQuaternion::from_storage (scalar last, wrapped as it
+  /// is, not normalised), then the velocity. (Not the constructor's order (R, v, p).)
+  HAMILTON_HOST_DEVICE static constexpr ExtendedPose from_storage(const T* s) noexcept {
+    return {UnitQuaternion<T>::from_storage(s + 3), Vector3<T>{s[7], s[8], s[9]},
+            Vector3<T>{s[0], s[1], s[2]}};
+  }
+  /// Writes (px, py, pz, qx, qy, qz, qw, vx, vy, vz) to s[0..9], the layout from_storage()
+  /// reads.
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* s) const noexcept {
+    p_.to_storage(s);
+    r_.to_storage(s + 3);
+    v_.to_storage(s + 7);
+  }
+
   /// From a matrix [R v p; 0 1 0; 0 0 1]: R through UnitQuaternion::from_matrix (so a block
   /// that is not quite orthonormal gives the nearby rotation), v from column 3, p from
   /// column 4. The last two rows are not read.

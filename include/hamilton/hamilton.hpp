@@ -32,6 +32,8 @@
 //                        interpolate, interpolate_decoupled (poses)
 //   dual_quaternion.hpp  UnitDualQuaternion<T>, interpolate (screw), blend
 //   rotation_spline.hpp  RotationSpline<T> (C^2 in time, SciPy's method)
+//   lie_spline.hpp       LieSpline<G, T>: the cumulative cubic B-spline on any group, with
+//                        body velocity and acceleration
 //   io.hpp               operator<< and std::formatter (not included here, to keep
 //                        <ostream> out)
 //   fmt.hpp              fmt::formatter (opt-in, needs {fmt})
@@ -47,6 +49,7 @@
 #include "hamilton/gibbs.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/kinematics.hpp"
+#include "hamilton/lie_spline.hpp"
 #include "hamilton/math.hpp"
 #include "hamilton/matrix.hpp"
 #include "hamilton/matrix3.hpp"

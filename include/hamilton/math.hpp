@@ -101,6 +101,7 @@ HAMILTON_HOST_DEVICE constexpr SinCos<Plain<T>> sin_cos(T x) noexcept {
   } else {
     using std::cos;
     using std::sin;
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization): x may be an expression
     const Plain<T> p(x);
     return {Plain<T>(sin(p)), Plain<T>(cos(p))};
   }

@@ -6,6 +6,7 @@
 #ifndef HAMILTON_ROTATION2D_HPP
 #define HAMILTON_ROTATION2D_HPP
 
+#include <cstddef>
 #include <limits>
 #include <type_traits>
 
@@ -77,6 +78,20 @@ class Rotation2D {
     return Rotation2D(re, im);
   }
 
+  /// The number of T in the storage layout read by from_storage and written by to_storage.
+  static constexpr std::size_t storage_size = 2;
+  /// From two values (re, im), the real part first (Sophus' SO2 layout), wrapped as they are
+  /// (no normalisation, as unchecked()): for buffers written by to_storage() and for
+  /// parameter blocks a manifold keeps unit (hamilton/ceres.hpp).
+  HAMILTON_HOST_DEVICE static constexpr Rotation2D from_storage(const T* re_im) noexcept {
+    return Rotation2D(re_im[0], re_im[1]);
+  }
+  /// Writes (re, im) to re_im[0..1], the layout from_storage() reads.
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* re_im) const noexcept {
+    re_im[0] = c_[0];
+    re_im[1] = c_[1];
+  }
+
   /// From Eigen's Rotation2D (an angle).
   explicit Rotation2D(const Eigen::Rotation2D<T>& r) : Rotation2D(from_angle(r.angle())) {}
   /// From Eigen's Rotation2D, as the explicit constructor.
@@ -94,7 +109,10 @@ class Rotation2D {
   /// beside a real part -1 has an atan2 that rounds to -pi; it is returned as +pi).
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr T angle() const noexcept {
     const T a = math::atan2(c_[1] + T(0), c_[0]);  // + 0 turns -0 into +0: pi
-    return math::detail::exactly_equal(a, -math::pi<T>) ? math::pi<T> : a;
+    // constants<T>::pi() rather than math::pi<T>: the same value, and it exists for
+    // autodiff scalars (ceres::Jet) too.
+    const T pi = math::constants<T>::pi();
+    return math::detail::exactly_equal(a, -pi) ? pi : a;
   }
   /// The inverse rotation, the conjugate re - i im.
   [[nodiscard]] HAMILTON_HOST_DEVICE constexpr Rotation2D inverse() const noexcept {

@@ -45,7 +45,7 @@ HAMILTON_HOST_DEVICE constexpr Vector3<T> rate_nonlinear_term(const Vector3<T>& 
                                                               const Vector3<T>& thd) noexcept {
   const auto k = hamilton::detail::lie::rotation_coefficients<false>(th.squared_norm());
   const T a1 = T(2) * k.e - k.b;
-  const T b1 = T(-3) * k.g - k.e;
+  const T b1 = T(-2) * k.f;  // -3g - e
   const Vector3<T> cp = th.cross(thd);
   return (cp * (-a1) + th.cross(cp) * b1) * th.dot(thd) + thd.cross(cp) * k.b;
 }

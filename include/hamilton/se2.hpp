@@ -61,7 +61,8 @@ struct Tangent {
   /// The zero tangent.
   constexpr Tangent() noexcept = default;
   /// (linear, angular) = (v, theta).
-  HAMILTON_HOST_DEVICE constexpr Tangent(const Vector2<T>& v, T theta) noexcept
+  // NOLINTNEXTLINE(modernize-pass-by-value): constexpr, and T is a scalar (or an autodiff one)
+  HAMILTON_HOST_DEVICE constexpr Tangent(const Vector2<T>& v, const T& theta) noexcept
       : linear(v), angular(theta) {}
   /// From a tangent of another scalar, each component converted with static_cast
   /// (explicit, as cast<T>()).

@@ -182,7 +182,7 @@ HAMILTON_HOST_DEVICE constexpr Matrix3<T> q_block(
     const Vector3<T>& rho, const Vector3<T>& theta,
     const hamilton::detail::lie::RotationCoefficients<T>& k) noexcept {
   const T t2 = theta.squared_norm();
-  const T f = (k.e + T(3) * k.g) / T(2);
+  const T f = k.f;
   const T s = dot(theta, rho);
   const Vector3<T> w = rho * (T(0.5) - k.e * t2) + theta * ((T(2) * k.e - k.b) * s);
   const T diag = T(2) * s * (f * t2 - k.b);

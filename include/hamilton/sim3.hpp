@@ -215,7 +215,8 @@ HAMILTON_HOST_DEVICE constexpr Coefficients<T> w_coefficients(const T& sigma,
   const T e = math::exp(sigma);
   const T c = math::abs(sigma) < T(0.5) ? phi_real_series(1, sigma) : (e - T(1)) / sigma;
   const auto k = hamilton::detail::lie::coefficients(t2);
-  return {c, (sigma * e * k.sinc - sigma * c + t2 * e * k.a) / z2,
+  // e (t2 a) = e (1 - cos t) <= 2 e: no product t2 e, which overflows for huge t.
+  return {c, (sigma * e * k.sinc - sigma * c + e * (t2 * k.a)) / z2,
           (sigma * e * k.a - e * k.sinc + c) / z2};
 }
 

@@ -66,6 +66,22 @@ class Similarity {
                        m(1, 2) / s, m(2, 0) / s, m(2, 1) / s, m(2, 2) / s};
     return {UnitQuaternion<T>::from_matrix(r), Vector3<T>{m(0, 3), m(1, 3), m(2, 3)}, s};
   }
+  /// The number of T in the storage layout read by from_storage and written by to_storage.
+  static constexpr std::size_t storage_size = 8;
+  /// From eight values (qx, qy, qz, qw, tx, ty, tz, s): the rotation as
+  /// UnitQuaternion::from_storage (scalar last, wrapped as it is, not normalised), the
+  /// translation, then the scale, stored as given. Sophus' Sim3 stores seven values instead
+  /// (a quaternion whose squared norm is the scale, then the translation); hamilton keeps the
+  /// rotation unit and the scale apart, as the element does.
+  HAMILTON_HOST_DEVICE static constexpr Similarity from_storage(const T* s) noexcept {
+    return {UnitQuaternion<T>::from_storage(s), Vector3<T>{s[4], s[5], s[6]}, s[7]};
+  }
+  /// Writes (qx, qy, qz, qw, tx, ty, tz, s) to s[0..7], the layout from_storage() reads.
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* s) const noexcept {
+    r_.to_storage(s);
+    t_.to_storage(s + 4);
+    s[7] = s_;
+  }
   /// From an Eigen 4x4 homogeneous matrix [sR t; 0 1], as from_matrix. (Eigen has no
   /// similarity type: its counterpart is the homogeneous matrix.)
   [[nodiscard]] static Similarity from_eigen(const Eigen::Matrix<T, 4, 4>& m) {

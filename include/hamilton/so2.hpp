@@ -48,7 +48,8 @@ struct Tangent {
   /// The zero tangent.
   constexpr Tangent() noexcept = default;
   /// From the angle theta (explicit: a scalar is not silently a tangent).
-  HAMILTON_HOST_DEVICE constexpr explicit Tangent(T theta) noexcept : angle(theta) {}
+  // NOLINTNEXTLINE(modernize-pass-by-value): constexpr, and T is a scalar (or an autodiff one)
+  HAMILTON_HOST_DEVICE constexpr explicit Tangent(const T& theta) noexcept : angle(theta) {}
   /// From a tangent of another scalar, converted with static_cast (explicit, as cast<T>()).
   template <Real U>
   requires(!std::is_same_v<U, T>) HAMILTON_HOST_DEVICE

@@ -50,6 +50,19 @@ class Transform {
                        m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
     return {UnitQuaternion<T>::from_matrix(r), Vector3<T>{m(0, 3), m(1, 3), m(2, 3)}};
   }
+  /// The number of T in the storage layout read by from_storage and written by to_storage.
+  static constexpr std::size_t storage_size = 7;
+  /// From seven values (qx, qy, qz, qw, tx, ty, tz): the rotation as
+  /// UnitQuaternion::from_storage (scalar last, wrapped as it is, not normalised), then the
+  /// translation; Sophus' SE3 layout (manif's SE3 stores the translation first).
+  HAMILTON_HOST_DEVICE static constexpr Transform from_storage(const T* s) noexcept {
+    return {UnitQuaternion<T>::from_storage(s), Vector3<T>{s[4], s[5], s[6]}};
+  }
+  /// Writes (qx, qy, qz, qw, tx, ty, tz) to s[0..6], the layout from_storage() reads.
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* s) const noexcept {
+    r_.to_storage(s);
+    t_.to_storage(s + 4);
+  }
   /// From an Eigen isometry (its linear part through from_matrix).
   explicit Transform(const Eigen::Transform<T, 3, Eigen::Isometry>& iso)
       : Transform(UnitQuaternion<T>::from_matrix(Matrix3<T>(iso.linear())),

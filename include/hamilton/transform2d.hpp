@@ -50,6 +50,19 @@ class Transform2D {
     const Matrix2<T> r{m(0, 0), m(0, 1), m(1, 0), m(1, 1)};
     return {Rotation2D<T>::from_matrix(r), Vector2<T>{m(0, 2), m(1, 2)}};
   }
+  /// The number of T in the storage layout read by from_storage and written by to_storage.
+  static constexpr std::size_t storage_size = 4;
+  /// From four values (re, im, tx, ty): the rotation as Rotation2D::from_storage (wrapped as
+  /// it is, not normalised), then the translation; Sophus' SE2 layout.
+  HAMILTON_HOST_DEVICE static constexpr Transform2D from_storage(const T* s) noexcept {
+    return {Rotation2D<T>::from_storage(s), Vector2<T>{s[2], s[3]}};
+  }
+  /// Writes (re, im, tx, ty) to s[0..3], the layout from_storage() reads.
+  HAMILTON_HOST_DEVICE constexpr void to_storage(T* s) const noexcept {
+    r_.to_storage(s);
+    s[2] = t_[0];
+    s[3] = t_[1];
+  }
   /// From an Eigen 2-D isometry (its linear part through Rotation2D::from_matrix).
   explicit Transform2D(const Eigen::Transform<T, 2, Eigen::Isometry>& iso)
       : Transform2D(Rotation2D<T>::from_matrix(Matrix2<T>(iso.linear())),

@@ -80,6 +80,8 @@ class UnitQuaternion {
   HAMILTON_HOST_DEVICE static constexpr UnitQuaternion unchecked(const Quaternion<T>& q) noexcept {
     return UnitQuaternion(Adopt{}, q);
   }
+  /// The number of T in the storage layout read by from_storage and written by to_storage.
+  static constexpr std::size_t storage_size = 4;
   /// The rotation stored as four T at `xyzw`, in the order x, y, z, w, wrapped as they are
   /// (no normalisation, as unchecked()). This is hamilton's storage order and Eigen's:
   /// Eigen::Map<const Eigen::Quaternion<T>>(xyzw) reads the same buffer as the same

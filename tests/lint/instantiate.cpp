@@ -125,8 +125,22 @@ T use_scipy_parity() {
          s.angular_acceleration(T(0.5))[1] + static_cast<T>(flips);
 }
 
+// The point type a group acts on.
+template <class E>
+struct PointOf {
+  using type = hamilton::Vector3<typename E::Scalar>;
+};
+template <class T>
+struct PointOf<hamilton::Rotation2D<T>> {
+  using type = hamilton::Vector2<T>;
+};
+template <class T>
+struct PointOf<hamilton::Transform2D<T>> {
+  using type = hamilton::Vector2<T>;
+};
+
 // Every function of the shape every Lie group has (docs/adding-a-group.md), for each group.
-#define HAMILTON_LINT_GROUP(NS, POINT)                                                           \
+#define HAMILTON_LINT_GROUP(NS)                                                                  \
   template <class T>                                                                             \
   T use_##NS() {                                                                                 \
     using namespace hamilton;                                                                    \
@@ -143,16 +157,21 @@ T use_scipy_parity() {
                              NS::log(NS::between(x, NS::plus(x, tau)));                          \
     const std::array<NS::Element<T>, 2> xs{x, y};                                                \
     const NS::Element<T> m = NS::average(std::span<const NS::Element<T>>(xs));                   \
-    const auto aj = NS::act_jacobians(x, POINT<T>{});                                            \
+    using Point = typename PointOf<NS::Element<T>>::type;                                        \
+    const auto aj = NS::act_jacobians(x, Point{});                                               \
+    const std::array<NS::Element<T>, 4> cps{x, y, m, x};                                         \
+    const LieSpline<NS::Group, T> spline(std::span<const NS::Element<T>>(cps), T(0), T(1));      \
+    const auto st = spline.evaluate(T(0.5));                                                     \
     return j(0, 0) + t.squared_norm() + NS::Group::log(m).squared_norm() + aj.p(0, 0) +          \
-           (interpolate(x, y, T(0.5)) * POINT<T>{})[0] + NS::Group::exp(t).to_matrix()(0, 0);    \
+           st.velocity.squared_norm() + spline.acceleration(T(0.25)).squared_norm() +            \
+           (interpolate(x, y, T(0.5)) * Point{})[0] + NS::Group::exp(t).to_matrix()(0, 0);       \
   }
-HAMILTON_LINT_GROUP(so2, Vector2)
-HAMILTON_LINT_GROUP(so3, Vector3)
-HAMILTON_LINT_GROUP(se2, Vector2)
-HAMILTON_LINT_GROUP(se3, Vector3)
-HAMILTON_LINT_GROUP(sim3, Vector3)
-HAMILTON_LINT_GROUP(se23, Vector3)
+HAMILTON_LINT_GROUP(so2)
+HAMILTON_LINT_GROUP(so3)
+HAMILTON_LINT_GROUP(se2)
+HAMILTON_LINT_GROUP(se3)
+HAMILTON_LINT_GROUP(sim3)
+HAMILTON_LINT_GROUP(se23)
 #undef HAMILTON_LINT_GROUP
 }  // namespace
 

@@ -3,6 +3,7 @@
 // compiled by every compiler the CI uses (GCC and Clang: Clang rejects std::sin in
 // constant expressions, so this proves the math layer's own implementations are used).
 #include <limits>
+#include <span>
 #include <type_traits>
 
 #include <hamilton/hamilton.hpp>
@@ -561,5 +562,68 @@ constexpr bool se23_group() {
 }
 
 static_assert(se23_group<float>() && se23_group<double>() && se23_group<long double>());
+
+// LieSpline::evaluate on a span (lie_spline.hpp): control points Exp(s_k z) with s_k = k / 2
+// lie on a one-parameter subgroup with linear s, whose cubic B-spline is linear: at t the
+// rotation by 1/2 + (t - t0) / (2 dt) about z, the velocity (0, 0, 1 / (2 dt)), no
+// acceleration; a NaN-free clamp at both ends.
+template <class T>
+constexpr bool lie_spline_so3() {
+  using S = LieSpline<so3::Group, T>;
+  const UnitQuaternion<T> p[] = {
+      so3::exp(Vector3<T>{0, 0, T(0)}), so3::exp(Vector3<T>{0, 0, T(0.5)}),
+      so3::exp(Vector3<T>{0, 0, T(1)}), so3::exp(Vector3<T>{0, 0, T(1.5)}),
+      so3::exp(Vector3<T>{0, 0, T(2)})};
+  const std::span<const UnitQuaternion<T>> ps(p);
+  if (!S::valid(ps, T(1), T(2)) || S::t_max(ps, T(1), T(2)) != T(5)) return false;
+  const auto st = S::evaluate(ps, T(1), T(2), T(2.5));  // segment 0, u = 3/4
+  const Vector3<T> angle = so3::log(st.value);
+  if (!near(angle[2], T(0.5) + T(0.375), T(16)) || !near(angle[0], T(0), T(4))) return false;
+  if (!near(st.velocity[2], T(0.25), T(16)) || !near(st.velocity[1], T(0), T(4))) return false;
+  if (!near(st.acceleration[2], T(0), T(16))) return false;
+  const auto lo = S::evaluate(ps, T(1), T(2), T(-7)), hi = S::evaluate(ps, T(1), T(2), T(9));
+  return lo.value == S::evaluate(ps, T(1), T(2), T(1)).value &&
+         hi.velocity == S::evaluate(ps, T(1), T(2), T(5)).velocity &&
+         !S::valid(ps.first(3), T(1), T(2)) && !S::valid(ps, T(1), T(0));
+}
+
+static_assert(lie_spline_so3<float>() && lie_spline_so3<double>() && lie_spline_so3<long double>());
+
+// Element storage (hamilton/ceres.hpp's parameter blocks): from_storage reads what
+// to_storage writes, in the documented layouts.
+template <class T>
+constexpr bool element_storage() {
+  const auto q =
+      UnitQuaternion<T>::unchecked(hamilton::Quaternion<T>{T(0.5), T(0.5), T(-0.5), T(0.5)});
+  const Vector3<T> t{T(1), T(2), T(3)}, v{T(4), T(5), T(6)};
+  const auto r2 = hamilton::Rotation2D<T>::unchecked(T(0.6), T(0.8));
+  T s[10]{};
+  r2.to_storage(s);
+  if (!(s[0] == T(0.6) && s[1] == T(0.8)) || !(hamilton::Rotation2D<T>::from_storage(s) == r2))
+    return false;
+  const hamilton::Transform2D<T> x2{r2, hamilton::Vector2<T>{T(7), T(8)}};
+  x2.to_storage(s);
+  if (!(s[2] == T(7) && s[3] == T(8)) || !(hamilton::Transform2D<T>::from_storage(s) == x2))
+    return false;
+  const hamilton::Transform<T> x3{q, t};
+  x3.to_storage(s);
+  if (!(s[3] == T(0.5) && s[4] == T(1) && s[6] == T(3)) ||
+      !(hamilton::Transform<T>::from_storage(s) == x3))
+    return false;
+  const hamilton::Similarity<T> xs{q, t, T(2)};
+  xs.to_storage(s);
+  if (!(s[7] == T(2)) || !(hamilton::Similarity<T>::from_storage(s) == xs)) return false;
+  const hamilton::ExtendedPose<T> xe{q, v, t};
+  xe.to_storage(s);  // position, rotation, velocity
+  if (!(s[0] == T(1) && s[3] == T(0.5) && s[7] == T(4) && s[9] == T(6))) return false;
+  return hamilton::ExtendedPose<T>::from_storage(s) == xe &&
+         hamilton::ExtendedPose<T>::storage_size == 10 &&
+         hamilton::Similarity<T>::storage_size == 8 && hamilton::Transform<T>::storage_size == 7 &&
+         hamilton::Transform2D<T>::storage_size == 4 &&
+         hamilton::Rotation2D<T>::storage_size == 2 && UnitQuaternion<T>::storage_size == 4;
+}
+
+static_assert(element_storage<float>() && element_storage<double>() &&
+              element_storage<long double>());
 
 }  // namespace

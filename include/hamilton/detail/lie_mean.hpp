@@ -58,14 +58,15 @@ HAMILTON_HOST_DEVICE constexpr MeanResult<typename G::template Element<T>> itera
   T best = weight(0);
   for (std::size_t i = 0; i < xs.size(); ++i) {
     const T w = weight(i);
-    HAMILTON_ASSERT(w >= T(0) && w - w == T(0), "mean: weights must be finite and >= 0");
+    HAMILTON_ASSERT(w >= T(0) && hamilton::math::detail::exactly_equal(w - w, T(0)),
+                    "mean: weights must be finite and >= 0");
     total += w;
     if (w > best) {
       best = w;
       start = i;
     }
   }
-  if (total == T(0)) return result;
+  if (hamilton::math::detail::exactly_equal(total, T(0))) return result;
   Element x = xs[start];
   T scale = T(0);  // squared: (1 + r)^2
   T previous = std::numeric_limits<T>::infinity();

@@ -148,16 +148,18 @@ HAMILTON_HOST_DEVICE constexpr InverseCoefficients<T> inverse_coefficients(const
 template <class T>
 struct RotationCoefficients {
   T sinc, a, b, d, c, e, g;
+  T f;  // (e + 3 g) / 2 = (2t - 3 sin t + t cos t) / (2 t^5)
 };
 template <bool Inverse, class T>
 HAMILTON_HOST_DEVICE constexpr RotationCoefficients<T> rotation_coefficients(const T& t2) noexcept {
-  RotationCoefficients<T> k{T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
+  RotationCoefficients<T> k{T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
   // e and g by their series up to t^2 = 1/4 (the first dropped term is below 1e-22
   // relative): the closed form of g cancels as t^5 / 120 against t, which costs 2000 eps
   // relative at t = 1/2.
   if (t2 < T(0.25)) {
     k.e = factorial_series(4, false, t2);
     k.g = factorial_series(5, true, t2);
+    k.f = (k.e + T(3) * k.g) / T(2);
   }
   if (use_series(t2)) {
     k.sinc = factorial_series(1, false, t2);
@@ -180,10 +182,14 @@ HAMILTON_HOST_DEVICE constexpr RotationCoefficients<T> rotation_coefficients(con
     k.c = (T(1) - k.d) / t2;
   }
   if (!(t2 < T(0.25))) {
-    const T s = T(2) * h.sin * h.cos;              // sin t
-    const T one_minus_cos = T(2) * h.sin * h.sin;  // 1 - cos t, no cancellation
-    k.e = (t2 / T(2) - one_minus_cos) / (t2 * t2);
-    k.g = (t - s - t * t2 / T(6)) / (t2 * t2 * t);
+    // e = (1/2 - a) / t^2 and g = (b - 1/6) / t^2, from a and b above: no power of t
+    // beyond t^2 is formed (t^5 overflows float from t = 5.2e7), and the cancellation is
+    // 12 / t^2 and 20 / t^2 (48 and 80 at t = 1/2), less than (t - sin t - t^3/6)'s 120 / t^4.
+    k.e = (T(0.5) - k.a) / t2;
+    k.g = (k.b - T(1) / T(6)) / t2;
+    // f = (3b - a) / (2 t^2), not (e + 3g) / 2: e and 3g cancel to O(1/t^4) for large t,
+    // which would leave f with an error of eps / t^2 (row B157).
+    k.f = (T(3) * k.b - k.a) / (T(2) * t2);
   }
   return k;
 }
@@ -192,7 +198,9 @@ HAMILTON_HOST_DEVICE constexpr RotationCoefficients<T> rotation_coefficients(con
 template <class T>
 HAMILTON_HOST_DEVICE constexpr Matrix3<T> combine(const T& c0, const T& c1, const T& c2,
                                                   const Vector3<T>& v) noexcept {
-  const T x = v[0], y = v[1], z = v[2];
+  const T& x = v[0];
+  const T& y = v[1];
+  const T& z = v[2];
   return {c0 + c2 * x * x,     c2 * x * y - c1 * z, c2 * x * z + c1 * y,
           c2 * x * y + c1 * z, c0 + c2 * y * y,     c2 * y * z - c1 * x,
           c2 * x * z - c1 * y, c2 * y * z + c1 * x, c0 + c2 * z * z};
