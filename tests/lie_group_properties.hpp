@@ -262,9 +262,15 @@ void check_plus_minus(std::uint64_t salt) {
           tol<T>(64) * s * (L(1) + max_abs(G::adjoint(y))));
     CHECK(distance<Ops, T>(Ops::lplus(y, Ops::lminus(x, y)), x) <=
           tol<T>(64) * s * (L(1) + max_abs(G::adjoint(y))));
-    // between(a, b) = a^-1 b, and minus(b, a) = log(between(a, b)) exactly as computed.
-    CHECK(Ops::between(x, y) == x.inverse() * y);
-    CHECK(G::minus(y, x) == G::log(Ops::between(x, y)));
+    // between(a, b) = a^-1 b, and minus(b, a) = log(between(a, b)), exactly as computed
+    // where arithmetic is IEEE (under -ffast-math two call sites may compile differently).
+    if constexpr (test::ieee) {
+      CHECK(Ops::between(x, y) == x.inverse() * y);
+      CHECK(G::minus(y, x) == G::log(Ops::between(x, y)));
+    }
+    CHECK(distance<Ops, T>(Ops::between(x, y), x.inverse() * y) <= tol<T>(16) * s);
+    CHECK((coords<Ops, T>(G::minus(y, x)) - coords<Ops, T>(G::log(Ops::between(x, y)))).norm() <=
+          tol<T>(16) * s);
   }
 }
 

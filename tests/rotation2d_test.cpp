@@ -96,8 +96,10 @@ TEST_CASE("Rotation2D interpolation between opposite rotations turns counter-clo
     const R m = hamilton::interpolate(a, b, 0.5);
     CHECK(std::fabs(m.real() + 1) <= 2 * test::eps<double>);  // through (-1, 0)
   }
-  CHECK(std::fabs(R::from_matrix(Matrix2<double>{1e308, -1e308, 1e308, 1e308}).angle() -
-                  0.7853981633974483) <= 2 * test::eps<double>);  // huge entries: no overflow
+  if (test::ieee) {  // magnitudes whose squares overflow: outside -ffast-math's range
+    CHECK(std::fabs(R::from_matrix(Matrix2<double>{1e308, -1e308, 1e308, 1e308}).angle() -
+                    0.7853981633974483) <= 2 * test::eps<double>);  // huge entries: no overflow
+  }
 }
 
 TEST_CASE("Rotation2D converts to and from Eigen", "[rotation2d]") {
