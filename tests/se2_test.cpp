@@ -214,7 +214,8 @@ TEMPLATE_TEST_CASE(
   // values below are Sophus' formulas (SE2::exp, SE2::log, SE2::Adj in sophus/se2.hpp: the
   // same V, V^-1 and [R, (t_y, -t_x); 0 1]) evaluated with 40-digit arithmetic (mpmath).
   using T = TestType;
-  const L e = test::eps<T>;
+  // The references have 25 digits: below that (binary128 long double) they are the limit.
+  const L e = std::max(L(test::eps<T>), L(1e-24));
   struct ExpCase {
     L v[3], out[4];  // (v_x, v_y, theta) -> (cos, sin, t_x, t_y)
   };

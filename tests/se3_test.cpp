@@ -536,7 +536,8 @@ TEMPLATE_TEST_CASE("the geodesic mean meets its defining condition and converges
     }
     const auto r = hamilton::detail::lie::iterated_mean<se3::Group, T>(xs, w);
     CHECK(r.converged);
-    CHECK(r.iterations <= 12);
+    // Linear convergence: about 12 steps reach x87 long double's eps, 24 binary128's.
+    CHECK(r.iterations <= (std::numeric_limits<T>::digits > 64 ? 24u : 12u));
     // The scale of the data is about 1: the residual is a few eps.
     CHECK(residual<se3::Group>(xs, w, r.mean) <= 64 * test::eps<T>);
     CHECK(se3::average(std::span<const Transform<T>>(xs), std::span<const T>(w)) == r.mean);

@@ -397,7 +397,9 @@ TEMPLATE_TEST_CASE("Sim(3) agrees with Sophus' formulas at Sophus' test values",
   const Similarity<T> x = sim3::exp(tau);
   const L want_t[3] = {16.3720436536468751648L, -3.61209855880161447494L, -7.52151768901808934643L};
   for (std::size_t i = 0; i < 3; ++i) {
-    CHECK(std::abs(L(x.translation()[i]) - want_t[i]) <= 8 * eps<T>() * 20);
+    // The digits were computed in x87 long double: below its eps (binary128 long double,
+    // aarch64) the reference is the limit.
+    CHECK(std::abs(L(x.translation()[i]) - want_t[i]) <= 8 * std::max(eps<T>(), 0x1p-63L) * 20);
   }
   CHECK(std::abs(L(x.scale()) - std::exp(-0.1L)) <= 2 * eps<T>());
   const Similarity<T> y{
